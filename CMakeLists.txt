@@ -1,0 +1,66 @@
+# imsmc: verification-grade reference, production cores, proofs and oracle for
+# sliding-mode control of induction motors. One top-level folder per layer.
+cmake_minimum_required(VERSION 3.25)
+project(imsmc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Reference oracle and production cores for sliding-mode induction-motor control")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# float128 (libquadmath) needs the GNU dialect (-std=gnu++20).
+set(CMAKE_CXX_EXTENSIONS ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(IMSMC_TOP_LEVEL ON)
+else()
+  set(IMSMC_TOP_LEVEL OFF)
+endif()
+option(IMSMC_BUILD_TESTS "Build the test suite" ${IMSMC_TOP_LEVEL})
+option(IMSMC_BUILD_BENCH "Build the benchmarks" ${IMSMC_TOP_LEVEL})
+option(IMSMC_WERROR "Treat warnings on project code as errors" ON)
+option(IMSMC_SLOW_TESTS "Register the long campaigns (CTest label 'slow')" OFF)
+
+include(GNUInstallDirs)
+include(cmake/ImsmcHelpers.cmake)
+
+# --- Dependencies: Debian packages only (scripts/install-deps installs them) ---
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Layers (dependencies point one way: production <- nothing; reference <- nothing of ours).
+add_subdirectory(production)
+add_subdirectory(reference)
+add_subdirectory(proofs)
+add_subdirectory(oracle)
+
+if(IMSMC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest 1.12 REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(IMSMC_BUILD_BENCH)
+  find_package(benchmark 1.7 REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# --- Packaging: find_package(imsmc CONFIG) for downstream projects ---
+include(CMakePackageConfigHelpers)
+install(EXPORT imsmcTargets NAMESPACE imsmc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
+configure_package_config_file(cmake/imsmcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)

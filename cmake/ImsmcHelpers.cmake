@@ -1,0 +1,30 @@
+# Small helpers shared by the layers: warning flags and test/benchmark registration.
+
+# Warnings as errors on project code only (third-party headers come in as SYSTEM).
+function(imsmc_project_warnings target)
+  set(flags -Wall -Wextra -Wpedantic)
+  if(IMSMC_WERROR)
+    list(APPEND flags -Werror)
+  endif()
+  # g++ 12 reports a false -Wrestrict inside libstdc++'s std::string concatenation at -O2
+  # (GCC PR 105329, fixed in 13); it fires on `"." + s`, not on project logic.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND flags -Wno-restrict)
+  endif()
+  target_compile_options(${target} PRIVATE ${flags})
+endfunction()
+
+# imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s])
+# One executable per call; every GoogleTest case becomes a CTest test carrying the labels.
+function(imsmc_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE test_support ${T_LIBS})
+  imsmc_project_warnings(${T_NAME})
+  gtest_discover_tests(${T_NAME}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    DISCOVERY_TIMEOUT 120)
+endfunction()

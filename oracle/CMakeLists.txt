@@ -1,0 +1,20 @@
+# imsmc::oracle (differential engine, contract plumbing, eval service, reports) + `imsmc`.
+file(GLOB _oracle_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(imsmc_oracle STATIC ${_oracle_sources})
+add_library(imsmc::oracle ALIAS imsmc_oracle)
+set_target_properties(imsmc_oracle PROPERTIES EXPORT_NAME oracle POSITION_INDEPENDENT_CODE ON)
+target_include_directories(imsmc_oracle PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imsmc_oracle PUBLIC imsmc_reference imsmc_production imsmc_proofs
+                      nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
+imsmc_project_warnings(imsmc_oracle)
+
+add_executable(imsmc app/main.cc)
+target_link_libraries(imsmc PRIVATE imsmc_oracle CLI11::CLI11)
+imsmc_project_warnings(imsmc)
+
+install(TARGETS imsmc_oracle EXPORT imsmcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS imsmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

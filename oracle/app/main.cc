@@ -1,0 +1,135 @@
+// `imsmc`: the command-line front of the oracle. Parses options, maps errors to the contract's
+// exit codes and JSON error object (architecture.md "Common rules").
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/contract.hpp"
+#include "imsmc/reference/errors.hpp"
+
+namespace {
+
+using namespace imsmc::oracle;
+
+int report_error(int exit_code, const std::string& code, const std::string& field,
+                 const std::string& message) {
+  std::cout << error_object(code, field, message).dump() << std::endl;
+  std::cerr << "imsmc: error: " << (field.empty() ? "" : field + ": ") << message << std::endl;
+  return exit_code;
+}
+
+void add_digits_option(CLI::App* cmd, unsigned& digits) {
+  cmd->add_option("--digits", digits, "Decimal digits of the reference arithmetic")
+      ->check(CLI::Range(kMinDigits, kMaxDigits))
+      ->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"imsmc: reference oracle, production cores and proofs for sliding-mode control of "
+               "induction motors.\nExit codes: 0 ok, 1 violation found, 2 invalid input or usage, "
+               "3 internal error."};
+  app.require_subcommand(1, 1);
+  app.fallthrough(false);
+
+  DesignOptions design;
+  auto* design_cmd = app.add_subcommand("design", "Design record of one law from a spec (JSON)");
+  design_cmd->add_option("SPEC", design.spec_path, "Spec file (JSON)")->required();
+  add_digits_option(design_cmd, design.digits);
+  design_cmd->add_option("--emit-gains", design.emit_gains, "Write deployment Gains (JSON)");
+  design_cmd->add_option("--emit-header", design.emit_header, "Write deployment Gains (C++ header)");
+  design_cmd->add_option("--scalar", design.scalar, "Scalar of the emitted gains")
+      ->check(CLI::IsMember({"float", "double"}))
+      ->capture_default_str();
+
+  EvalOptions eval;
+  auto* eval_cmd = app.add_subcommand("eval", "Evaluation service: JSON Lines requests on stdin");
+  add_digits_option(eval_cmd, eval.digits);
+
+  SimulateOptions simulate;
+  auto* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
+  simulate_cmd->add_option("SCENARIO", simulate.scenario, "Scenario name or JSON file")->required();
+  simulate_cmd->add_option("--out", simulate.out_dir, "Output directory")->capture_default_str();
+  simulate_cmd->add_option("--impl", simulate.impl, "Controller implementation")
+      ->check(CLI::IsMember({"reference", "double", "float"}))
+      ->capture_default_str();
+  add_digits_option(simulate_cmd, simulate.digits);
+
+  CheckOptions check;
+  auto* check_cmd = app.add_subcommand("check", "Back-to-back check of an external controller trace");
+  check_cmd->add_option("--spec", check.spec_path, "Spec file (JSON)")->required();
+  check_cmd->add_option("--trace", check.trace_path, "Trace file (CSV)")->required();
+  check_cmd->add_option("--scalar", check.scalar, "Scalar of the traced controller")
+      ->check(CLI::IsMember({"float", "double"}))
+      ->capture_default_str();
+  check_cmd->add_option("--report", check.report_path, "Write the report (JSON) to this file");
+
+  DiffOptions diff;
+  auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
+  diff_cmd->add_option("--law", diff.law, "Law or core to compare (or all)")->capture_default_str();
+  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core")->capture_default_str();
+  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator")->capture_default_str();
+  diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign")->capture_default_str();
+  diff_cmd->add_option("--out", diff.out_path, "Summary file (JSON)");
+  diff_cmd->add_option("--merge", diff.merge, "Merge shard summaries instead of running");
+  diff_cmd->add_option("--threads", diff.threads, "Worker threads (0: all cores)");
+
+  ProveOptions prove;
+  auto* prove_cmd = app.add_subcommand("prove", "Exact-rational certificate for a deployed design");
+  prove_cmd->add_option("SPEC", prove.spec_path, "Spec file (JSON)")->required();
+  prove_cmd->add_option("--scalar", prove.scalar, "Scalar of the deployed gains")
+      ->check(CLI::IsMember({"float", "double"}))
+      ->capture_default_str();
+
+  EvidenceOptions evidence;
+  auto* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");
+  evidence_cmd->add_option("--out", evidence.out_dir, "Output directory")->capture_default_str();
+  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")->capture_default_str();
+  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size (0: default)");
+
+  app.add_subcommand("version", "Tool and library versions (JSON)");
+
+  const auto known = app.get_subcommands([](const CLI::App*) { return true; });
+  const bool known_name = argc > 1 && std::any_of(known.begin(), known.end(), [&](const CLI::App* s) {
+                            return s->get_name() == argv[1];
+                          });
+  if (argc > 1 && argv[1][0] != '-' && !known_name) {
+    std::cerr << app.help() << std::endl;
+    return report_error(kExitInvalidInput, "usage", "", std::string("unknown subcommand: ") + argv[1]);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Unknown subcommand or option, missing argument, out-of-range value: usage error.
+    const CLI::App* failing = &app;
+    for (const CLI::App* sub : app.get_subcommands()) failing = sub;
+    std::cerr << failing->help() << std::endl;
+    return report_error(kExitInvalidInput, "usage", "", e.what());
+  }
+
+  try {
+    const CLI::App* cmd = app.get_subcommands().front();
+    const std::string name = cmd->get_name();
+    if (name == "design") return run_design(design);
+    if (name == "eval") return run_eval(eval);
+    if (name == "simulate") return run_simulate(simulate);
+    if (name == "check") return run_check(check);
+    if (name == "diff") return run_diff(diff);
+    if (name == "prove") return run_prove(prove);
+    if (name == "evidence") return run_evidence(evidence);
+    if (name == "version") return run_version();
+    return report_error(kExitInternal, "internal", "", "unhandled subcommand " + name);
+  } catch (const imsmc::InputError& e) {
+    return report_error(kExitInvalidInput, e.code(), e.field(), e.message());
+  } catch (const std::exception& e) {
+    return report_error(kExitInternal, "internal", "", e.what());
+  }
+}

@@ -1,0 +1,79 @@
+// The `imsmc` subcommands: options parsed by the CLI (oracle/app/main.cc), one run function
+// per subcommand in oracle/src/cmd_<name>.cc. Each returns an ExitCode (contract.hpp) and may
+// throw InputError (mapped to exit 2) or anything else (exit 3).
+#ifndef IMSMC_ORACLE_COMMANDS_HPP
+#define IMSMC_ORACLE_COMMANDS_HPP
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace imsmc::oracle {
+
+/// Decimal digits of the reference (MpDyn) for --digits; the CLI enforces this range.
+inline constexpr unsigned kDefaultDigits = 50;
+inline constexpr unsigned kMinDigits = 10;
+inline constexpr unsigned kMaxDigits = 1000;
+
+struct DesignOptions {
+  std::string spec_path;
+  unsigned digits = kDefaultDigits;
+  std::string emit_gains;   ///< --emit-gains FILE.json (empty: none)
+  std::string emit_header;  ///< --emit-header FILE.hpp (empty: none)
+  std::string scalar = "double";  ///< --scalar float|double for the emitted gains
+};
+int run_design(const DesignOptions& options);
+
+struct EvalOptions {
+  unsigned digits = kDefaultDigits;
+};
+/// Reads JSON Lines from stdin, writes one JSON line per request to stdout.
+int run_eval(const EvalOptions& options);
+
+struct SimulateOptions {
+  std::string scenario;  ///< a scenario name or a path to a scenario JSON file
+  std::string out_dir = "out";
+  std::string impl = "reference";  ///< reference | double | float
+  unsigned digits = 34;
+};
+int run_simulate(const SimulateOptions& options);
+
+struct CheckOptions {
+  std::string spec_path;
+  std::string trace_path;
+  std::string scalar = "double";
+  std::string report_path;  ///< empty: report on stdout only
+};
+int run_check(const CheckOptions& options);
+
+struct DiffOptions {
+  std::string law = "all";
+  std::uint64_t cases = 10000;
+  std::uint64_t seed = 1;
+  std::string shard = "0/1";  ///< I/N
+  std::string out_path;
+  std::vector<std::string> merge;  ///< --merge A.json B.json ...
+  unsigned threads = 0;            ///< 0: all hardware threads
+};
+int run_diff(const DiffOptions& options);
+
+struct ProveOptions {
+  std::string spec_path;
+  std::string scalar = "double";
+};
+int run_prove(const ProveOptions& options);
+
+struct EvidenceOptions {
+  std::string out_dir = "evidence";
+  std::uint64_t seed = 1;
+  std::uint64_t cases = 0;  ///< 0: the default campaign size (about two minutes on 2 cores)
+};
+int run_evidence(const EvidenceOptions& options);
+
+/// Version of the tool and of the libraries it was built with, as JSON.
+int run_version();
+std::string tool_version();
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_COMMANDS_HPP

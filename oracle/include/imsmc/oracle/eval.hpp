@@ -1,0 +1,35 @@
+// The `imsmc eval` service: ops registered by name, evaluated with the reference at MpDyn
+// (the `--digits` precision). Each op module registers its ops in its own source file.
+#ifndef IMSMC_ORACLE_EVAL_HPP
+#define IMSMC_ORACLE_EVAL_HPP
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "imsmc/oracle/json_io.hpp"
+
+namespace imsmc::oracle {
+
+/// Takes the whole request object; returns the result fields (without "id"/"ok").
+/// Throws InputError for bad requests (field paths relative to the request, e.g. "spec.Q").
+using EvalHandler = std::function<Json(const Json& request)>;
+using EvalRegistry = std::map<std::string, EvalHandler>;
+
+void register_design_ops(EvalRegistry& registry);  ///< zoh, care, dare, design (ops_design.cc)
+void register_motor_ops(EvalRegistry& registry);   ///< motor.* (ops_motor.cc)
+void register_law_ops(EvalRegistry& registry);     ///< *.step (ops_laws.cc)
+
+/// All ops.
+const EvalRegistry& eval_registry();
+
+/// Evaluates one request line; never throws (errors become {"ok": false, "error": ...}).
+Json evaluate_line(const std::string& line);
+
+/// The design record of a spec (architecture.md, `imsmc design`), at MpDyn; `path` names the
+/// spec in error fields ("" for a spec file, "spec" inside an eval request).
+Json design_record(const Json& spec, const std::string& path);
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_EVAL_HPP

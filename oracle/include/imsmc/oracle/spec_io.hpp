@@ -1,0 +1,43 @@
+// JSON specs (architecture.md, `imsmc design`) -> validated reference specs.
+#ifndef IMSMC_ORACLE_SPEC_IO_HPP
+#define IMSMC_ORACLE_SPEC_IO_HPP
+
+#include <string>
+#include <variant>
+
+#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/reference/specs.hpp"
+
+namespace imsmc::oracle {
+
+/// The law named by a spec's "law" field.
+enum class Law { kPrSectorContinuous, kPrSectorDiscrete, kBlockControl };
+
+/// Reads and checks "law". `path` names the spec object ("" or "spec").
+Law read_law(const Json& spec, const std::string& path = {});
+const char* law_name(Law law);
+
+/// Each reader validates with reference::validate (fields named `path.<name>`), and rejects
+/// unknown keys so that a misspelt optional field ("alpah") is not silently ignored.
+template <typename T>
+reference::ContinuousSectorSpec<T> read_continuous_sector_spec(const Json& spec, const std::string& path = {});
+template <typename T>
+reference::DiscreteSectorSpec<T> read_discrete_sector_spec(const Json& spec, const std::string& path = {});
+template <typename T>
+reference::MotorParams<T> read_motor(const Json& motor, const std::string& path);
+template <typename T>
+reference::BlockControlSpec<T> read_block_control_spec(const Json& spec, const std::string& path = {});
+
+template <typename T>
+using AnySpec = std::variant<reference::ContinuousSectorSpec<T>, reference::DiscreteSectorSpec<T>,
+                             reference::BlockControlSpec<T>>;
+template <typename T>
+AnySpec<T> read_spec(const Json& spec, const std::string& path = {});
+
+/// Rejects members of `j` not in `allowed` (InputError "unknown_field").
+void reject_unknown_fields(const Json& j, std::initializer_list<const char*> allowed,
+                           const std::string& path);
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_SPEC_IO_HPP

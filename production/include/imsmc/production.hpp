@@ -1,0 +1,8 @@
+// Umbrella header of imsmc::production: every per-step core and the Gains records.
+// C++17, header-only, no heap, no exceptions, no RTTI; float and double.
+#ifndef IMSMC_PRODUCTION_HPP
+#define IMSMC_PRODUCTION_HPP
+
+#include "imsmc/production/version.hpp"
+
+#endif  // IMSMC_PRODUCTION_HPP

@@ -1,0 +1,15 @@
+# imsmc::proofs — exact-rational kernel and the proof obligations for deployed designs.
+file(GLOB _proofs_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+if(NOT _proofs_sources)
+  set(_proofs_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/placeholder.cc)
+endif()
+add_library(imsmc_proofs STATIC ${_proofs_sources})
+add_library(imsmc::proofs ALIAS imsmc_proofs)
+set_target_properties(imsmc_proofs PROPERTIES EXPORT_NAME proofs POSITION_INDEPENDENT_CODE ON)
+target_include_directories(imsmc_proofs PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imsmc_proofs PUBLIC imsmc_reference imsmc_production Boost::headers)
+imsmc_project_warnings(imsmc_proofs)
+install(TARGETS imsmc_proofs EXPORT imsmcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

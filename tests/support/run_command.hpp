@@ -1,0 +1,28 @@
+// Runs the built `imsmc` executable for CLI tests: arguments, stdin text, captured output.
+#ifndef IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
+#define IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
+
+#include <string>
+#include <vector>
+
+namespace imsmc::test {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs IMSMC_EXE with `args` (no shell), feeding `input` on stdin.
+CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input = {});
+
+/// A fresh empty directory under the test's temporary area, removed by the caller or at exit.
+std::string make_temp_dir(const std::string& tag);
+
+/// Writes a file (test fixture), throwing on failure.
+void write_text(const std::string& path, const std::string& text);
+std::string read_text(const std::string& path);
+
+}  // namespace imsmc::test
+
+#endif  // IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
