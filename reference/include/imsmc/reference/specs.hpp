@@ -77,11 +77,7 @@ Paper2Constants<T> paper2_constants(const MotorParams<T>& m, const T& T_s) {
   return c;
 }
 
-}  // namespace imsmc::reference
 
-#endif  // IMSMC_REFERENCE_SPECS_HPP
-
-namespace imsmc::reference {
 
 /// Validation at the boundary. Each throws InputError naming the field as `prefix + name`
 /// (e.g. prefix "spec." gives "spec.r") and the reason: non-finite numbers, wrong dimensions,
@@ -108,3 +104,5 @@ template <typename T>
 void check_spd(const Mat<T>& M, const std::string& field);
 
 }  // namespace imsmc::reference
+
+#endif  // IMSMC_REFERENCE_SPECS_HPP
