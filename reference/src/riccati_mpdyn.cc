@@ -1,0 +1,6 @@
+// CARE/DARE instantiation for MpDyn (one multiprecision scalar per translation unit).
+#include "riccati_impl.hpp"
+
+namespace imsmc::reference {
+IMSMC_RICCATI_INSTANTIATE(MpDyn)
+}  // namespace imsmc::reference
