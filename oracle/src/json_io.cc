@@ -126,11 +126,12 @@ const Json& require(const Json& j, const std::string& key, const std::string& pa
 template <typename T>
 T read_scalar(const Json& j, const std::string& field) {
   if (j.is_string()) return reference::parse_scalar<T>(j.get_ref<const std::string&>(), field);
-  if (j.is_number_integer()) {
-    return reference::from_rational<T>(reference::Rational(j.get<std::int64_t>()), field);
-  }
+  // is_number_integer() is also true for unsigned values: test unsigned first.
   if (j.is_number_unsigned()) {
     return reference::from_rational<T>(reference::Rational(j.get<std::uint64_t>()), field);
+  }
+  if (j.is_number_integer()) {
+    return reference::from_rational<T>(reference::Rational(j.get<std::int64_t>()), field);
   }
   throw InputError("wrong_type", field, "expected a number or a numeric string, " + shape_message(j));
 }
@@ -179,7 +180,10 @@ reference::Vec<T> read_vector(const Json& j, const std::string& field) {
 
 int read_flag(const Json& j, const std::string& field) {
   if (j.is_boolean()) return j.get<bool>() ? 1 : 0;
-  if (j.is_number_integer() || j.is_number_unsigned()) {
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (v <= 1) return static_cast<int>(v);
+  } else if (j.is_number_integer()) {
     const auto v = j.get<std::int64_t>();
     if (v == 0 || v == 1) return static_cast<int>(v);
   }

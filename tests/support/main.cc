@@ -8,8 +8,9 @@
 
 int main(int argc, char** argv) {
   if (std::getenv("RC_PARAMS") == nullptr) setenv("RC_PARAMS", IMSMC_DEFAULT_RC_PARAMS, 0);
-  std::cout << "RC_PARAMS=\"" << std::getenv("RC_PARAMS") << "\" (RapidCheck seed "
-            << rc::detail::configuration().testParams.seed << ")" << std::endl;
+  const auto seed = rc::detail::configuration().testParams.seed;  // RapidCheck logs its config
+  std::cout << "imsmc tests: RC_PARAMS=\"" << std::getenv("RC_PARAMS") << "\", RapidCheck seed " << seed
+            << " (replay a run with the same RC_PARAMS; docs/testing.md)" << std::endl;
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
