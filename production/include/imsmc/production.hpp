@@ -4,5 +4,8 @@
 #define IMSMC_PRODUCTION_HPP
 
 #include "imsmc/production/version.hpp"
+#include "imsmc/production/status.hpp"
+#include "imsmc/production/gains.hpp"
+#include "imsmc/production/pr_sector_discrete.hpp"
 
 #endif  // IMSMC_PRODUCTION_HPP

@@ -1,0 +1,88 @@
+// Shared helpers of the production tests: the reference-vector loader (exact decimal strings
+// parsed to long double), the paper-default design quantities, and the rounding-error
+// constants gamma_n = n u/(1 - n u) used by the tolerances derived from the cores' budgets.
+#ifndef IMSMC_TESTS_PRODUCTION_TEST_UTIL_HPP
+#define IMSMC_TESTS_PRODUCTION_TEST_UTIL_HPP
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "imsmc/production/gains.hpp"
+
+namespace imsmc::production::test {
+
+using LD = long double;
+
+/// Unit roundoff of T and the classic gamma_n bound of n successive roundings.
+template <typename T>
+constexpr LD unit_roundoff() {
+  return static_cast<LD>(std::numeric_limits<T>::epsilon()) / 2;
+}
+template <typename T>
+constexpr LD gamma_n(int n) {
+  return n * unit_roundoff<T>() / (1 - n * unit_roundoff<T>());
+}
+
+/// Decimal string -> long double (strtold rounds correctly to the 64-bit significand).
+inline LD ld(const nlohmann::json& j) { return std::strtold(j.get<std::string>().c_str(), nullptr); }
+
+/// Every record of /work/shared/data/reference-vectors.jsonl whose request.op equals `op`
+/// (independent 60-digit mpmath values; comment lines start with '#').
+inline std::vector<nlohmann::json> reference_vectors(const std::string& op) {
+  std::ifstream in(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    nlohmann::json j = nlohmann::json::parse(line);
+    if (j["request"]["op"] == op) out.push_back(std::move(j));
+  }
+  return out;
+}
+
+template <std::size_t N>
+inline Matrix<LD, N> ld_matrix(const nlohmann::json& j) {
+  Matrix<LD, N> m{};
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t k = 0; k < N; ++k) m[i][k] = ld(j[i][k]);
+  return m;
+}
+
+/// Paper-1 discrete design (formulas.md item 4; T = 0.01, Q_d = 100 I, r = 0.91, K_d = 0.012),
+/// values from the reference-vectors "design" record for pr_sector_discrete (45 digits).
+struct DiscreteDesign {
+  Matrix<LD, 2> Phi, P;
+  Vector<LD, 2> Gamma, S;
+  Matrix<LD, 2> Delta{{{91.0L, 0.0L}, {0.0L, 91.0L}}};
+  LD SGamma;
+  LD Kd = 0.012L;
+};
+
+inline DiscreteDesign paper1_discrete_design() {
+  for (const auto& v : reference_vectors("design")) {
+    if (v["request"]["spec"]["law"] != "pr_sector_discrete") continue;
+    const auto& e = v["expected"];
+    DiscreteDesign d{};
+    d.Phi = ld_matrix<2>(e["Phi"]);
+    d.P = ld_matrix<2>(e["P"]);
+    d.Gamma = {ld(e["Gamma"][0][0]), ld(e["Gamma"][1][0])};
+    d.S = {ld(e["S"][0]), ld(e["S"][1])};
+    d.SGamma = ld(e["SGamma"]);
+    return d;
+  }
+  std::abort();  // the shared data file is part of the project inputs
+}
+
+/// Paper-2 Table 1 machine (formulas.md item 5).
+inline MotorParameters<LD> paper2_motor() {
+  return MotorParameters<LD>{14.0L, 0.4L, 0.377L, 10.1L, 0.4128L, 2.0L, 0.01L};
+}
+
+}  // namespace imsmc::production::test
+
+#endif  // IMSMC_TESTS_PRODUCTION_TEST_UTIL_HPP
