@@ -1,0 +1,104 @@
+// Differential campaigns (issue 7): generic drivers that do not know which law they run.
+//
+// A CoreBinding generates the inputs of case i deterministically from (seed, core, i), runs the
+// production core and the reference at those exact inputs, and judges the sample:
+//   match     every output within its tolerance (derived from the core's error budget and a
+//             condition estimate computed by the reference at the same input);
+//   boundary  a discrete decision (sector membership, sigma switching, saturation) has a margin
+//             inside its rounding sensitivity: either branch is accepted, both are reported;
+//   mismatch  anything else.
+// Shards take the case indices i with i % count == index, so shards are independent jobs and
+// their summaries merge to the unsharded result; threads split a shard the same way, and the
+// accumulation is order-independent, so results do not depend on the thread count.
+#ifndef IMSMC_ORACLE_DIFF_HPP
+#define IMSMC_ORACLE_DIFF_HPP
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "imsmc/oracle/json_io.hpp"
+
+namespace imsmc::oracle {
+
+enum class Verdict { kMatch, kBoundary, kMismatch };
+const char* verdict_name(Verdict v);
+
+/// The judgement of one sample.
+struct SampleVerdict {
+  Verdict verdict = Verdict::kMatch;
+  double max_error_ulps = 0;  ///< worst output error in ulps of the production scalar
+  Json detail;                ///< inputs (hex floats), outputs, tolerances, margins
+};
+
+/// One core at one scalar, e.g. ("pr_sector_discrete", "double").
+class CoreBinding {
+ public:
+  virtual ~CoreBinding() = default;
+  virtual std::string core() const = 0;
+  virtual std::string scalar() const = 0;
+  /// Generates case `index` from `seed` and judges it. Must be deterministic and thread-safe.
+  virtual SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const = 0;
+};
+
+/// Every binding, in a fixed order (registered in oracle/src/diff_bindings.cc).
+std::vector<std::unique_ptr<CoreBinding>> make_bindings();
+
+struct Shard {
+  std::uint64_t index = 0;
+  std::uint64_t count = 1;
+};
+/// Parses "I/N" with 0 <= I < N. @throws InputError("out_of_range", "--shard", ...)
+Shard parse_shard(const std::string& text);
+
+/// Per-binding counts of a (sharded) campaign.
+struct CoreSummary {
+  std::string core, scalar;
+  std::uint64_t match = 0, boundary = 0, mismatch = 0;
+  double max_error_ulps = 0;
+  std::uint64_t worst_index = UINT64_MAX;  ///< case index of the worst sample (ties: lowest)
+  Json worst_input = nullptr;
+  std::uint64_t first_mismatch_index = UINT64_MAX;
+  Json first_mismatch = nullptr;
+};
+
+struct CampaignSummary {
+  std::uint64_t cases = 0, seed = 0;
+  std::vector<Shard> shards;  ///< shards covered (one after a run, several after a merge)
+  std::vector<CoreSummary> results;
+  bool any_mismatch() const;
+  Json to_json() const;
+  static CampaignSummary from_json(const Json& j, const std::string& field);
+};
+
+/// Runs `cases` cases of each selected binding (law "all" or a core name) on this shard with
+/// `threads` workers (0: hardware concurrency). `progress` (may be empty) gets (done, total).
+CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
+                             const std::string& law, std::uint64_t cases, std::uint64_t seed,
+                             Shard shard, unsigned threads,
+                             const std::function<void(std::uint64_t, std::uint64_t)>& progress);
+
+/// Combines shard summaries of one campaign (same cases and seed, disjoint shards).
+/// @throws InputError when they do not belong together.
+CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts);
+
+/// A 64-bit generator seeded from (seed, core name, case index): splitmix64 over a hash, so a
+/// case is reproducible on its own (`imsmc diff --cases 1 ...` replays nothing else).
+class CaseRng {
+ public:
+  CaseRng(std::uint64_t seed, const std::string& core, std::uint64_t index);
+  std::uint64_t next();
+  /// Uniform double in [lo, hi] on a 2^-53 grid.
+  double uniform(double lo, double hi);
+  /// Integer in [0, n).
+  std::uint64_t below(std::uint64_t n);
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_DIFF_HPP
