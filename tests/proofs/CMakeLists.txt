@@ -1,0 +1,10 @@
+# Proof kernel and obligations (issue 8). Labels: every test here is a `proof` test, plus `unit`
+# (examples) or `property` (RapidCheck).
+imsmc_add_test(NAME proofs_kernel_tests
+  SOURCES kernel_test.cc
+  LIBS imsmc_proofs
+  LABELS proof unit)
+imsmc_add_test(NAME proofs_kernel_property_tests
+  SOURCES kernel_property_test.cc
+  LIBS imsmc_proofs
+  LABELS proof property)
