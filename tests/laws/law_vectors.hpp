@@ -1,0 +1,146 @@
+// Test helpers of the laws area: the independent reference vectors
+// (shared/data/reference-vectors.jsonl, a 60-digit mpmath transcription of formulas.md made
+// outside the project, 2026-12-12) as requests/expectations, paper-1 design records built from
+// their 45-digit design values, and a field-by-field comparison of eval results.
+#ifndef IMSMC_TESTS_LAWS_LAW_VECTORS_HPP
+#define IMSMC_TESTS_LAWS_LAW_VECTORS_HPP
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/design_records.hpp"
+#include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/scalar.hpp"
+
+namespace imsmc::test::laws {
+
+using oracle::Json;
+
+struct VectorLine {
+  Json request;
+  Json expected;
+  std::string tolerance;  ///< relative, max-norm per field
+  int line_number = 0;    ///< 1-based line in the file (for messages)
+};
+
+inline std::string vectors_path() { return std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl"; }
+
+/// Every vector whose request.op equals `op` (comment lines start with '#').
+inline std::vector<VectorLine> load_vectors(const std::string& op) {
+  std::ifstream in(vectors_path());
+  if (!in) ADD_FAILURE() << "cannot open " << vectors_path();
+  std::vector<VectorLine> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const Json j = oracle::parse_json_exact(line);
+    if (j.at("request").at("op") != op) continue;
+    out.push_back({j.at("request"), j.at("expected"), j.at("tolerance").get<std::string>(), number});
+  }
+  return out;
+}
+
+/// The paper-1 design vector for `law` whose spec.Q[1][1] equals q11 ("100" or "0.1").
+inline VectorLine design_vector(const std::string& law, const std::string& q11) {
+  for (auto& v : load_vectors("design")) {
+    const Json& spec = v.request.at("spec");
+    if (spec.at("law") == law && spec.at("Q")[1][1] == q11) return v;
+  }
+  ADD_FAILURE() << "no design vector for " << law << " with Q[1][1] = " << q11;
+  return {};
+}
+
+/// Continuous design record from a design vector: P, S, SB, K0, K_min, K_ok as given (45 digits),
+/// Delta = r Q and R = (1 - r) Q per formulas.md item 2; riccati_residual left 0 (not given).
+template <typename T>
+reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v) {
+  reference::ContinuousSectorDesign<T> d;
+  d.spec = oracle::read_continuous_sector_spec<T>(v.request.at("spec"), "spec");
+  d.P = oracle::read_matrix<T>(v.expected.at("P"), "P");
+  d.S = oracle::read_vector<T>(v.expected.at("S"), "S").transpose();
+  d.SB = oracle::read_scalar<T>(v.expected.at("SB"), "SB");
+  d.Delta = d.spec.r * d.spec.Q;
+  d.R = (T(1) - d.spec.r) * d.spec.Q;
+  d.K0 = oracle::read_scalar<T>(v.expected.at("K0"), "K0");
+  d.K_min = oracle::read_scalar<T>(v.expected.at("K_min"), "K_min");
+  d.K_ok = v.expected.at("K_ok").get<bool>();
+  d.riccati_residual = T(0);
+  return d;
+}
+
+/// Discrete design record from a design vector: Phi, Gamma, P, S, SGamma as given,
+/// Delta = r Q_d, R = (1 - r) Q_d (item 4).
+template <typename T>
+reference::DiscreteSectorDesign<T> discrete_design_from(const VectorLine& v) {
+  reference::DiscreteSectorDesign<T> d;
+  d.spec = oracle::read_discrete_sector_spec<T>(v.request.at("spec"), "spec");
+  d.Phi = oracle::read_matrix<T>(v.expected.at("Phi"), "Phi");
+  d.Gamma = oracle::read_matrix<T>(v.expected.at("Gamma"), "Gamma");
+  d.P = oracle::read_matrix<T>(v.expected.at("P"), "P");
+  d.S = oracle::read_vector<T>(v.expected.at("S"), "S").transpose();
+  d.SGamma = oracle::read_scalar<T>(v.expected.at("SGamma"), "SGamma");
+  d.Delta = d.spec.r * d.spec.Q;
+  d.R = (T(1) - d.spec.r) * d.spec.Q;
+  d.riccati_residual = T(0);
+  return d;
+}
+
+/// Compares `actual` with `expected` field by field: numbers (decimal strings) by max-norm
+/// relative error per field at `tol` (the vector's stated tolerance), booleans, integers and
+/// strings exactly. Nested objects (motor states) are compared per member.
+/// Numbers are read at MpDyn with the precision in force (callers hold ScopedDigits(50)).
+inline void flatten_numbers(const Json& j, std::vector<reference::MpDyn>& out, const std::string& field) {
+  if (j.is_array()) {
+    for (std::size_t k = 0; k < j.size(); ++k) flatten_numbers(j[k], out, field + "[" + std::to_string(k) + "]");
+  } else {
+    out.push_back(oracle::read_scalar<reference::MpDyn>(j, field));
+  }
+}
+
+inline void expect_fields_match(const Json& actual, const Json& expected, const std::string& tol_text,
+                                const std::string& where) {
+  using reference::MpDyn;
+  for (auto it = expected.begin(); it != expected.end(); ++it) {
+    const std::string field = where + "." + it.key();
+    if (!actual.contains(it.key())) {
+      ADD_FAILURE() << field << " missing in " << actual.dump();
+      continue;
+    }
+    const Json& a = actual.at(it.key());
+    const Json& e = it.value();
+    if (e.is_object()) {
+      expect_fields_match(a, e, tol_text, field);
+    } else if (e.is_boolean() || e.is_number_integer() ||
+               (e.is_string() && (e == "inner" || e == "outer" || e == "outside"))) {
+      EXPECT_EQ(a, e) << field << " (exact)";
+    } else {
+      std::vector<MpDyn> av, ev;
+      flatten_numbers(a, av, field);
+      flatten_numbers(e, ev, field);
+      ASSERT_EQ(av.size(), ev.size()) << field;
+      MpDyn diff = 0, scale = 0;
+      for (std::size_t k = 0; k < av.size(); ++k) {
+        using std::abs;
+        using std::max;
+        diff = max(diff, MpDyn(abs(av[k] - ev[k])));
+        scale = max(scale, max(MpDyn(abs(av[k])), MpDyn(abs(ev[k]))));
+      }
+      const MpDyn tol = reference::parse_scalar<MpDyn>(tol_text);
+      // Max-norm relative error; an all-zero field must match exactly (scale 0 -> diff 0).
+      EXPECT_TRUE(scale == 0 ? diff == 0 : diff / scale <= tol)
+          << field << ": max-norm relative error " << reference::to_decimal(MpDyn(scale == 0 ? diff : diff / scale), 4)
+          << " > " << tol_text << "\n  actual   " << a.dump() << "\n  expected " << e.dump();
+    }
+  }
+}
+
+}  // namespace imsmc::test::laws
+
+#endif  // IMSMC_TESTS_LAWS_LAW_VECTORS_HPP

@@ -1,0 +1,310 @@
+// Properties of the PR-sector laws (formulas.md items 2-4, issue 5):
+//  - Lyapunov decrease inside the sectors with u = 0 (continuous and discrete),
+//  - with the control active and K > K_min, dL/dt < 0 on the active region (certified design),
+//  - hysteresis logic of sigma (pointwise and as a stateful RapidCheck test),
+//  - discrete law: |s_{k+1}| = K_d delta_k after every active step.
+// Designs: the paper-default designs of the independent reference vectors (45-digit P, S, SB,
+// Phi, Gamma, SGamma; Delta = r Q, R = (1 - r) Q). Arithmetic at Mp50 (u = 2^-167 ~ 5e-51), so
+// the tolerances below are set by the 45-digit design data, not by the working precision.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+#include <rapidcheck/state.h>
+
+#include <cmath>
+#include <vector>
+
+#include "imsmc/reference/pr_sector_laws.hpp"
+#include "law_vectors.hpp"
+#include "support/generators.hpp"
+
+namespace imsmc::test::laws {
+namespace {
+
+using reference::Mat;
+using reference::Mp50;
+using reference::SectorRegion;
+using reference::Vec;
+
+const reference::ContinuousSectorDesign<Mp50>& paper_continuous() {  // Q = 100 I, K = 45
+  static const auto d = continuous_design_from<Mp50>(design_vector("pr_sector_continuous", "100"));
+  return d;
+}
+const reference::ContinuousSectorDesign<Mp50>& certified_continuous() {  // Q = diag(1, 0.1), K = 45
+  static const auto d = continuous_design_from<Mp50>(design_vector("pr_sector_continuous", "0.1"));
+  return d;
+}
+const reference::DiscreteSectorDesign<Mp50>& paper_discrete() {  // T = 0.01, Q_d = 100 I, Kd = 0.012
+  static const auto d = discrete_design_from<Mp50>(design_vector("pr_sector_discrete", "100"));
+  return d;
+}
+
+/// RapidCheck scales integer ranges (and so gen_real) by the size parameter, which would keep
+/// early samples near the low end; the laws' properties want the whole range from the start.
+template <typename G>
+auto full_range(G gen) {
+  return rc::gen::resize(rc::kNominalSize, std::move(gen));
+}
+
+/// A 2-state on a polar grid: angle in [0, 2 pi), radius spanning 1e-3 .. 1e2 (the paper's
+/// step is 3.14 rad; speeds reach ~10 rad/s).
+rc::Gen<Vec<Mp50>> gen_state2() {
+  return rc::gen::apply(
+      [](double angle, double log_radius) {
+        Vec<Mp50> x(2);
+        const double rho = std::pow(10.0, log_radius);
+        x << Mp50(rho * std::cos(angle)), Mp50(rho * std::sin(angle));
+        return x;
+      },
+      full_range(gen_real(0.0, 6.283185307179586)), full_range(gen_real(-3.0, 2.0)));
+}
+
+Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
+
+/// Relative error bound of the 45-digit design data after the few products below: each entry
+/// is within 5e-46 relative; the residuals they induce (CARE/DARE) are a few times that, times
+/// the norms of the terms. 1e-40 leaves ~10^5 of slack and is still ~10^35 below any O(1)
+/// violation (a wrong u changes dL/dt by 2 s u ~ |x|^2).
+const Mp50 kDataTol("1e-40");
+
+// ---------------------------------------------------------------------------------------------
+// Lyapunov decrease inside the sector, continuous (item 2): for u = 0,
+// dL/dt = x^T (A^T P + P A) x = s^2 - delta^2 - x^T R x <= -x^T R x on S = {|s| <= delta}.
+void check_continuous_inside(const reference::ContinuousSectorDesign<Mp50>& d, const Vec<Mp50>& x) {
+  const auto step = reference::pr_sector_continuous_step(d, x, /*sigma_prev=*/0);
+  RC_PRE(step.region != SectorRegion::kOutside);
+  RC_TAG(reference::sector_region_name(step.region));
+  RC_ASSERT(step.sigma == 0);
+  RC_ASSERT(step.u == Mp50(0));
+  const Mat<Mp50>& A = d.spec.A;
+  const Mat<Mp50>& B = d.spec.B;
+  const Mat<Mp50> lyap = A.transpose() * d.P + d.P * A;
+  // dL/dt along x' = A x + B u, computed from the law's u (not assumed 0).
+  const Mp50 Ldot = quad(lyap, x) + Mp50(2) * (x.transpose() * d.P * B).value() * step.u;
+  const Mp50 scale = (lyap.cwiseAbs().maxCoeff() + (d.P * B * B.transpose() * d.P).cwiseAbs().maxCoeff() +
+                      d.spec.Q.cwiseAbs().maxCoeff()) * x.squaredNorm();
+  RC_ASSERT(Ldot <= -quad(d.R, x) + kDataTol * scale);
+  // The identity itself (verified numerically in formulas.md item 2).
+  using std::abs;
+  RC_ASSERT(abs(Ldot - (step.s * step.s - step.delta * step.delta - quad(d.R, x))) <= kDataTol * scale);
+}
+
+RC_GTEST_PROP(PrSectorContinuousProperties, LyapunovDecreasesInsideSectorPaperDesign, ()) {
+  check_continuous_inside(paper_continuous(), *gen_state2());
+}
+RC_GTEST_PROP(PrSectorContinuousProperties, LyapunovDecreasesInsideSectorCertifiedDesign, ()) {
+  check_continuous_inside(certified_continuous(), *gen_state2());
+}
+
+// Discrete (item 4): for u = 0, Delta L = x^T (Phi^T P_d Phi - P_d) x = s^2 - delta^2 - x^T R_d x.
+RC_GTEST_PROP(PrSectorDiscreteProperties, LyapunovDecreasesInsideSector, ()) {
+  const auto& d = paper_discrete();
+  const Vec<Mp50> x = *gen_state2();
+  const auto step = reference::pr_sector_discrete_step(d, x);
+  RC_PRE(step.in_sector);
+  RC_ASSERT(step.u == Mp50(0));
+  const Vec<Mp50> x_next = d.Phi * x + d.Gamma * step.u;
+  const Mp50 dL = quad(d.P, x_next) - quad(d.P, x);
+  const Mp50 scale = d.P.cwiseAbs().maxCoeff() * (Mp50(1) + d.Phi.cwiseAbs().maxCoeff() * d.Phi.cwiseAbs().maxCoeff() * 4) *
+                     x.squaredNorm();
+  RC_ASSERT(dL <= -quad(d.R, x) + kDataTol * scale);
+  using std::abs;
+  RC_ASSERT(abs(dL - (step.s * step.s - step.delta * step.delta - quad(d.R, x))) <= kDataTol * scale);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Active control, K > K_min (certified design Q = diag(1, 0.1), K = 45 > 30.37). Outside S_i with
+// sigma = 1 (item 2's derivation, 2K >= SB, K >= K0, (40) at K0 = K0_min positive semidefinite):
+//   dL/dt <= -(1 - alpha^2 r + 2 alpha^2 r (K - K0)/SB) x^T Q x < 0.
+RC_GTEST_PROP(PrSectorContinuousProperties, ActiveControlDecreasesLyapunovWhenCertified, ()) {
+  const auto& d = certified_continuous();
+  RC_ASSERT(d.K_ok);
+  const Vec<Mp50> x = *gen_state2();
+  const auto step = reference::pr_sector_continuous_step(d, x, /*sigma_prev=*/1);
+  RC_PRE(step.region != SectorRegion::kInner);
+  RC_TAG(reference::sector_region_name(step.region));
+  RC_ASSERT(step.sigma == 1);
+  const Mat<Mp50>& A = d.spec.A;
+  const Mat<Mp50>& B = d.spec.B;
+  const Mp50 Ldot = quad(Mat<Mp50>(A.transpose() * d.P + d.P * A), x) +
+                    Mp50(2) * (x.transpose() * d.P * B).value() * step.u;
+  const Mp50 a2r = d.spec.alpha * d.spec.alpha * d.spec.r;
+  const Mp50 rate = Mp50(1) - a2r + Mp50(2) * a2r * (d.spec.K - d.K0) / d.SB;
+  const Mp50 xQx = quad(d.spec.Q, x);
+  // Slack: the bound's PSD term (40) at K0 = K0_min is singular, and K0 has 45 digits; the
+  // other terms carry the data error of kDataTol. All scale with |x|^2 * (|P||A| + K|S|^2/SB).
+  const Mp50 scale = (d.P.cwiseAbs().maxCoeff() * 4 + d.spec.K * d.S.squaredNorm() / d.SB) * x.squaredNorm();
+  RC_ASSERT(Ldot < Mp50(0));
+  RC_ASSERT(Ldot <= -rate * xQx + kDataTol * scale);
+}
+
+// The same property fails for the paper's own design (Q = 100 I, K = 45 < SB/2 = 913.7): the
+// sufficient condition is genuinely needed (item 2). A scan of directions finds dL/dt > 0.
+TEST(PrSectorContinuousProperties, PaperDesignViolatesActiveDecreaseSomewhere) {
+  const auto& d = paper_continuous();
+  EXPECT_FALSE(d.K_ok);
+  const Mat<Mp50> lyap = d.spec.A.transpose() * d.P + d.P * d.spec.A;
+  Mp50 worst = -1;
+  int active = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double angle = 3.141592653589793 * k / 2000.0;
+    Vec<Mp50> x(2);
+    x << Mp50(std::cos(angle)), Mp50(std::sin(angle));
+    const auto step = reference::pr_sector_continuous_step(d, x, 1);
+    if (step.region == SectorRegion::kInner) continue;
+    ++active;
+    const Mp50 Ldot = quad(lyap, x) + Mp50(2) * (x.transpose() * d.P * d.spec.B).value() * step.u;
+    if (Ldot > worst) worst = Ldot;
+  }
+  EXPECT_GT(active, 100);
+  EXPECT_GT(worst, Mp50(1)) << "max dL/dt on the active unit circle = " << reference::to_decimal(worst, 6);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hysteresis (item 3): sigma = 0 in S_i, 1 outside S, sigma_prev in S_o. Regions are recomputed
+// here from s = S x and delta^2 = r x^T Q x (not the record's Delta); states within 1e-40 of a
+// boundary are discarded, where the two roundings could legitimately disagree.
+SectorRegion expected_region(const reference::ContinuousSectorDesign<Mp50>& d, const Vec<Mp50>& x) {
+  using std::abs;
+  using std::sqrt;
+  const Mp50 s = abs(d.S(0) * x(0) + d.S(1) * x(1));
+  const Mp50 delta = sqrt(d.spec.r * quad(d.spec.Q, x));
+  const Mp50 guard = kDataTol * (s + delta);
+  RC_PRE(abs(s - delta) > guard && abs(s - d.spec.alpha * delta) > guard);
+  if (s < d.spec.alpha * delta) return SectorRegion::kInner;
+  if (s < delta) return SectorRegion::kOuter;
+  return SectorRegion::kOutside;
+}
+
+int expected_sigma(SectorRegion region, int sigma_prev) {
+  return region == SectorRegion::kInner ? 0 : region == SectorRegion::kOutside ? 1 : sigma_prev;
+}
+
+/// States in the box |x1| <= 5, |x2| <= 15 hit all three regions of the certified design.
+rc::Gen<Vec<Mp50>> gen_box_state() {
+  return rc::gen::apply(
+      [](double a, double b) {
+        Vec<Mp50> x(2);
+        x << Mp50(a), Mp50(b);
+        return x;
+      },
+      full_range(gen_real(-5.0, 5.0)), full_range(gen_real(-15.0, 15.0)));
+}
+
+RC_GTEST_PROP(PrSectorHysteresis, SigmaFollowsTheRegion, ()) {
+  const auto& d = certified_continuous();
+  const Vec<Mp50> x = *gen_box_state();
+  const int sigma_prev = *rc::gen::inRange(0, 2);
+  const SectorRegion region = expected_region(d, x);
+  RC_TAG(reference::sector_region_name(region));
+  const auto step = reference::pr_sector_continuous_step(d, x, sigma_prev);
+  RC_ASSERT(step.region == region);
+  RC_ASSERT(step.sigma == expected_sigma(region, sigma_prev));
+  RC_ASSERT((step.u == Mp50(0)) == (step.sigma == 0));
+}
+
+// Stateful: the model is the two-state machine sigma; the system under test is the law fed its
+// own previous sigma (exactly how a controller loop uses it).
+struct HysteresisModel {
+  int sigma = 0;  // sigma(0^-) = 0 (item 3's initial-value convention)
+};
+struct HysteresisSut {
+  int sigma_prev = 0;
+};
+struct SampleCommand : rc::state::Command<HysteresisModel, HysteresisSut> {
+  Vec<Mp50> x = *gen_box_state();
+  void checkPreconditions(const HysteresisModel&) const override { (void)expected_region(certified_continuous(), x); }
+  void apply(HysteresisModel& model) const override {
+    model.sigma = expected_sigma(expected_region(certified_continuous(), x), model.sigma);
+  }
+  void run(const HysteresisModel& model, HysteresisSut& sut) const override {
+    const auto step = reference::pr_sector_continuous_step(certified_continuous(), x, sut.sigma_prev);
+    RC_ASSERT(step.sigma == expected_sigma(expected_region(certified_continuous(), x), model.sigma));
+    sut.sigma_prev = step.sigma;
+  }
+  void show(std::ostream& os) const override {
+    os << "Sample(" << reference::to_decimal(x(0), 8) << ", " << reference::to_decimal(x(1), 8) << ")";
+  }
+};
+
+RC_GTEST_PROP(PrSectorHysteresis, StatefulSequenceMatchesTheTwoStateModel, ()) {
+  HysteresisModel model;
+  HysteresisSut sut;
+  rc::state::check(model, sut, rc::state::gen::execOneOfWithArgs<SampleCommand>());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Discrete law (item 4): after an active step, s_{k+1} = S_d (Phi x + Gamma u) =
+// -K_d sign(S_d Gamma) sign(s_k) delta_k, so |s_{k+1}| = K_d delta_k. Tolerance: u cancels
+// S_d Phi x_k to leave K_d delta_k; the residual is (S_d Gamma - SGamma)/SGamma * |S_d Phi x_k|
+// (45-digit data, <= ~2e-45 relative) plus Mp50 rounding: 1e-40 * (|S_d Phi x_k| + K_d delta_k).
+void check_discrete_deadbeat(const reference::DiscreteSectorDesign<Mp50>& d, const Vec<Mp50>& x, int sigma_prev) {
+  using std::abs;
+  const auto step = reference::pr_sector_discrete_step(d, x, sigma_prev);
+  RC_PRE(step.sigma == 1);
+  RC_TAG(step.in_sector ? "active in band (hysteresis)" : "active outside S_d");
+  const Vec<Mp50> x_next = d.Phi * x + d.Gamma * step.u;
+  const Mp50 s_next = d.S.dot(x_next.transpose());
+  const Mp50 target = -d.spec.Kd * (d.SGamma > 0 ? 1 : -1) * (step.s > 0 ? 1 : -1) * step.delta;
+  const Mp50 tol = kDataTol * (abs(d.S.dot((d.Phi * x).transpose())) + d.spec.Kd * step.delta);
+  RC_ASSERT(abs(s_next - target) <= tol);
+  RC_ASSERT(abs(abs(s_next) - d.spec.Kd * step.delta) <= tol);
+}
+
+RC_GTEST_PROP(PrSectorDiscreteProperties, ActiveStepLandsAtKdDelta, ()) {
+  check_discrete_deadbeat(paper_discrete(), *gen_state2(), 0);
+}
+
+RC_GTEST_PROP(PrSectorDiscreteProperties, ActiveStepLandsAtKdDeltaWithHysteresis, ()) {
+  auto d = paper_discrete();
+  d.spec.alpha = Mp50("0.28");
+  const Vec<Mp50> x = *gen_state2();
+  const int sigma_prev = *rc::gen::inRange(0, 2);
+  const auto step = reference::pr_sector_discrete_step(d, x, sigma_prev);
+  // Hysteresis of item 3 transposed to samples: off in S_i, on outside S_d, held in the band.
+  using std::abs;
+  const Mp50 abs_s = abs(step.s);
+  const int expected = abs_s <= *d.spec.alpha * step.delta ? 0 : abs_s > step.delta ? 1 : sigma_prev;
+  RC_ASSERT(step.sigma == expected);
+  RC_ASSERT(step.in_sector == (abs_s <= step.delta));
+  check_discrete_deadbeat(d, x, sigma_prev);
+}
+
+// The paper's pi-step with the printed discrete law on the exact ZOH model. Expected figures:
+// formulas.md item 4 ("2 % settling about 1.74 s, max |iqs*| = 1.72 A"), and the number of
+// active samples from an independent double-precision Python transcription of item 4 run on the
+// same ZOH model (helper "laws", 2026-12-12): 3 active samples, at k = 0, 101, 242, max |u| =
+// 1.71558. (formulas.md's "only 5 active samples" comes from its simulation on the 5th-order
+// plant with current loops, a different plant; reported to the lead.) 300 samples = 3 s.
+TEST(PrSectorDiscreteProperties, PaperStepResponseOnTheZohModel) {
+  const auto& d = paper_discrete();
+  Vec<Mp50> x(2);
+  x << Mp50("-3.14"), Mp50(0);
+  int active = 0;
+  std::vector<int> active_steps;
+  Mp50 max_u = 0;
+  int last_outside_2pct = -1;
+  for (int k = 0; k < 300; ++k) {
+    using std::abs;
+    const auto step = reference::pr_sector_discrete_step(d, x);
+    if (step.sigma == 1) {
+      ++active;
+      active_steps.push_back(k);
+      const Vec<Mp50> x_next = d.Phi * x + d.Gamma * step.u;
+      EXPECT_LE(abs(abs(d.S.dot(x_next.transpose())) - d.spec.Kd * step.delta), kDataTol * (1 + step.delta));
+      // Delta L < 0 at every active step (observed in formulas.md item 4's simulation).
+      EXPECT_LT(quad(d.P, x_next) - quad(d.P, x), Mp50(0)) << "k = " << k;
+    }
+    max_u = std::max(max_u, Mp50(abs(step.u)));
+    if (abs(x(0)) > Mp50("0.0628")) last_outside_2pct = k;  // 2 % of the 3.14 step
+    x = d.Phi * x + d.Gamma * step.u;
+  }
+  EXPECT_EQ(active, 3);
+  EXPECT_EQ(active_steps, (std::vector<int>{0, 101, 242}));
+  EXPECT_NEAR(static_cast<double>(max_u), 1.71558, 1e-5);  // Python value printed to 6 digits
+  EXPECT_NEAR(static_cast<double>(max_u), 1.72, 0.005);    // "1.72 A" (3 digits)
+  EXPECT_NEAR((last_outside_2pct + 1) * 0.01, 1.74, 0.015);                 // "about 1.74 s"
+}
+
+}  // namespace
+}  // namespace imsmc::test::laws
