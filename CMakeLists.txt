@@ -35,6 +35,7 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED)  # SHA-256 of specs and evidence files (libcrypto)
 
 # Layers (dependencies point one way: production <- nothing; reference <- nothing of ours).
 add_subdirectory(production)

@@ -7,7 +7,8 @@ target_include_directories(imsmc_oracle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(imsmc_oracle PUBLIC imsmc_reference imsmc_production imsmc_proofs
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE OpenSSL::Crypto)
 target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
 imsmc_project_warnings(imsmc_oracle)
 

@@ -1,9 +1,13 @@
-// `imsmc design SPEC.json [--digits N] [--emit-gains F --emit-header F --scalar S]`.
+// `imsmc design SPEC.json [--digits N] [--emit-gains F.json] [--emit-header F.hpp] [--scalar S]`.
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/deployment.hpp"
 #include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/sha256.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"
 
@@ -14,7 +18,14 @@ int run_design(const DesignOptions& options) {
   const Json spec = read_json_file(options.spec_path);
   const Json record = design_record(spec, "");
   if (!options.emit_gains.empty() || !options.emit_header.empty()) {
-    throw InputError("not_implemented", "--emit-gains", "deployment gains are not available yet (issue 6)");
+    // The hash is of the spec file's bytes: what a reviewer can recompute with sha256sum.
+    const std::string spec_sha256 = sha256_file(options.spec_path);
+    const auto records = deployment_records(spec, "");
+    // Both texts are formed before either file is written, so a failure leaves neither.
+    const std::string gains = gains_json(records, options.scalar, spec_sha256).dump(2) + "\n";
+    const std::string header = gains_header(records, options.scalar, spec_sha256);
+    if (!options.emit_gains.empty()) write_file_atomic(options.emit_gains, gains);
+    if (!options.emit_header.empty()) write_file_atomic(options.emit_header, header);
   }
   std::cout << record.dump(2) << std::endl;
   return kExitOk;

@@ -1,3 +1,26 @@
 imsmc_add_test(NAME oracle_engine_tests
   SOURCES diff_engine_test.cc trace_csv_test.cc
   LABELS unit)
+
+# Deployment gains generated at build time by the tool itself (imsmc design --emit-header /
+# --emit-gains), then compiled into the test: what firmware would embed is what is tested.
+set(_gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(_generated_headers)
+foreach(spec paper1-discrete paper1-continuous-certified paper2-block-control)
+  foreach(scalar double float)
+    string(REPLACE "-" "_" id "${spec}_${scalar}")
+    set(hdr ${_gen}/${id}_gains.hpp)
+    add_custom_command(OUTPUT ${hdr} ${_gen}/${id}_gains.json
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}
+      COMMAND $<TARGET_FILE:imsmc> design ${PROJECT_SOURCE_DIR}/oracle/specs/${spec}.json
+              --scalar ${scalar} --emit-header ${hdr} --emit-gains ${_gen}/${id}_gains.json > ${_gen}/${id}_design.json
+      DEPENDS imsmc ${PROJECT_SOURCE_DIR}/oracle/specs/${spec}.json
+      COMMENT "imsmc design ${spec} --scalar ${scalar} --emit-header")
+    list(APPEND _generated_headers ${hdr})
+  endforeach()
+endforeach()
+add_custom_target(generated_gains DEPENDS ${_generated_headers})
+imsmc_add_test(NAME deployment_tests SOURCES deployment_test.cc LABELS unit)
+add_dependencies(deployment_tests generated_gains)
+target_include_directories(deployment_tests PRIVATE ${_gen})
+target_compile_definitions(deployment_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")

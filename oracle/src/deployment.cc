@@ -1,0 +1,345 @@
+// Deployment gains: reference coefficients (MpDyn) -> exact rationals -> one rounding to F.
+#include "imsmc/oracle/deployment.hpp"
+
+#include <sstream>
+
+#include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/sector_design.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+using reference::MpDyn;
+using reference::Rational;
+
+GainField scalar_field(const std::string& name, const MpDyn& v) {
+  return GainField{name, {}, {reference::to_rational(v, name)}};
+}
+
+template <typename Derived>
+GainField vector_field(const std::string& name, const Eigen::MatrixBase<Derived>& v) {
+  GainField f{name, {static_cast<std::size_t>(v.size())}, {}};
+  for (Eigen::Index i = 0; i < v.size(); ++i) f.exact.push_back(reference::to_rational(MpDyn(v(i)), name));
+  return f;
+}
+
+GainField matrix_field(const std::string& name, const reference::Mat<MpDyn>& M) {
+  GainField f{name, {static_cast<std::size_t>(M.rows()), static_cast<std::size_t>(M.cols())}, {}};
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) f.exact.push_back(reference::to_rational(M(i, j), name));
+  return f;
+}
+
+template <typename F>
+F rounded(const GainField& f, std::size_t k = 0) {
+  return reference::from_rational<F>(f.exact.at(k), f.name);
+}
+
+std::vector<GainsRecord> block_control_records(const reference::BlockControlSpec<MpDyn>& s) {
+  const auto c = reference::paper2_constants(s.motor, s.T_s);
+  const MpDyn T = s.T_s, one_minus_a = MpDyn(1) - c.a;
+  const MpDyn c_theta = c.mu / c.alpha * (T - one_minus_a / c.alpha);
+  const MpDyn c_load_theta = T * T / (MpDyn(2) * s.motor.J);
+  const MpDyn m_i = one_minus_a * s.motor.M;
+  const MpDyn phi_ii = MpDyn(1) - T * c.gamma, phi_ipsi = T * c.alpha * c.beta,
+              phi_wpsi = T * s.motor.np * c.beta;
+  GainsRecord block{"block_control", "BlockControlGains", 0, {}, false,
+                    s.mode == reference::BlockControlMode::kObserver ? "kObserver" : "kFullState"};
+  block.fields = {scalar_field("T_s", T),
+                  scalar_field("a", c.a),
+                  scalar_field("a2", c.a * c.a),
+                  scalar_field("c1", c.c1),
+                  scalar_field("inv_c1", MpDyn(1) / c.c1),
+                  scalar_field("inv_c2", MpDyn(1) / c.c2),
+                  scalar_field("T_over_J", T / s.motor.J),
+                  scalar_field("c_theta", c_theta),
+                  scalar_field("c_load_theta", c_load_theta),
+                  scalar_field("np", s.motor.np),
+                  scalar_field("npT", s.motor.np * T),
+                  scalar_field("m_i", m_i),
+                  scalar_field("m2", m_i * m_i),
+                  scalar_field("phi_ii", phi_ii),
+                  scalar_field("phi_ipsi", phi_ipsi),
+                  scalar_field("phi_wpsi", phi_wpsi),
+                  scalar_field("sigma_over_T", c.sigma / T),
+                  scalar_field("k1", s.k1),
+                  scalar_field("k2", s.k2),
+                  scalar_field("u0", s.u0),
+                  scalar_field("u0_sq", s.u0 * s.u0),
+                  scalar_field("g", s.g),
+                  // A production constant (not a design quantity): exactly the double it is.
+                  GainField{"psi2_min", {}, {reference::to_rational(production::kDefaultPsi2Min)}}};
+  GainsRecord observer{"flux_load_observer", "FluxLoadObserverGains", 0, {}, false, ""};
+  observer.fields = {scalar_field("c1", c.c1),  scalar_field("T_over_J", T / s.motor.J),
+                     scalar_field("l1", s.l1),  scalar_field("l2", s.l2),
+                     scalar_field("a", c.a),    scalar_field("m_i", m_i),
+                     scalar_field("npT", s.motor.np * T)};
+  GainsRecord motor{"motor_discrete", "MotorDiscreteGains", 0, {}, false, ""};
+  motor.fields = {scalar_field("T_s", T),           scalar_field("c1", c.c1),
+                  scalar_field("T_over_J", T / s.motor.J), scalar_field("c_theta", c_theta),
+                  scalar_field("c_load_theta", c_load_theta), scalar_field("np", s.motor.np),
+                  scalar_field("a", c.a),           scalar_field("m_i", m_i),
+                  scalar_field("phi_ii", phi_ii),   scalar_field("phi_ipsi", phi_ipsi),
+                  scalar_field("phi_wpsi", phi_wpsi), scalar_field("T_over_sigma", T / c.sigma)};
+  return {block, observer, motor};
+}
+
+std::string hex_of(const Rational& v, const std::string& scalar) {
+  return scalar == "float" ? reference::to_hex(reference::from_rational<float>(v))
+                           : reference::to_hex(reference::from_rational<double>(v));
+}
+
+std::string decimal_of(const Rational& v, const std::string& scalar) {
+  return scalar == "float" ? reference::to_decimal(reference::from_rational<float>(v))
+                           : reference::to_decimal(reference::from_rational<double>(v));
+}
+
+}  // namespace
+
+const GainField& GainsRecord::field(const std::string& name) const {
+  for (const GainField& f : fields) {
+    if (f.name == name) return f;
+  }
+  throw InputError("missing_field", core + "." + name, "gains record lacks this coefficient");
+}
+
+std::vector<GainsRecord> deployment_records(const Json& spec, const std::string& path) {
+  const auto any = read_spec<MpDyn>(spec, path);
+  if (const auto* c = std::get_if<reference::ContinuousSectorSpec<MpDyn>>(&any)) {
+    const auto d = reference::design_continuous_sector(*c);
+    const reference::RowVec<MpDyn> G = (d.S * c->A + c->K * d.S) / d.SB;
+    GainsRecord r{"pr_sector_continuous", "PrSectorContinuousGains", static_cast<std::size_t>(c->A.rows()),
+                  {vector_field("S", d.S), vector_field("G", G), scalar_field("SB", d.SB),
+                   matrix_field("Delta", d.Delta), scalar_field("alpha", c->alpha)},
+                  false, ""};
+    return {r};
+  }
+  if (const auto* s = std::get_if<reference::DiscreteSectorSpec<MpDyn>>(&any)) {
+    const auto d = reference::design_discrete_sector(*s);
+    const reference::RowVec<MpDyn> F = (d.S * d.Phi) / d.SGamma;
+    GainsRecord r{"pr_sector_discrete", "PrSectorDiscreteGains", static_cast<std::size_t>(s->A.rows()),
+                  {vector_field("S_d", d.S), vector_field("F", F), scalar_field("S_d_Gamma", d.SGamma),
+                   scalar_field("kd_over_abs_sg", s->Kd / abs(d.SGamma)), matrix_field("Delta_d", d.Delta),
+                   scalar_field("alpha", s->alpha ? *s->alpha : MpDyn(0))},
+                  s->alpha.has_value(), ""};
+    return {r};
+  }
+  return block_control_records(std::get<reference::BlockControlSpec<MpDyn>>(any));
+}
+
+Json gains_json(const std::vector<GainsRecord>& records, const std::string& scalar,
+                const std::string& spec_sha256) {
+  Json out{{"tool", "imsmc " + tool_version()}, {"spec_sha256", spec_sha256}, {"scalar", scalar},
+           {"rounding", "each coefficient computed by the reference at working precision, rounded once to nearest"},
+           {"gains", Json::array()}};
+  for (const GainsRecord& r : records) {
+    Json fields = Json::object(), decimal = Json::object();
+    for (const GainField& f : r.fields) {
+      if (f.shape.empty()) {
+        fields[f.name] = hex_of(f.exact[0], scalar);
+        decimal[f.name] = decimal_of(f.exact[0], scalar);
+      } else {
+        Json hex = Json::array(), dec = Json::array();
+        for (const Rational& v : f.exact) {
+          hex.push_back(hex_of(v, scalar));
+          dec.push_back(decimal_of(v, scalar));
+        }
+        fields[f.name] = Json{{"shape", f.shape}, {"values", hex}};
+        decimal[f.name] = dec;
+      }
+    }
+    Json g{{"core", r.core}, {"type", r.gains_type}, {"fields", fields}, {"decimal", decimal}};
+    if (r.n > 0) g["n"] = r.n;
+    if (r.core == "pr_sector_discrete") g["hysteresis"] = r.hysteresis;
+    if (r.core == "block_control") g["mode"] = r.mode;
+    out["gains"].push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<GainsRecord> records_from_gains_json(const Json& j, const std::string& path) {
+  std::vector<GainsRecord> records;
+  const Json& list = require(j, "gains", path);
+  if (!list.is_array()) throw InputError("wrong_type", join_path(path, "gains"), "expected an array");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string at = join_path(path, "gains") + "[" + std::to_string(k) + "]";
+    const Json& g = list[k];
+    GainsRecord r;
+    r.core = require(g, "core", at).get<std::string>();
+    r.gains_type = require(g, "type", at).get<std::string>();
+    if (const Json* n = optional(g, "n", at)) r.n = n->get<std::size_t>();
+    if (const Json* h = optional(g, "hysteresis", at)) r.hysteresis = h->get<bool>();
+    if (const Json* m = optional(g, "mode", at)) r.mode = m->get<std::string>();
+    const Json& fields = require(g, "fields", at);
+    for (auto it = fields.begin(); it != fields.end(); ++it) {
+      const std::string field = join_path(at, "fields." + it.key());
+      GainField f{it.key(), {}, {}};
+      auto exact = [&](const Json& v, const std::string& where) {
+        if (!v.is_string()) throw InputError("wrong_type", where, "expected a hex-float string");
+        const auto q = reference::parse_exact(v.get<std::string>());
+        if (!q) throw InputError("not_a_number", where, "not a finite literal");
+        return *q;
+      };
+      if (it->is_object()) {
+        f.shape = require(*it, "shape", field).get<std::vector<std::size_t>>();
+        const Json& values = require(*it, "values", field);
+        for (std::size_t i = 0; i < values.size(); ++i) f.exact.push_back(exact(values[i], field + "[" + std::to_string(i) + "]"));
+      } else {
+        f.exact.push_back(exact(*it, field));
+      }
+      r.fields.push_back(std::move(f));
+    }
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
+                         const std::string& spec_sha256) {
+  std::ostringstream h;
+  h << "// Generated by imsmc " << tool_version() << " (imsmc design --emit-header). Do not edit.\n"
+    << "// spec sha256: " << spec_sha256 << "\n"
+    << "// scalar: " << scalar
+    << "; each coefficient computed by the reference at working precision and rounded once to\n"
+    << "// nearest; hex-float literals are exact.\n"
+    << "#ifndef IMSMC_GENERATED_GAINS_" << spec_sha256.substr(0, 16) << "\n"
+    << "#define IMSMC_GENERATED_GAINS_" << spec_sha256.substr(0, 16) << "\n\n"
+    << "#include <imsmc/production.hpp>\n\n"
+    << "namespace imsmc_generated {\n\n"
+    << "inline constexpr const char* kSpecSha256 = \"" << spec_sha256 << "\";\n\n";
+  const std::string suffix = scalar == "float" ? "f" : "";
+  for (const GainsRecord& r : records) {
+    std::string type = "::imsmc::production::" + r.gains_type + "<" + scalar;
+    if (r.n > 0) type += ", " + std::to_string(r.n);
+    type += ">";
+    h << "/// Gains of the " << r.core << " core.\n"
+      << "constexpr " << type << " make_" << r.core << "_gains() noexcept {\n"
+      << "  " << type << " g{};\n";
+    for (const GainField& f : r.fields) {
+      if (f.shape.empty()) {
+        h << "  g." << f.name << " = " << hex_of(f.exact[0], scalar) << suffix << ";\n";
+      } else if (f.shape.size() == 1) {
+        for (std::size_t i = 0; i < f.exact.size(); ++i)
+          h << "  g." << f.name << "[" << i << "] = " << hex_of(f.exact[i], scalar) << suffix << ";\n";
+      } else {
+        for (std::size_t i = 0; i < f.shape[0]; ++i)
+          for (std::size_t k = 0; k < f.shape[1]; ++k)
+            h << "  g." << f.name << "[" << i << "][" << k << "] = " << hex_of(f.exact[i * f.shape[1] + k], scalar)
+              << suffix << ";\n";
+      }
+    }
+    if (r.core == "pr_sector_discrete") h << "  g.hysteresis = " << (r.hysteresis ? "true" : "false") << ";\n";
+    if (r.core == "block_control") h << "  g.mode = ::imsmc::production::BlockControlMode::" << r.mode << ";\n";
+    h << "  return g;\n}\n\n";
+  }
+  h << "}  // namespace imsmc_generated\n\n#endif\n";
+  return h.str();
+}
+
+template <typename F, std::size_t N>
+production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord& r) {
+  if (r.core != "pr_sector_discrete" || r.n != N) {
+    throw InputError("wrong_type", r.core, "not a pr_sector_discrete record of dimension " + std::to_string(N));
+  }
+  production::PrSectorDiscreteGains<F, N> g{};
+  for (std::size_t i = 0; i < N; ++i) {
+    g.S_d[i] = rounded<F>(r.field("S_d"), i);
+    g.F[i] = rounded<F>(r.field("F"), i);
+    for (std::size_t k = 0; k < N; ++k) g.Delta_d[i][k] = rounded<F>(r.field("Delta_d"), i * N + k);
+  }
+  g.S_d_Gamma = rounded<F>(r.field("S_d_Gamma"));
+  g.kd_over_abs_sg = rounded<F>(r.field("kd_over_abs_sg"));
+  g.alpha = rounded<F>(r.field("alpha"));
+  g.hysteresis = r.hysteresis;
+  return g;
+}
+
+template <typename F, std::size_t N>
+production::PrSectorContinuousGains<F, N> continuous_sector_gains(const GainsRecord& r) {
+  if (r.core != "pr_sector_continuous" || r.n != N) {
+    throw InputError("wrong_type", r.core, "not a pr_sector_continuous record of dimension " + std::to_string(N));
+  }
+  production::PrSectorContinuousGains<F, N> g{};
+  for (std::size_t i = 0; i < N; ++i) {
+    g.S[i] = rounded<F>(r.field("S"), i);
+    g.G[i] = rounded<F>(r.field("G"), i);
+    for (std::size_t k = 0; k < N; ++k) g.Delta[i][k] = rounded<F>(r.field("Delta"), i * N + k);
+  }
+  g.SB = rounded<F>(r.field("SB"));
+  g.alpha = rounded<F>(r.field("alpha"));
+  return g;
+}
+
+template <typename F>
+production::BlockControlGains<F> block_control_gains(const GainsRecord& r) {
+  production::BlockControlGains<F> g{};
+  g.T_s = rounded<F>(r.field("T_s"));
+  g.a = rounded<F>(r.field("a"));
+  g.a2 = rounded<F>(r.field("a2"));
+  g.c1 = rounded<F>(r.field("c1"));
+  g.inv_c1 = rounded<F>(r.field("inv_c1"));
+  g.inv_c2 = rounded<F>(r.field("inv_c2"));
+  g.T_over_J = rounded<F>(r.field("T_over_J"));
+  g.c_theta = rounded<F>(r.field("c_theta"));
+  g.c_load_theta = rounded<F>(r.field("c_load_theta"));
+  g.np = rounded<F>(r.field("np"));
+  g.npT = rounded<F>(r.field("npT"));
+  g.m_i = rounded<F>(r.field("m_i"));
+  g.m2 = rounded<F>(r.field("m2"));
+  g.phi_ii = rounded<F>(r.field("phi_ii"));
+  g.phi_ipsi = rounded<F>(r.field("phi_ipsi"));
+  g.phi_wpsi = rounded<F>(r.field("phi_wpsi"));
+  g.sigma_over_T = rounded<F>(r.field("sigma_over_T"));
+  g.k1 = rounded<F>(r.field("k1"));
+  g.k2 = rounded<F>(r.field("k2"));
+  g.u0 = rounded<F>(r.field("u0"));
+  g.u0_sq = rounded<F>(r.field("u0_sq"));
+  g.g = rounded<F>(r.field("g"));
+  g.psi2_min = rounded<F>(r.field("psi2_min"));
+  g.mode = r.mode == "kObserver" ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
+  return g;
+}
+
+template <typename F>
+production::FluxLoadObserverGains<F> flux_load_observer_gains(const GainsRecord& r) {
+  production::FluxLoadObserverGains<F> g{};
+  g.c1 = rounded<F>(r.field("c1"));
+  g.T_over_J = rounded<F>(r.field("T_over_J"));
+  g.l1 = rounded<F>(r.field("l1"));
+  g.l2 = rounded<F>(r.field("l2"));
+  g.a = rounded<F>(r.field("a"));
+  g.m_i = rounded<F>(r.field("m_i"));
+  g.npT = rounded<F>(r.field("npT"));
+  return g;
+}
+
+template <typename F>
+production::MotorDiscreteGains<F> motor_discrete_gains(const GainsRecord& r) {
+  production::MotorDiscreteGains<F> g{};
+  g.T_s = rounded<F>(r.field("T_s"));
+  g.c1 = rounded<F>(r.field("c1"));
+  g.T_over_J = rounded<F>(r.field("T_over_J"));
+  g.c_theta = rounded<F>(r.field("c_theta"));
+  g.c_load_theta = rounded<F>(r.field("c_load_theta"));
+  g.np = rounded<F>(r.field("np"));
+  g.a = rounded<F>(r.field("a"));
+  g.m_i = rounded<F>(r.field("m_i"));
+  g.phi_ii = rounded<F>(r.field("phi_ii"));
+  g.phi_ipsi = rounded<F>(r.field("phi_ipsi"));
+  g.phi_wpsi = rounded<F>(r.field("phi_wpsi"));
+  g.T_over_sigma = rounded<F>(r.field("T_over_sigma"));
+  return g;
+}
+
+#define IMSMC_DEPLOYMENT_INSTANTIATE(F)                                                        \
+  template production::PrSectorDiscreteGains<F, 2> discrete_sector_gains<F, 2>(const GainsRecord&); \
+  template production::PrSectorContinuousGains<F, 2> continuous_sector_gains<F, 2>(const GainsRecord&); \
+  template production::BlockControlGains<F> block_control_gains<F>(const GainsRecord&);        \
+  template production::FluxLoadObserverGains<F> flux_load_observer_gains<F>(const GainsRecord&); \
+  template production::MotorDiscreteGains<F> motor_discrete_gains<F>(const GainsRecord&);
+IMSMC_DEPLOYMENT_INSTANTIATE(float)
+IMSMC_DEPLOYMENT_INSTANTIATE(double)
+
+}  // namespace imsmc::oracle
