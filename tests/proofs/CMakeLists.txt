@@ -8,3 +8,7 @@ imsmc_add_test(NAME proofs_kernel_property_tests
   SOURCES kernel_property_test.cc
   LIBS imsmc_proofs
   LABELS proof property)
+imsmc_add_test(NAME proofs_obligation_tests
+  SOURCES obligations_test.cc
+  LIBS imsmc_proofs
+  LABELS proof unit)
