@@ -1,0 +1,155 @@
+// Paper 1 models: exact ZOH of the position model (6), consistency of the dq model (1) with the
+// field-orientation relations (2)-(4) and the corrected eq. (5), and the PI current loops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "imsmc/reference/expm.hpp"
+#include "imsmc/reference/integrate.hpp"
+#include "imsmc/reference/motor_paper1.hpp"
+#include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/scalar.hpp"
+#include "support/compare.hpp"
+
+namespace {
+
+using imsmc::reference::Mat;
+using imsmc::reference::MotorParams;
+using imsmc::reference::Mp50;
+using imsmc::reference::Vec;
+
+template <typename R>
+R dec(const char* s) {
+  return imsmc::reference::parse_scalar<R>(s);
+}
+
+/// Paper 2's Table 1 machine with f = 1e-3 N m s/rad (formulas.md item 9).
+template <typename R>
+MotorParams<R> machine(const char* f = "0.001") {
+  MotorParams<R> m;
+  m.Rs = dec<R>("14");
+  m.Ls = dec<R>("0.4");
+  m.M = dec<R>("0.377");
+  m.Rr = dec<R>("10.1");
+  m.Lr = dec<R>("0.4128");
+  m.np = dec<R>("2");
+  m.J = dec<R>("0.01");
+  m.f = dec<R>(f);
+  return m;
+}
+
+TEST(Paper1PositionModel, MatchesFormulasItem9) {
+  // Kt = np Lm psi_r*/Lr = 2 * 0.377 / 0.4128 = 1.826550..., b = Kt/J = 182.655 (item 9).
+  using R = Mp50;
+  const auto pm = imsmc::reference::paper1_position_model(machine<R>(), R(1));
+  EXPECT_TRUE(imsmc::test::rel_close(R(pm.B(1, 0)), R(R(2) * dec<R>("0.377") / dec<R>("0.4128") / dec<R>("0.01")),
+                                     R(4) * imsmc::reference::unit_roundoff<R>(), R(1), "b"));
+  EXPECT_NEAR(static_cast<double>(pm.B(1, 0)), 182.655, 5e-4);
+  // -f/J from the rounded decimals f = 0.001, J = 0.01: three roundings, so within 4u of -0.1.
+  EXPECT_TRUE(imsmc::test::rel_close(R(pm.A(1, 1)), dec<R>("-0.1"), R(4) * imsmc::reference::unit_roundoff<R>(), R(1), "-f/J"));
+}
+
+TEST(Paper1PositionModel, ClosedFormZohEqualsDesignCoreZoh) {
+  // Two independent computations of the exact ZOH of (6): the closed form of formulas.md item 4
+  // (scalar series, motor_paper1) and the design core's scaling-and-squaring expm (expm.hpp).
+  // Both are accurate to a few tens of u; agreement to 1e-45 relative (u = 5e-51) at Ts = 0.01
+  // (a_f Ts = 1e-3, series branch) and Ts = 20 (a_f Ts = 2, direct branch).
+  using R = Mp50;
+  const auto m = machine<R>();
+  for (const char* ts : {"0.01", "20"}) {
+    const R Ts = dec<R>(ts);
+    const auto pm = imsmc::reference::paper1_position_model(m, R(1));
+    const auto closed = imsmc::reference::paper1_position_zoh_closed_form(m, R(1), Ts);
+    const auto core = imsmc::reference::zoh<R>(pm.A, pm.B, Ts);
+    EXPECT_TRUE(imsmc::test::mat_close<R>(closed.Phi, core.Phi, dec<R>("1e-45"), R(1), ts));
+    EXPECT_TRUE(imsmc::test::mat_close<R>(closed.Gamma, core.Gamma, dec<R>("1e-45"), R(1), ts));
+  }
+  // Item 4's printed numbers at Ts = 0.01: Gamma = [0.009130, 1.825637].
+  const auto closed = imsmc::reference::paper1_position_zoh_closed_form(m, R(1), dec<R>("0.01"));
+  EXPECT_NEAR(static_cast<double>(closed.Gamma(0, 0)), 0.009130, 5e-7);
+  EXPECT_NEAR(static_cast<double>(closed.Gamma(1, 0)), 1.825637, 5e-7);
+}
+
+TEST(Paper1PositionModel, ZohIsTheFlowWithHeldInput) {
+  // The flow of x' = A x + B U (U held) over Ts, integrated by RKF78 (1e-33 local tolerance,
+  // a handful of steps at these slow rates: error ~1e-32), equals Phi x + Gamma U from the
+  // design core's zoh: tolerance 1e-30 relative to max(|x|, 1). Also with f = 0.
+  using R = Mp50;
+  for (const char* f : {"0.001", "0"}) {
+    const auto m = machine<R>(f);
+    const auto pm = imsmc::reference::paper1_position_model(m, R(1));
+    const R Ts = dec<R>("0.01");
+    const auto core = imsmc::reference::zoh<R>(pm.A, pm.B, Ts);
+    Vec<R> x0(2);
+    x0 << dec<R>("-3.14"), dec<R>("0.7");
+    Vec<R> u(1);
+    u << dec<R>("-1.3");
+    const Mat<R> A = pm.A, B = pm.B;
+    const imsmc::reference::HeldInputRhs<R> rhs = [&A, &B](const Vec<R>& x, const Vec<R>& in, Vec<R>& dx, const R&) {
+      dx = A * x + B * in;
+    };
+    const Vec<R> flow = imsmc::reference::integrate_held_input<R>(rhs, x0, u, R(0), Ts,
+                                                                 imsmc::reference::default_ode_tolerance<R>());
+    const Mat<R> discrete = core.Phi * x0 + core.Gamma * u;
+    EXPECT_TRUE(imsmc::test::mat_close<R>(Mat<R>(flow), discrete, dec<R>("1e-30"), R(1), f));
+  }
+  // f = 0: Phi = [[1, Ts], [0, 1]], Gamma = b [Ts^2/2; Ts] exactly (closed form, series branch).
+  const auto m0 = machine<R>("0");
+  const R Ts = dec<R>("0.01");
+  const auto closed = imsmc::reference::paper1_position_zoh_closed_form(m0, R(1), Ts);
+  const R b = imsmc::reference::paper1_torque_constant(m0, R(1)) / m0.J;
+  EXPECT_EQ(closed.Phi(0, 1), Ts);
+  EXPECT_EQ(closed.Phi(1, 1), R(1));
+  EXPECT_TRUE(imsmc::test::rel_close(R(closed.Gamma(0, 0)), R(b * Ts * Ts / 2), R(4) * imsmc::reference::unit_roundoff<R>(), R(1e-30)));
+}
+
+TEST(Paper1Foc, FieldOrientedStateIsAnEquilibriumOfTheFluxAndReducesToModel6) {
+  // At psi_dr = psi_r*, psi_qr = 0, i_ds = i_ds*, i_qs = i_qs* and omega_s = np omega_m + slip
+  // (eqs. (2)-(4)), model (1)'s flux derivatives vanish and its speed derivative is the
+  // corrected eq. (5): (Kt/J) i_qs - (f/J) omega_m - TL/J. Exact in real arithmetic; at 50
+  // digits both sides are a few roundings of terms <= 1e3: tolerance 1e3 * 64 u absolute.
+  using R = Mp50;
+  const auto m = machine<R>();
+  const R psi_r = R(1);
+  const auto refs = imsmc::reference::foc_references_from_torque(m, psi_r, dec<R>("0.8"));
+  const R omega = dec<R>("12.5"), TL = dec<R>("0.3");
+  const imsmc::reference::MotorState1<R> x{psi_r, R(0), refs.i_ds, refs.i_qs, omega, R(0)};
+  const auto dx = imsmc::reference::paper1_dq_rhs(m, x, imsmc::reference::VoltageDq<R>{R(0), R(0)},
+                                                  imsmc::reference::foc_frame_speed(m, omega, refs.slip), TL);
+  const R tol = R(64000) * imsmc::reference::unit_roundoff<R>();
+  EXPECT_LE(abs(dx.psi_dr), tol);
+  EXPECT_LE(abs(dx.psi_qr), tol);
+  const auto mech = imsmc::reference::paper1_current_fed_rhs(m, psi_r, R(0), omega, refs.i_qs, TL);
+  EXPECT_LE(abs(dx.omega_m - mech.y), tol);
+  EXPECT_EQ(dx.theta_m, omega);
+  // Eq. (3): the torque of the oriented state is the requested one.
+  EXPECT_TRUE(imsmc::test::rel_close(imsmc::reference::paper1_torque(m, x), dec<R>("0.8"), R(16) * imsmc::reference::unit_roundoff<R>(), R(1)));
+}
+
+TEST(Paper1CurrentLoops, QCurrentStepFollowsTheFirstOrderClosedForm) {
+  // With cross-coupling and EMF feed-forward the PI loop makes sigma Ls di/dt = -sigma Ls gamma'
+  // i + Kp e + Ki xi exactly; with Kp = sigma Ls omega_c, Ki = sigma Ls gamma' omega_c
+  // (pole-zero cancellation) the q current from rest follows i* (1 - e^{-omega_c t}) whatever
+  // the flux and speed do, and the d current stays at i_ds* when xi_d(0) = i_ds*/omega_c.
+  // Double precision, RKF78 local tolerance 1024 u = 2.3e-13 over ~100 steps: 1e-9 relative.
+  using R = double;
+  const auto m = machine<R>();
+  const R psi_r = 1.0, omega_c = 2 * M_PI * 500;
+  const auto gains = imsmc::reference::paper1_current_loop_gains(m, omega_c);
+  const auto refs = imsmc::reference::foc_references_from_current(m, psi_r, 1.5);
+  const R t_end = 2e-3;
+  Vec<R> x0(8);
+  x0 << psi_r, 0, refs.i_ds, 0, 0, 0, refs.i_ds / omega_c, 0;
+  const imsmc::reference::OdeRhs<R> f = [&](const Vec<R>& v, Vec<R>& dv, const R&) {
+    const imsmc::reference::DriveState1<R> s{{v(0), v(1), v(2), v(3), v(4), v(5)}, v(6), v(7)};
+    const auto d = imsmc::reference::paper1_drive_rhs(m, gains, s, refs, 0.0);
+    dv << d.motor.psi_dr, d.motor.psi_qr, d.motor.i_ds, d.motor.i_qs, d.motor.omega_m, d.motor.theta_m,
+        d.xi_d, d.xi_q;
+  };
+  const Vec<R> x = imsmc::reference::integrate_rkf78<R>(f, x0, 0.0, t_end, imsmc::reference::default_ode_tolerance<R>());
+  EXPECT_TRUE(imsmc::test::rel_close(x(3), 1.5 * (1 - std::exp(-omega_c * t_end)), 1e-9, 1.0, "i_qs"));
+  EXPECT_TRUE(imsmc::test::rel_close(x(2), refs.i_ds, 1e-9, 1.0, "i_ds"));
+  EXPECT_GT(x(4), 0.0);  // the motor started turning
+}
+
+}  // namespace
