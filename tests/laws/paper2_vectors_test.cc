@@ -1,0 +1,99 @@
+// Block control (formulas.md item 6) and the flux/load observer (item 7) against the independent
+// reference vectors (shared/data/reference-vectors.jsonl, 60-digit mpmath transcription made
+// outside the project), called directly at Mp50 with the specs parsed from the vectors.
+// Tolerance: the vectors' stated 1e-30. Mp50 carries ~50 digits; the worst amplification in the
+// law is the division by |Psi|^2 (>= 0.1 Wb^2 here) and the (sigma/T) x2d - phi cancellation
+// (|u_eq| ~ 1e2 from terms ~ 1e4 on the saturated vector), together < 1e6, so errors stay < 1e-40.
+#include <gtest/gtest.h>
+
+#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/block_control.hpp"
+#include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/observers.hpp"
+#include "law_vectors.hpp"
+
+namespace imsmc::test::laws {
+namespace {
+
+using reference::AlphaBetaVec;
+using reference::Mp50;
+
+AlphaBetaVec<Mp50> pair_from(const Json& j, const char* a, const char* b, const std::string& field) {
+  return AlphaBetaVec<Mp50>(oracle::read_scalar<Mp50>(j.at(a), field + "." + a),
+                            oracle::read_scalar<Mp50>(j.at(b), field + "." + b));
+}
+
+TEST(BlockControlVectors, MatchEveryVector) {
+  const reference::ScopedDigits digits(50);
+  const auto vectors = load_vectors("block_control.step");
+  ASSERT_EQ(vectors.size(), 4u);
+  int saturated = 0, observer_mode = 0;
+  for (const auto& v : vectors) {
+    const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
+    const Json& x = v.request.at("x");
+    reference::BlockControlInput<Mp50> in;
+    in.omega = oracle::read_scalar<Mp50>(x.at("omega"), "x.omega");
+    in.psi = pair_from(x, "psi_alpha", "psi_beta", "x");
+    in.i = pair_from(x, "i_alpha", "i_beta", "x");
+    in.TL = oracle::read_scalar<Mp50>(v.request.at("TL"), "TL");
+    in.Im_hat = oracle::read_scalar<Mp50>(v.request.at("Im_hat"), "Im_hat");
+    reference::BlockControlRefs<Mp50> refs;
+    for (std::size_t k = 0; k < 3; ++k) {
+      refs.omega_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("omega_r")[k], "refs.omega_r");
+      refs.psi_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("psi_r")[k], "refs.psi_r");
+    }
+    const auto step = reference::block_control_step(spec, in, refs);
+    const Json actual{{"u", oracle::write_vector(step.u)},
+                      {"u_eq", oracle::write_vector(step.u_eq)},
+                      {"saturated", step.saturated},
+                      {"Im_hat_next", oracle::write_scalar(step.Im_hat_next)},
+                      {"S", oracle::write_vector(step.S)}};
+    expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
+    saturated += step.saturated ? 1 : 0;
+    observer_mode += spec.mode == reference::BlockControlMode::kObserver ? 1 : 0;
+  }
+  EXPECT_EQ(saturated, 1);      // the vectors cover both branches of step 16 ...
+  EXPECT_EQ(observer_mode, 1);  // ... and both modes of step 5
+}
+
+TEST(FluxLoadObserverVectors, MatchEveryVector) {
+  const reference::ScopedDigits digits(50);
+  const auto vectors = load_vectors("flux_load_observer.step");
+  ASSERT_EQ(vectors.size(), 3u);
+  for (const auto& v : vectors) {
+    const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
+    const auto c = reference::paper2_constants(spec.motor, spec.T_s);
+    const auto i = oracle::read_vector<Mp50>(v.request.at("i"), "i");
+    const auto psi_hat = oracle::read_vector<Mp50>(v.request.at("psi_hat"), "psi_hat");
+    const reference::FluxLoadEstimate<Mp50> est{oracle::read_scalar<Mp50>(v.request.at("omega_hat"), "omega_hat"),
+                                                oracle::read_scalar<Mp50>(v.request.at("TL_hat"), "TL_hat"),
+                                                AlphaBetaVec<Mp50>(psi_hat(0), psi_hat(1))};
+    const auto next = reference::flux_load_observer_step(
+        spec, c, oracle::read_scalar<Mp50>(v.request.at("omega"), "omega"), AlphaBetaVec<Mp50>(i(0), i(1)), est);
+    const Json actual{{"omega_hat", oracle::write_scalar(next.omega_hat)},
+                      {"TL_hat", oracle::write_scalar(next.TL_hat)},
+                      {"psi_hat", oracle::write_vector(next.psi_hat)}};
+    expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
+  }
+}
+
+TEST(BlockControl, ZeroFluxIsAnInputError) {
+  const auto spec = [] {
+    reference::BlockControlSpec<double> s;
+    s.motor = {14, 0.4, 0.377, 10.1, 0.4128, 2, 0.01};
+    s.T_s = 1e-3;
+    s.k1 = s.k2 = 0.9;
+    s.u0 = 330;
+    s.g = 1.9;
+    s.l1 = 0.5;
+    s.l2 = -0.5;
+    return s;
+  }();
+  const reference::BlockControlInput<double> in{10.0, {0.0, 0.0}, {1.0, 2.0}, 0.0, 0.0};
+  const reference::BlockControlRefs<double> refs{{10, 10, 10}, {0.2, 0.2, 0.2}};
+  EXPECT_THROW(reference::block_control_step(spec, in, refs), ::imsmc::InputError);
+}
+
+}  // namespace
+}  // namespace imsmc::test::laws
