@@ -273,3 +273,51 @@ RC_GTEST_PROP(Paper2Discrete, SquaredFluxIdentityHolds, ()) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Paper2Flow, TaylorFlowIsAtWorkingPrecision) {
+  // The same flow at 50 and at 90 digits (MpDyn): the 90-digit result is a reference good to
+  // ~1e-88, so their difference is the 50-digit flow's own error. Working precision means a few
+  // hundred roundings of u50 = 2^-169 ~ 1.3e-51 relative to the state scale: tolerance 1e-47.
+  // A 10 ms horizon at 170 rad/s and 300 V forces several Taylor steps.
+  using imsmc::reference::MpDyn;
+  using imsmc::reference::ScopedDigits;
+  auto run = [](unsigned digits, imsmc::reference::FlowStats* stats) {
+    const ScopedDigits scoped(digits);
+    auto d = [](const char* s) { return imsmc::reference::parse_scalar<MpDyn>(s); };
+    MotorParams<MpDyn> m;
+    m.Rs = d("14");
+    m.Ls = d("0.4");
+    m.M = d("0.377");
+    m.Rr = d("10.1");
+    m.Lr = d("0.4128");
+    m.np = d("2");
+    m.J = d("0.01");
+    const MotorState2<MpDyn> x{d("170"), d("0.4"), d("-0.3"), d("-6"), d("5.5"), d("3")};
+    const auto next = imsmc::reference::paper2_continuous_flow(m, d("0.01"), x, Voltage2<MpDyn>{d("300"), d("-310")},
+                                                               d("1.1"), stats);
+    // Carry the result out as exact decimal text at the run's precision.
+    return std::array<std::string, 6>{
+        imsmc::reference::to_decimal(next.omega, 100),     imsmc::reference::to_decimal(next.psi_alpha, 100),
+        imsmc::reference::to_decimal(next.psi_beta, 100),  imsmc::reference::to_decimal(next.i_alpha, 100),
+        imsmc::reference::to_decimal(next.i_beta, 100),    imsmc::reference::to_decimal(next.theta, 100)};
+  };
+  imsmc::reference::FlowStats s50, s90;
+  const auto lo = run(50, &s50);
+  const auto hi = run(90, &s90);
+  EXPECT_GT(s50.steps, 1u);
+  const ScopedDigits scoped(100);
+  MpDyn num(0), den(1);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const MpDyn a = imsmc::reference::parse_scalar<MpDyn>(lo[i]);
+    const MpDyn b = imsmc::reference::parse_scalar<MpDyn>(hi[i]);
+    num = std::max(num, MpDyn(abs(a - b)));
+    den = std::max(den, MpDyn(abs(b)));
+  }
+  std::cout << "50-digit flow over 10 ms: " << s50.steps << " Taylor steps (order " << s50.order
+            << "), relative error " << imsmc::reference::to_decimal(MpDyn(num / den), 3) << std::endl;
+  EXPECT_LE(num / den, imsmc::reference::parse_scalar<MpDyn>("1e-47"));
+}
+
+}  // namespace
