@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -76,6 +77,61 @@ inline DiscreteDesign paper1_discrete_design() {
     return d;
   }
   std::abort();  // the shared data file is part of the project inputs
+}
+
+/// Running error analysis (first order plus the product's second-order term): a value of the
+/// exact computation (long double) with an absolute bound on the error of the same operation
+/// sequence evaluated in T. Used to turn a core's step-by-step budget into a tolerance.
+template <typename T>
+struct Ev {
+  LD v;      ///< value of the exact operation sequence (evaluated in long double)
+  LD e = 0;  ///< bound on |computed in T - exact|
+  static constexpr LD u = unit_roundoff<T>();
+  /// An input or coefficient stored in T: exact if `rounded` is false, else one rounding.
+  static Ev in(LD x, bool rounded) { return Ev{x, rounded ? u * std::fabs(x) : 0}; }
+  /// A gains coefficient: rounded to T once from a value within 2^-63 relative of exact.
+  static Ev coef(LD x) { return Ev{x, (u + 4 * std::numeric_limits<LD>::epsilon()) * std::fabs(x)}; }
+};
+template <typename T>
+Ev<T> operator+(Ev<T> a, Ev<T> b) {
+  const LD v = a.v + b.v;
+  return {v, a.e + b.e + Ev<T>::u * std::fabs(v)};
+}
+template <typename T>
+Ev<T> operator-(Ev<T> a, Ev<T> b) {
+  const LD v = a.v - b.v;
+  return {v, a.e + b.e + Ev<T>::u * std::fabs(v)};
+}
+template <typename T>
+Ev<T> operator-(Ev<T> a) {
+  return {-a.v, a.e};
+}
+template <typename T>
+Ev<T> operator*(Ev<T> a, Ev<T> b) {
+  const LD v = a.v * b.v;
+  return {v, std::fabs(a.v) * b.e + std::fabs(b.v) * a.e + a.e * b.e + Ev<T>::u * std::fabs(v)};
+}
+template <typename T>
+Ev<T> reciprocal(Ev<T> a) {
+  const LD v = 1 / a.v;
+  return {v, a.e / (std::fabs(a.v) * (std::fabs(a.v) - a.e)) + Ev<T>::u * std::fabs(v)};
+}
+template <typename T>
+Ev<T> sqrt(Ev<T> a) {
+  const LD v = std::sqrt(a.v);
+  const LD lo = std::sqrt(std::fmax(a.v - a.e, 0.0L));
+  return {v, (v - lo) + Ev<T>::u * v};
+}
+/// glibc sin/cos: <= 1 ulp (2u relative) plus the argument's error (Lipschitz 1).
+template <typename T>
+Ev<T> cos(Ev<T> a) {
+  const LD v = std::cos(a.v);
+  return {v, a.e + 2 * Ev<T>::u * std::fabs(v)};
+}
+template <typename T>
+Ev<T> sin(Ev<T> a) {
+  const LD v = std::sin(a.v);
+  return {v, a.e + 2 * Ev<T>::u * std::fabs(v)};
 }
 
 /// Paper-2 Table 1 machine (formulas.md item 5).

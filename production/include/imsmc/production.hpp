@@ -7,5 +7,10 @@
 #include "imsmc/production/status.hpp"
 #include "imsmc/production/gains.hpp"
 #include "imsmc/production/pr_sector_discrete.hpp"
+#include "imsmc/production/pr_sector_continuous.hpp"
+#include "imsmc/production/block_control.hpp"
+#include "imsmc/production/flux_load_observer.hpp"
+#include "imsmc/production/motor_discrete.hpp"
+#include "imsmc/production/transforms.hpp"
 
 #endif  // IMSMC_PRODUCTION_HPP

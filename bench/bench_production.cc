@@ -1,0 +1,474 @@
+// Per-step benchmarks of the production cores against the dynamic-Eigen baseline:
+//   step/<core>/<impl>     one step on inputs prepared outside the timed loop (1024 samples
+//                          cycled), DoNotOptimize on every output, counter allocs_per_step;
+//   latency/<core>/<impl>  p50/p99/max [ns] of each step over 10^6 consecutive steps of a
+//                          closed loop (steady_clock around each step; timer_ns is the cost of
+//                          an empty timed region, included in the figures).
+// cores: pr_sector_discrete, pr_sector_continuous, block_control, flux_load_observer,
+// motor_discrete; impls: production_float, production_double, baseline_eigen_dynamic.
+// (reference_float128 / reference_mp50 join when the reference laws exist.)
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "baseline_eigen_dynamic.hpp"
+#include "imsmc/production.hpp"
+
+// ---- allocation counting (active only inside the measured regions) -------------------------
+// A counting global operator new, plus (glibc) counting malloc/calloc/realloc interposers,
+// because Eigen's dynamic matrices allocate through std::malloc, not operator new. Both
+// forward to glibc's __libc_* entry points, so nothing is counted twice.
+namespace {
+std::atomic<long> g_allocs{0};
+std::atomic<bool> g_count{false};
+inline void count_allocation() {
+  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t n) {
+  count_allocation();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t m) {
+  count_allocation();
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, std::size_t n) {
+  count_allocation();
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // __libc_malloc/__libc_free pairing is correct
+#endif
+void* operator new(std::size_t n) {
+  count_allocation();
+  if (void* p = __libc_malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+
+namespace {
+
+namespace prod = imsmc::production;
+namespace base = imsmc::bench::baseline;
+
+constexpr std::size_t kInputs = 1024;  // power of two: index with a mask
+
+// ---- paper defaults (formulas.md items 2, 4, 5; 45-digit values of reference-vectors.jsonl) --
+const prod::Matrix<double, 2> kPhi{{{1.0, 0.00999500166625008331944642832344025}, {0.0, 0.999000499833374991668055357167656}}};
+const prod::Vector<double, 2> kGamma{0.00912970651091031286512634582020593, 1.82563702934890896871348736541797941};
+const prod::Vector<double, 2> kSd{10.0, 10.0902140374860260758083718206480514};
+const prod::Matrix<double, 2> kDeltaD{{{91.0, 0.0}, {0.0, 91.0}}};
+const prod::Matrix<double, 2> kA{{{0.0, 1.0}, {0.0, -0.1}}};
+const prod::Vector<double, 2> kB{0.0, 182.655};
+const prod::Vector<double, 2> kSc{1.0, 0.332543954942503556613876049546657061};  // Q = diag(1, 0.1)
+const prod::Matrix<double, 2> kDeltaC{{{0.91, 0.0}, {0.0, 0.091}}};
+const prod::MotorParameters<double> kMotor{14.0, 0.4, 0.377, 10.1, 0.4128, 2.0, 0.01};
+
+Eigen::MatrixXd to_eigen(const prod::Matrix<double, 2>& m) {
+  Eigen::MatrixXd e(2, 2);
+  e << m[0][0], m[0][1], m[1][0], m[1][1];
+  return e;
+}
+Eigen::VectorXd to_eigen(const prod::Vector<double, 2>& v) {
+  Eigen::VectorXd e(2);
+  e << v[0], v[1];
+  return e;
+}
+Eigen::VectorXd vec2(double a, double b) {
+  Eigen::VectorXd e(2);
+  e << a, b;
+  return e;
+}
+
+struct Rng {
+  std::mt19937_64 gen{20261212};
+  double operator()(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
+};
+
+// ---- adapters: one per (core, impl); each has Input, inputs(), step(const Input&) -----------
+template <typename T>
+struct DiscreteProd {
+  using Input = prod::Vector<T, 2>;
+  prod::PrSectorDiscrete<T, 2> core{prod::PrSectorDiscreteGains<T, 2>::from_design(kPhi, kGamma, kSd, kDeltaD, 0.012).gains};
+  static std::vector<Input> inputs() {
+    Rng r;
+    std::vector<Input> v(kInputs);
+    for (auto& x : v) x = {T(r(-4, 4)), T(r(-40, 40))};
+    return v;
+  }
+  auto step(const Input& x) { return core.step(x); }
+};
+struct DiscreteBase {
+  using Input = Eigen::VectorXd;
+  base::PrSectorDiscrete core{to_eigen(kPhi), to_eigen(kDeltaD), to_eigen(kGamma), to_eigen(kSd).transpose(), 0.012};
+  static std::vector<Input> inputs() {
+    Rng r;
+    std::vector<Input> v(kInputs);
+    for (auto& x : v) x = vec2(r(-4, 4), r(-40, 40));
+    return v;
+  }
+  double step(const Input& x) { return core.step(x); }
+};
+
+template <typename T>
+struct ContinuousProd {
+  using Input = prod::Vector<T, 2>;
+  prod::PrSectorContinuous<T, 2> core{prod::PrSectorContinuousGains<T, 2>::from_design(kA, kB, kSc, kDeltaC, 45.0, 0.28).gains};
+  static std::vector<Input> inputs() {
+    Rng r;
+    std::vector<Input> v(kInputs);
+    for (auto& x : v) x = {T(r(-4, 4)), T(r(-12, 12))};
+    return v;
+  }
+  auto step(const Input& x) { return core.step(x); }
+};
+struct ContinuousBase {
+  using Input = Eigen::VectorXd;
+  base::PrSectorContinuous core{to_eigen(kA), to_eigen(kDeltaC), to_eigen(kB), to_eigen(kSc).transpose(), 45.0, 0.28};
+  static std::vector<Input> inputs() {
+    Rng r;
+    std::vector<Input> v(kInputs);
+    for (auto& x : v) x = vec2(r(-4, 4), r(-12, 12));
+    return v;
+  }
+  double step(const Input& x) { return core.step(x); }
+};
+
+struct MotorSample {
+  double omega, pa, pb, ia, ib, theta, ua, ub, TL;
+};
+std::vector<MotorSample> motor_samples() {
+  Rng r;
+  std::vector<MotorSample> v(kInputs);
+  for (auto& s : v) {
+    s = {r(-150, 150), r(-0.6, 0.6), r(-0.6, 0.6), r(-6, 6), r(-6, 6), r(-3, 3), r(-300, 300), r(-300, 300), r(-1.1, 1.1)};
+    if (s.pa * s.pa + s.pb * s.pb < 0.01) s.pa = 0.3;  // keep W(Psi) regular for block control
+  }
+  return v;
+}
+
+template <typename T>
+struct BlockProd {
+  using Input = prod::BlockControlInput<T>;
+  prod::BlockControl<T> core{prod::BlockControlGains<T>::from_motor(kMotor, 0.001, 0.9, 0.9, 330.0, 1.9,
+                                                                     prod::BlockControlMode::kFullState).gains};
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) {
+      const T w = T(s.omega), p = T(0.2);
+      v.push_back({w, T(s.ia), T(s.ib), T(s.pa), T(s.pb), T(s.TL), {w, T(w + 0.1), T(w + 0.2)}, {p, p, p}});
+    }
+    return v;
+  }
+  auto step(const Input& in) { return core.step(in); }
+};
+struct BlockBase {
+  using Input = base::BlockControl::Input;
+  base::BlockControl core{base::Paper2(14.0, 0.4, 0.377, 10.1, 0.4128, 2.0, 0.01, 0.001), 0.9, 0.9, 330.0, 1.9};
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) {
+      Eigen::VectorXd wr(3), pr(3);
+      wr << s.omega, s.omega + 0.1, s.omega + 0.2;
+      pr << 0.2, 0.2, 0.2;
+      v.push_back({s.omega, vec2(s.ia, s.ib), vec2(s.pa, s.pb), s.TL, wr, pr});
+    }
+    return v;
+  }
+  Eigen::VectorXd step(const Input& in) { return core.step(in); }
+};
+
+template <typename T>
+struct ObserverProd {
+  struct Input {
+    prod::FluxLoadEstimate<T> e;
+    T omega, ia, ib;
+  };
+  prod::FluxLoadObserverGains<T> gains = prod::FluxLoadObserverGains<T>::from_motor(kMotor, 0.001, 0.5, -0.5).gains;
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) v.push_back({{T(s.omega + 1), T(s.TL), T(s.pa), T(s.pb)}, T(s.omega), T(s.ia), T(s.ib)});
+    return v;
+  }
+  auto step(const Input& in) { return prod::FluxLoadObserver<T>::advance(gains, in.e, in.omega, in.ia, in.ib); }
+};
+struct ObserverBase {
+  struct Input {
+    base::FluxLoadObserver::Estimate e;
+    double omega;
+    Eigen::VectorXd i;
+  };
+  base::FluxLoadObserver core{base::Paper2(14.0, 0.4, 0.377, 10.1, 0.4128, 2.0, 0.01, 0.001), 0.5, -0.5};
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) v.push_back({{s.omega + 1, s.TL, vec2(s.pa, s.pb)}, s.omega, vec2(s.ia, s.ib)});
+    return v;
+  }
+  auto step(const Input& in) { return core.step(in.e, in.omega, in.i); }
+};
+
+template <typename T>
+struct MotorProd {
+  struct Input {
+    prod::MotorState<T> x;
+    T ua, ub, TL;
+  };
+  prod::MotorDiscreteGains<T> gains = prod::MotorDiscreteGains<T>::from_motor(kMotor, 0.001).gains;
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples())
+      v.push_back({{T(s.omega), T(s.pa), T(s.pb), T(s.ia), T(s.ib), T(s.theta)}, T(s.ua), T(s.ub), T(s.TL)});
+    return v;
+  }
+  auto step(const Input& in) { return prod::MotorDiscrete<T>::advance(gains, in.x, in.ua, in.ub, in.TL); }
+};
+struct MotorBase {
+  struct Input {
+    base::MotorDiscrete::State x;
+    Eigen::VectorXd u;
+    double TL;
+  };
+  base::MotorDiscrete core{base::Paper2(14.0, 0.4, 0.377, 10.1, 0.4128, 2.0, 0.01, 0.001)};
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) v.push_back({{s.omega, vec2(s.pa, s.pb), vec2(s.ia, s.ib), s.theta}, vec2(s.ua, s.ub), s.TL});
+    return v;
+  }
+  auto step(const Input& in) { return core.step(in.x, in.u, in.TL); }
+};
+
+// ---- step/<core>/<impl> ----------------------------------------------------------------------
+template <typename Adapter>
+void bm_step(benchmark::State& state) {
+  Adapter a;
+  const auto inputs = Adapter::inputs();
+  std::size_t k = 0;
+  const long before = g_allocs.load();
+  g_count = true;
+  for (auto _ : state) {
+    auto out = a.step(inputs[k]);
+    benchmark::DoNotOptimize(out);
+    k = (k + 1) & (kInputs - 1);
+  }
+  g_count = false;
+  state.counters["allocs_per_step"] =
+      benchmark::Counter(static_cast<double>(g_allocs.load() - before) / static_cast<double>(state.iterations()));
+}
+
+// ---- latency/<core>/<impl>: 10^6 consecutive closed-loop steps -------------------------------
+constexpr int kLatencySteps = 1000000;
+
+double timer_overhead_ns() {
+  using clock = std::chrono::steady_clock;
+  std::vector<double> d(10000);
+  for (auto& x : d) {
+    const auto t0 = clock::now();
+    const auto t1 = clock::now();
+    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  }
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+void report(benchmark::State& state, std::vector<double>& ns) {
+  std::sort(ns.begin(), ns.end());
+  state.counters["p50_ns"] = ns[ns.size() / 2];
+  state.counters["p99_ns"] = ns[static_cast<std::size_t>(0.99 * static_cast<double>(ns.size()))];
+  state.counters["max_ns"] = ns.back();
+  state.counters["timer_ns"] = timer_overhead_ns();
+  state.counters["steps"] = static_cast<double>(ns.size());
+}
+
+/// Times `timed()` once per step of a closed loop `loop(timed)`; the loop drives the plant.
+template <typename Loop>
+void bm_latency(benchmark::State& state, Loop loop) {
+  using clock = std::chrono::steady_clock;
+  std::vector<double> ns(kLatencySteps);
+  for (auto _ : state) {
+    loop([&](int k, auto&& fn) {
+      const auto t0 = clock::now();
+      auto out = fn();
+      const auto t1 = clock::now();
+      benchmark::DoNotOptimize(out);
+      ns[static_cast<std::size_t>(k)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+      return out;
+    });
+  }
+  report(state, ns);
+}
+
+/// Paper-1 position loop (discrete or sampled continuous law) on the exact ZOH plant; the pi
+/// step is re-applied every 3 s so the loop keeps switching.
+template <typename T, bool kContinuous>
+void latency_sector(benchmark::State& state) {
+  bm_latency(state, [](auto&& timed) {
+    using Core = std::conditional_t<kContinuous, prod::PrSectorContinuous<T, 2>, prod::PrSectorDiscrete<T, 2>>;
+    Core core = [] {
+      if constexpr (kContinuous) {
+        return Core(prod::PrSectorContinuousGains<T, 2>::from_design(kA, kB, kSc, kDeltaC, 45.0, 0.28).gains);
+      } else {
+        return Core(prod::PrSectorDiscreteGains<T, 2>::from_design(kPhi, kGamma, kSd, kDeltaD, 0.012).gains);
+      }
+    }();
+    T x0 = T(-3.14), x1 = T(0);
+    for (int k = 0; k < kLatencySteps; ++k) {
+      if (k % 300 == 0) x0 = T(-3.14), x1 = T(0);
+      const auto out = timed(k, [&] { return core.step({x0, x1}); });
+      const T n0 = T(kPhi[0][0]) * x0 + T(kPhi[0][1]) * x1 + T(kGamma[0]) * out.u;
+      const T n1 = T(kPhi[1][1]) * x1 + T(kGamma[1]) * out.u;
+      x0 = n0;
+      x1 = n1;
+    }
+  });
+}
+template <bool kContinuous>
+void latency_sector_base(benchmark::State& state) {
+  bm_latency(state, [](auto&& timed) {
+    base::PrSectorDiscrete d{to_eigen(kPhi), to_eigen(kDeltaD), to_eigen(kGamma), to_eigen(kSd).transpose(), 0.012};
+    base::PrSectorContinuous c{to_eigen(kA), to_eigen(kDeltaC), to_eigen(kB), to_eigen(kSc).transpose(), 45.0, 0.28};
+    const Eigen::MatrixXd Phi = to_eigen(kPhi);
+    const Eigen::VectorXd Gamma = to_eigen(kGamma);
+    Eigen::VectorXd x = vec2(-3.14, 0);
+    for (int k = 0; k < kLatencySteps; ++k) {
+      if (k % 300 == 0) x = vec2(-3.14, 0);
+      const double u = timed(k, [&] { return kContinuous ? c.step(x) : d.step(x); });
+      x = Phi * x + Gamma * u;
+    }
+  });
+}
+
+/// Paper-2 scenario (item 8) with the observer-based block control on the production motor;
+/// `which` selects the timed core: 0 block control, 1 observer, 2 motor.
+template <typename T>
+void latency_paper2(benchmark::State& state, int which) {
+  bm_latency(state, [which](auto&& timed) {
+    prod::BlockControl<T> ctl(prod::BlockControlGains<T>::from_motor(kMotor, 0.001, 0.9, 0.9, 330.0, 1.9,
+                                                                      prod::BlockControlMode::kObserver).gains);
+    prod::FluxLoadObserver<T> obs(prod::FluxLoadObserverGains<T>::from_motor(kMotor, 0.001, 0.5, -0.5).gains);
+    prod::MotorDiscrete<T> plant(prod::MotorDiscreteGains<T>::from_motor(kMotor, 0.001).gains,
+                                 prod::MotorState<T>{T(0), T(0.001), T(0.001), T(0), T(0), T(0)});
+    for (int k = 0; k < kLatencySteps; ++k) {
+      const double t = 0.001 * (k % 5000);  // restart the 5 s scenario every 5000 steps
+      if (k % 5000 == 0) {
+        plant.reset();
+        obs.reset();
+        ctl.reset();
+      }
+      const T w[3] = {T(70 * std::sin(3 * t)), T(70 * std::sin(3 * (t + 0.001))), T(70 * std::sin(3 * (t + 0.002)))};
+      const T p[3] = {T(0.2 * (1 - std::exp(-t / 0.01))), T(0.2 * (1 - std::exp(-(t + 0.001) / 0.01))),
+                      T(0.2 * (1 - std::exp(-(t + 0.002) / 0.01)))};
+      const T load = T(std::fmod(t, 2.0) < 1.0 ? -1.1 : 1.1);
+      const auto x = plant.state();
+      const auto e = obs.estimate();
+      const prod::BlockControlInput<T> in{x.omega, x.i_alpha, x.i_beta, e.psi_hat_alpha, e.psi_hat_beta, e.TL_hat,
+                                          {w[0], w[1], w[2]}, {p[0], p[1], p[2]}};
+      auto ctl_step = [&] { return ctl.step(in); };
+      auto obs_step = [&] { return obs.step(x.omega, x.i_alpha, x.i_beta); };
+      const auto u = (which == 0) ? timed(k, ctl_step) : ctl_step();
+      if (which == 1) {
+        timed(k, obs_step);
+      } else {
+        obs_step();
+      }
+      if (which == 2) {
+        timed(k, [&] { return plant.step(u.u[0], u.u[1], load); });
+      } else {
+        plant.step(u.u[0], u.u[1], load);
+      }
+    }
+  });
+}
+void latency_paper2_base(benchmark::State& state, int which) {
+  bm_latency(state, [which](auto&& timed) {
+    const base::Paper2 p2(14.0, 0.4, 0.377, 10.1, 0.4128, 2.0, 0.01, 0.001);
+    base::BlockControl ctl{p2, 0.9, 0.9, 330.0, 1.9};
+    const base::FluxLoadObserver obs{p2, 0.5, -0.5};
+    const base::MotorDiscrete plant{p2};
+    base::MotorDiscrete::State x{0, vec2(0.001, 0.001), vec2(0, 0), 0};
+    base::FluxLoadObserver::Estimate e{0, 0, vec2(0.001, 0.001)};
+    for (int k = 0; k < kLatencySteps; ++k) {
+      const double t = 0.001 * (k % 5000);
+      if (k % 5000 == 0) {
+        x = {0, vec2(0.001, 0.001), vec2(0, 0), 0};
+        e = {0, 0, vec2(0.001, 0.001)};
+        ctl.imh = 0;
+      }
+      Eigen::VectorXd wr(3), pr(3);
+      wr << 70 * std::sin(3 * t), 70 * std::sin(3 * (t + 0.001)), 70 * std::sin(3 * (t + 0.002));
+      pr << 0.2 * (1 - std::exp(-t / 0.01)), 0.2 * (1 - std::exp(-(t + 0.001) / 0.01)), 0.2 * (1 - std::exp(-(t + 0.002) / 0.01));
+      const double load = std::fmod(t, 2.0) < 1.0 ? -1.1 : 1.1;
+      const base::BlockControl::Input in{x.omega, x.i, e.psi_hat, e.TL_hat, wr, pr};
+      auto ctl_step = [&] { return ctl.step(in); };
+      auto obs_step = [&] { return obs.step(e, x.omega, x.i); };
+      const Eigen::VectorXd u = (which == 0) ? timed(k, ctl_step) : ctl_step();
+      e = (which == 1) ? timed(k, obs_step) : obs_step();
+      x = (which == 2) ? timed(k, [&] { return plant.step(x, u, load); }) : plant.step(x, u, load);
+    }
+  });
+}
+
+}  // namespace
+
+#define IMSMC_STEP_BENCH(core, impl, Adapter) BENCHMARK(bm_step<Adapter>)->Name("step/" core "/" impl)
+IMSMC_STEP_BENCH("pr_sector_discrete", "production_float", DiscreteProd<float>);
+IMSMC_STEP_BENCH("pr_sector_discrete", "production_double", DiscreteProd<double>);
+IMSMC_STEP_BENCH("pr_sector_discrete", "baseline_eigen_dynamic", DiscreteBase);
+IMSMC_STEP_BENCH("pr_sector_continuous", "production_float", ContinuousProd<float>);
+IMSMC_STEP_BENCH("pr_sector_continuous", "production_double", ContinuousProd<double>);
+IMSMC_STEP_BENCH("pr_sector_continuous", "baseline_eigen_dynamic", ContinuousBase);
+IMSMC_STEP_BENCH("block_control", "production_float", BlockProd<float>);
+IMSMC_STEP_BENCH("block_control", "production_double", BlockProd<double>);
+IMSMC_STEP_BENCH("block_control", "baseline_eigen_dynamic", BlockBase);
+IMSMC_STEP_BENCH("flux_load_observer", "production_float", ObserverProd<float>);
+IMSMC_STEP_BENCH("flux_load_observer", "production_double", ObserverProd<double>);
+IMSMC_STEP_BENCH("flux_load_observer", "baseline_eigen_dynamic", ObserverBase);
+IMSMC_STEP_BENCH("motor_discrete", "production_float", MotorProd<float>);
+IMSMC_STEP_BENCH("motor_discrete", "production_double", MotorProd<double>);
+IMSMC_STEP_BENCH("motor_discrete", "baseline_eigen_dynamic", MotorBase);
+#undef IMSMC_STEP_BENCH
+
+#define IMSMC_LATENCY_BENCH(core, impl, fn) \
+  BENCHMARK(fn)->Name("latency/" core "/" impl)->Iterations(1)->Unit(benchmark::kMillisecond)
+IMSMC_LATENCY_BENCH("pr_sector_discrete", "production_float", (latency_sector<float, false>));
+IMSMC_LATENCY_BENCH("pr_sector_discrete", "production_double", (latency_sector<double, false>));
+IMSMC_LATENCY_BENCH("pr_sector_discrete", "baseline_eigen_dynamic", latency_sector_base<false>);
+IMSMC_LATENCY_BENCH("pr_sector_continuous", "production_float", (latency_sector<float, true>));
+IMSMC_LATENCY_BENCH("pr_sector_continuous", "production_double", (latency_sector<double, true>));
+IMSMC_LATENCY_BENCH("pr_sector_continuous", "baseline_eigen_dynamic", latency_sector_base<true>);
+#undef IMSMC_LATENCY_BENCH
+#define IMSMC_LATENCY_P2(core, impl, id, call)                      \
+  void id(benchmark::State& state) { call; }                          \
+  BENCHMARK(id)->Name("latency/" core "/" impl)->Iterations(1)->Unit(benchmark::kMillisecond)
+namespace {
+IMSMC_LATENCY_P2("block_control", "production_float", lat_bc_f, latency_paper2<float>(state, 0));
+IMSMC_LATENCY_P2("block_control", "production_double", lat_bc_d, latency_paper2<double>(state, 0));
+IMSMC_LATENCY_P2("block_control", "baseline_eigen_dynamic", lat_bc_b, latency_paper2_base(state, 0));
+IMSMC_LATENCY_P2("flux_load_observer", "production_float", lat_obs_f, latency_paper2<float>(state, 1));
+IMSMC_LATENCY_P2("flux_load_observer", "production_double", lat_obs_d, latency_paper2<double>(state, 1));
+IMSMC_LATENCY_P2("flux_load_observer", "baseline_eigen_dynamic", lat_obs_b, latency_paper2_base(state, 1));
+IMSMC_LATENCY_P2("motor_discrete", "production_float", lat_mot_f, latency_paper2<float>(state, 2));
+IMSMC_LATENCY_P2("motor_discrete", "production_double", lat_mot_d, latency_paper2<double>(state, 2));
+IMSMC_LATENCY_P2("motor_discrete", "baseline_eigen_dynamic", lat_mot_b, latency_paper2_base(state, 2));
+}  // namespace
+#undef IMSMC_LATENCY_P2
