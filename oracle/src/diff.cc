@@ -28,17 +28,18 @@ void absorb(CoreSummary& s, std::uint64_t index, const SampleVerdict& v) {
       ++s.mismatch;
       if (index < s.first_mismatch_index) {
         s.first_mismatch_index = index;
-        s.first_mismatch = v.detail;
+        s.first_mismatch = v.detail ? v.detail() : Json::object();
         s.first_mismatch["case"] = index;
       }
       break;
   }
+  if (v.verdict != Verdict::kBoundary) s.max_error_ratio = std::max(s.max_error_ratio, v.max_error_ratio);
   if (v.verdict != Verdict::kBoundary &&
       (v.max_error_ulps > s.max_error_ulps ||
        (v.max_error_ulps == s.max_error_ulps && index < s.worst_index))) {
     s.max_error_ulps = v.max_error_ulps;
     s.worst_index = index;
-    s.worst_input = v.detail;
+    s.worst_input = v.detail ? v.detail() : Json::object();
     s.worst_input["case"] = index;
   }
 }
@@ -47,6 +48,7 @@ void absorb_summary(CoreSummary& into, const CoreSummary& from) {
   into.match += from.match;
   into.boundary += from.boundary;
   into.mismatch += from.mismatch;
+  into.max_error_ratio = std::max(into.max_error_ratio, from.max_error_ratio);
   if (from.first_mismatch_index < into.first_mismatch_index) {
     into.first_mismatch_index = from.first_mismatch_index;
     into.first_mismatch = from.first_mismatch;
@@ -120,6 +122,7 @@ Json CampaignSummary::to_json() const {
     Json j{{"core", r.core},         {"scalar", r.scalar},
            {"match", r.match},       {"boundary", r.boundary},
            {"mismatch", r.mismatch}, {"max_error_ulps", r.max_error_ulps},
+           {"max_error_over_tolerance", r.max_error_ratio},
            {"worst_input", r.worst_input}};
     if (r.worst_index != UINT64_MAX) j["worst_case"] = r.worst_index;
     if (r.mismatch > 0) j["first_mismatch"] = r.first_mismatch;
@@ -144,6 +147,7 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& fie
       c.mismatch = r.at("mismatch").get<std::uint64_t>();
       const Json& e = r.at("max_error_ulps");
       c.max_error_ulps = e.is_string() ? std::stod(e.get<std::string>()) : e.get<double>();
+      c.max_error_ratio = r.value("max_error_over_tolerance", 0.0);
       c.worst_input = r.value("worst_input", Json(nullptr));
       c.worst_index = r.value("worst_case", UINT64_MAX);
       c.first_mismatch = r.value("first_mismatch", Json(nullptr));

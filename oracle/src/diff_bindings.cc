@@ -3,8 +3,11 @@
 
 namespace imsmc::oracle {
 
+void add_pr_sector_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);  // diff_pr_sector.cc
+
 std::vector<std::unique_ptr<CoreBinding>> make_bindings() {
   std::vector<std::unique_ptr<CoreBinding>> bindings;
+  add_pr_sector_bindings(bindings);
   return bindings;
 }
 

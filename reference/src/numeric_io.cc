@@ -4,6 +4,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
 #include <climits>
+#include <cstdio>
 #include <limits>
 
 #include "imsmc/reference/errors.hpp"
@@ -274,6 +275,15 @@ std::string to_hex(const T& value) {
   if (!isfinite(value)) return negative ? "-inf" : "inf";
   std::string out = negative ? "-0x" : "0x";
   if (value == 0) return out + "0p+0";
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    // Fast path: glibc's %a prints normal numbers as 0x1.<hex, trailing zeros trimmed>p<exp>,
+    // exactly this function's format (tested); subnormals take the exact path below.
+    if (std::fabs(value) >= std::numeric_limits<T>::min()) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%a", static_cast<double>(value));
+      return buf;
+    }
+  }
   const Rational q = abs(to_rational(value));
   const BigInt n = boost::multiprecision::numerator(q);
   const BigInt d = boost::multiprecision::denominator(q);

@@ -24,3 +24,5 @@ imsmc_add_test(NAME deployment_tests SOURCES deployment_test.cc LABELS unit)
 add_dependencies(deployment_tests generated_gains)
 target_include_directories(deployment_tests PRIVATE ${_gen})
 target_compile_definitions(deployment_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")
+
+imsmc_add_test(NAME diff_campaign_tests SOURCES diff_pr_sector_test.cc LABELS differential)

@@ -19,7 +19,7 @@ class ToyBinding : public CoreBinding {
     SampleVerdict v;
     v.verdict = i % 7 == 3 ? Verdict::kMismatch : (i % 5 == 1 ? Verdict::kBoundary : Verdict::kMatch);
     v.max_error_ulps = static_cast<double>((i * 37) % 101);
-    v.detail = Json{{"x", CaseRng(seed, "toy", i).uniform(-1, 1)}};
+    v.detail = [seed, i] { return Json{{"x", CaseRng(seed, "toy", i).uniform(-1, 1)}}; };
     return v;
   }
 };

@@ -53,38 +53,44 @@ double gamma_n(int n) {
   return nu / (1 - nu);
 }
 
-/// One output's comparison, with everything a reviewer needs to redo it.
+/// One output's comparison, with everything a reviewer needs to redo it. Rendering (to_json) is
+/// deferred: exact hex/decimal output is slow and only the reported samples need it.
 struct OutputCheck {
   std::string name;
   double error_ulps = 0;      ///< |y^ - y| / ulp_F(y)
   double tolerance_ulps = 0;  ///< tol / ulp_F(y)
   bool ok = true;
-  Json detail;  ///< production (hex), reference (decimal), abs/rel error, tol, basis
+  double production = 0;  ///< the production value (float and double convert to double exactly)
+  Ref reference = 0, abs_error = 0, tolerance_abs = 0;
+  const char* basis = "";  ///< how the tolerance was derived (a static string)
+  Json to_json() const {
+    return Json{{"production", reference::to_hex(production)},
+                {"reference", reference::to_decimal(reference, 25)},
+                {"abs_error", reference::to_decimal(abs_error, 4)},
+                {"error_ulps", error_ulps},
+                {"tolerance_abs", reference::to_decimal(tolerance_abs, 4)},
+                {"tolerance_ulps", tolerance_ulps},
+                {"tolerance_basis", basis},
+                {"ok", ok}};
+  }
 };
 
 /// Compares production value `y_hat` with reference `y` under the absolute tolerance
-/// `tol_abs` (>= 0), whose derivation `basis` is stated in words ("gamma_3 * sum|F_i x_i| + ...").
+/// `tol_abs` (>= 0), whose derivation `basis` is stated in words ("gamma_3 sum|F_i x_i| + ...").
 template <typename F>
-OutputCheck check_output(const std::string& name, F y_hat, const Ref& y, const Ref& tol_abs,
-                         const std::string& basis) {
+OutputCheck check_output(const char* name, F y_hat, const Ref& y, const Ref& tol_abs, const char* basis) {
   OutputCheck c;
   c.name = name;
-  const Ref err = abs(Ref(y_hat) - y);
-  const Ref ulp = ulp_of<F>(y);
+  c.reference = y;
+  c.tolerance_abs = tol_abs;
+  c.basis = basis;
+  c.production = static_cast<double>(y_hat);
   const bool finite = std::isfinite(static_cast<double>(y_hat));
-  c.error_ulps = finite ? static_cast<double>(err / ulp) : std::numeric_limits<double>::infinity();
+  c.abs_error = finite ? Ref(abs(Ref(y_hat) - y)) : Ref(0);
+  const Ref ulp = ulp_of<F>(y);
+  c.error_ulps = finite ? static_cast<double>(c.abs_error / ulp) : std::numeric_limits<double>::infinity();
   c.tolerance_ulps = static_cast<double>(tol_abs / ulp);
-  c.ok = finite && err <= tol_abs;
-  const Ref scale = std::max(abs(y), Ref(std::numeric_limits<F>::min()));
-  c.detail = Json{{"production", reference::to_hex(y_hat)},
-                  {"reference", reference::to_decimal(y, 25)},
-                  {"abs_error", reference::to_decimal(err, 4)},
-                  {"rel_error", reference::to_decimal(Ref(err / scale), 4)},
-                  {"error_ulps", c.error_ulps},
-                  {"tolerance_abs", reference::to_decimal(tol_abs, 4)},
-                  {"tolerance_ulps", c.tolerance_ulps},
-                  {"tolerance_basis", basis},
-                  {"ok", c.ok}};
+  c.ok = finite && c.abs_error <= tol_abs;
   return c;
 }
 

@@ -13,6 +13,7 @@
 #ifndef IMSMC_ORACLE_DIFF_HPP
 #define IMSMC_ORACLE_DIFF_HPP
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -30,7 +31,10 @@ const char* verdict_name(Verdict v);
 struct SampleVerdict {
   Verdict verdict = Verdict::kMatch;
   double max_error_ulps = 0;  ///< worst output error in ulps of the production scalar
-  Json detail;                ///< inputs (hex floats), outputs, tolerances, margins
+  double max_error_ratio = 0;  ///< worst output error / its tolerance (> 1 fails)
+  /// Inputs (hex floats), outputs, tolerances, margins. Built only for the samples a summary
+  /// keeps (the worst and the first mismatch): hex and decimal rendering is exact and slow.
+  std::function<Json()> detail;
 };
 
 /// One core at one scalar, e.g. ("pr_sector_discrete", "double").
@@ -42,6 +46,21 @@ class CoreBinding {
   /// Generates case `index` from `seed` and judges it. Must be deterministic and thread-safe.
   virtual SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const = 0;
 };
+
+/// Fills max_error_ulps / max_error_ratio of a verdict from its output checks.
+template <typename Checks>
+void take_worst(SampleVerdict& v, const Checks& checks) {
+  for (const auto& c : checks) {
+    v.max_error_ulps = std::max(v.max_error_ulps, c.error_ulps);
+    if (c.tolerance_ulps > 0) v.max_error_ratio = std::max(v.max_error_ratio, c.error_ulps / c.tolerance_ulps);
+  }
+}
+
+/// The PR-sector bindings (diff_pr_sector.cc). `gain_perturbation_ulps` != 0 moves every
+/// deployed coefficient by that many ulps: a deliberately wrong production, used by the tests
+/// to show that the oracle detects it.
+std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single_precision, int gain_perturbation_ulps = 0);
+std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single_precision, int gain_perturbation_ulps = 0);
 
 /// Every binding, in a fixed order (registered in oracle/src/diff_bindings.cc).
 std::vector<std::unique_ptr<CoreBinding>> make_bindings();
@@ -58,6 +77,7 @@ struct CoreSummary {
   std::string core, scalar;
   std::uint64_t match = 0, boundary = 0, mismatch = 0;
   double max_error_ulps = 0;
+  double max_error_ratio = 0;  ///< worst error/tolerance over match and mismatch samples
   std::uint64_t worst_index = UINT64_MAX;  ///< case index of the worst sample (ties: lowest)
   Json worst_input = nullptr;
   std::uint64_t first_mismatch_index = UINT64_MAX;

@@ -1,0 +1,313 @@
+// Differential bindings of the PR-sector laws (paper 1): production PrSectorDiscrete /
+// PrSectorContinuous at float and double against the reference at Float128, with the
+// production's own (rounded) deployment gains and the reference's high-precision design.
+//
+// Tolerances (u = unit roundoff of F, gamma_n = n u/(1 - n u); N = 2; the reference's own error,
+// below 2^-100 of the term sizes at Float128, is added explicitly as `ref`):
+//   s      : gamma_{N+1} sum_i |S_i x_i|              (N-term dot product; +1 for the rounded S)
+//   delta  : e_d = min(e2/delta, sqrt(e2)) + u (delta + that), e2 = gamma_{N+2} |x|^T |Delta| |x|
+//            (packed quadratic form with rounded Delta; |sqrt a' - sqrt a| <= |a'-a|/sqrt a, <= sqrt|a'-a|)
+//   u (discrete, active)  : gamma_{N+2} sum|F_i x_i| + kappa e_d + gamma_3 kappa delta
+//            (F = (S_d Gamma)^-1 S_d Phi and kappa = Kd/|S_d Gamma| rounded once each)
+//   u (continuous, sigma=1): gamma_{N+1} sum|G_i x_i|, G = (S A + K S)/SB rounded once
+//   u (inactive branch)   : exactly 0
+// Decision margins: |s| - delta with sensitivity e_s + e_d; |s| - alpha delta (continuous) with
+// e_s + alpha e_d + gamma_2 alpha delta. A margin within its sensitivity makes the sample a
+// `boundary` sample: the production may take either branch; its output is then checked against
+// the reference output of the branch it took.
+#include <cmath>
+#include <numbers>
+
+#include "imsmc/oracle/compare.hpp"
+#include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/pr_sector_laws.hpp"
+#include "imsmc/reference/sector_design.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+constexpr std::size_t kN = 2;
+
+std::vector<GainsRecord> records_at_50_digits(const char* spec_text) {
+  reference::ScopedDigits digits(50);
+  return deployment_records(parse_json_exact(spec_text), "");
+}
+
+// Angles theta in [0, pi) where |S v| = sqrt(v^T Delta v), v = (cos, sin): the sector's edges.
+std::vector<double> sector_edges(const double S[2], const double D[2][2], double alpha) {
+  auto f = [&](double t) {
+    const double c = std::cos(t), s = std::sin(t);
+    const double q = D[0][0] * c * c + 2 * D[0][1] * c * s + D[1][1] * s * s;
+    return std::fabs(S[0] * c + S[1] * s) - alpha * std::sqrt(q);
+  };
+  std::vector<double> edges;
+  const int steps = 4096;
+  for (int k = 0; k < steps; ++k) {
+    double a = std::numbers::pi * k / steps, b = std::numbers::pi * (k + 1) / steps;
+    if ((f(a) < 0) == (f(b) < 0)) continue;
+    for (int it = 0; it < 80; ++it) {
+      const double m = 0.5 * (a + b);
+      ((f(m) < 0) == (f(a) < 0) ? a : b) = m;
+    }
+    edges.push_back(0.5 * (a + b));
+  }
+  return edges;
+}
+
+// A state of case `index`: a third inside the sector, a third outside, a third within a tiny
+// angle of an edge (exactly on it, or 2^-20 .. 2^-60 rad away), radius log-uniform in [1e-3, 1e3].
+template <typename F>
+std::array<F, kN> generate_state(CaseRng& rng, std::uint64_t index, const std::vector<double>& edges,
+                                 const double S[2], const double D[2][2], double edge_scale) {
+  double theta = 0;
+  const int region = static_cast<int>(index % 3);
+  if (region == 2 && !edges.empty()) {
+    theta = edges[rng.below(edges.size())] + (rng.below(2) ? std::numbers::pi : 0.0);
+    const std::uint64_t k = rng.below(5);
+    if (k > 0) theta += (rng.below(2) ? 1 : -1) * std::ldexp(rng.uniform(0.5, 1.0), -20 - 10 * static_cast<int>(k - 1));
+  } else {
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      theta = rng.uniform(0, 2 * std::numbers::pi);
+      const double c = std::cos(theta), s = std::sin(theta);
+      const double q = D[0][0] * c * c + 2 * D[0][1] * c * s + D[1][1] * s * s;
+      const double m = std::fabs(S[0] * c + S[1] * s) - edge_scale * std::sqrt(q);
+      if ((region == 0 && m < -1e-3 * std::sqrt(q)) || (region == 1 && m > 1e-3 * std::sqrt(q))) break;
+    }
+  }
+  const double r = std::pow(10.0, rng.uniform(-3, 3));
+  return {static_cast<F>(r * std::cos(theta)), static_cast<F>(r * std::sin(theta))};
+}
+
+template <typename F>
+Json hex_state(const std::array<F, kN>& x) {
+  return Json::array({reference::to_hex(x[0]), reference::to_hex(x[1])});
+}
+
+// Bounds shared by both laws; see the file comment.
+template <typename F>
+struct SectorBounds {
+  Ref e_s, e_d, ref;
+};
+
+template <typename F>
+SectorBounds<F> sector_bounds(const reference::RowVec<Ref>& S, const reference::Mat<Ref>& Delta,
+                              const reference::Vec<Ref>& x, const Ref& delta) {
+  const Ref u = Ref(unit_roundoff_of<F>());
+  Ref s_terms = 0, quad = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    s_terms += abs(S(i) * x(i));
+    for (Eigen::Index j = 0; j < x.size(); ++j) quad += abs(x(i) * Delta(i, j) * x(j));
+  }
+  const Ref e2 = Ref(gamma_n<F>(kN + 2)) * quad;
+  const Ref lin = delta > 0 ? Ref(e2 / delta) : Ref(sqrt(e2));
+  const Ref sq = sqrt(e2);
+  const Ref e_root = lin < sq ? lin : sq;
+  SectorBounds<F> b;
+  b.e_s = Ref(gamma_n<F>(kN + 1)) * s_terms;
+  b.e_d = e_root + u * (delta + e_root);
+  b.ref = ldexp(Ref(1), -100) * (s_terms + sqrt(quad));
+  return b;
+}
+
+// Moves x by k ulps (k may be negative); 0 leaves it.
+template <typename F>
+F nudge(F x, int k) {
+  for (int i = 0; i < k; ++i) x = std::nextafter(x, std::numeric_limits<F>::infinity());
+  for (int i = 0; i > k; --i) x = std::nextafter(x, -std::numeric_limits<F>::infinity());
+  return x;
+}
+
+template <typename F>
+class DiscreteSectorBinding final : public CoreBinding {
+ public:
+  explicit DiscreteSectorBinding(int perturb = 0) {
+    gains_ = discrete_sector_gains<F, kN>(records_at_50_digits(kPaper1DiscreteSpec)[0]);
+    for (std::size_t i = 0; i < kN; ++i) {
+      gains_.S_d[i] = nudge(gains_.S_d[i], perturb);
+      gains_.F[i] = nudge(gains_.F[i], perturb);
+    }
+    gains_.kd_over_abs_sg = nudge(gains_.kd_over_abs_sg, perturb);
+    design_ = reference::design_discrete_sector(
+        read_discrete_sector_spec<Ref>(parse_json_exact(kPaper1DiscreteSpec)));
+    F_exact_ = design_.S * design_.Phi / design_.SGamma;
+    kappa_ = design_.spec.Kd / abs(design_.SGamma);
+    for (int i = 0; i < 2; ++i) {
+      S_[i] = static_cast<double>(design_.S(i));
+      for (int j = 0; j < 2; ++j) D_[i][j] = static_cast<double>(design_.Delta(i, j));
+    }
+    edges_ = sector_edges(S_, D_, 1.0);
+  }
+  std::string core() const override { return "pr_sector_discrete"; }
+  std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
+
+  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
+    CaseRng rng(seed, core(), index);
+    const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, 1.0);
+    production::PrSectorDiscrete<F, kN> law(gains_);
+    const auto out = law.step(x);
+    reference::Vec<Ref> xr(2);
+    xr << Ref(x[0]), Ref(x[1]);
+    const auto ref = reference::pr_sector_discrete_step(design_, xr);
+    const SectorBounds<F> b = sector_bounds<F>(design_.S, design_.Delta, xr, ref.delta);
+    const DecisionMargin decision{"in_sector: |s| - delta", ref.margin_sector, b.e_s + b.e_d};
+
+    // The reference output of the branch the production took (both are reported at a boundary).
+    const bool prod_active = out.active;
+    const bool ref_active = ref.sigma == 1;
+    Ref u_branch = 0, u_tol = b.ref;
+    const char* u_basis = "inactive branch: exactly 0";
+    if (prod_active) {
+      const Ref sgn = ref.s > 0 ? Ref(1) : Ref(-1);
+      u_branch = -((F_exact_ * xr).value() + kappa_ * sgn * ref.delta);
+      Ref f_terms = 0;
+      for (int i = 0; i < 2; ++i) f_terms += abs(F_exact_(i) * xr(i));
+      u_tol += Ref(gamma_n<F>(kN + 2)) * f_terms + kappa_ * b.e_d + Ref(gamma_n<F>(3)) * kappa_ * ref.delta;
+      u_basis = "gamma_4 sum|F_i x_i| + kappa e_d + gamma_3 kappa delta";
+    }
+    std::vector<OutputCheck> checks = {
+        check_output<F>("s", out.s, ref.s, b.e_s + b.ref, "gamma_3 sum|S_i x_i|"),
+        check_output<F>("delta", out.delta, ref.delta, b.e_d + b.ref, "sqrt bound of gamma_4 |x|^T|Delta||x|"),
+        check_output<F>("u", out.u, u_branch, u_tol, u_basis)};
+    SampleVerdict v;
+    bool ok = out.status == production::Status::kOk;
+    for (const OutputCheck& c : checks) ok = ok && c.ok;
+    take_worst(v, checks);
+    const bool same_branch = prod_active == ref_active;
+    if (!ok) {
+      v.verdict = Verdict::kMismatch;
+    } else if (decision.near_boundary()) {
+      v.verdict = Verdict::kBoundary;
+    } else {
+      v.verdict = same_branch ? Verdict::kMatch : Verdict::kMismatch;
+    }
+    v.detail = [x, checks, decision, prod_active, ref_active, status = out.status] {
+      Json outputs = Json::object();
+      for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
+      return Json{{"x", hex_state(x)},
+                  {"outputs", outputs},
+                  {"decision", decision.to_json()},
+                  {"production_active", prod_active},
+                  {"reference_active", ref_active},
+                  {"status", production::to_string(status)}};
+    };
+    return v;
+  }
+
+ private:
+  production::PrSectorDiscreteGains<F, kN> gains_{};
+  reference::DiscreteSectorDesign<Ref> design_;
+  reference::RowVec<Ref> F_exact_;
+  Ref kappa_;
+  double S_[2], D_[2][2];
+  std::vector<double> edges_;
+};
+
+template <typename F>
+class ContinuousSectorBinding final : public CoreBinding {
+ public:
+  explicit ContinuousSectorBinding(int perturb = 0) {
+    gains_ = continuous_sector_gains<F, kN>(records_at_50_digits(kPaper1ContinuousCertifiedSpec)[0]);
+    for (std::size_t i = 0; i < kN; ++i) {
+      gains_.S[i] = nudge(gains_.S[i], perturb);
+      gains_.G[i] = nudge(gains_.G[i], perturb);
+    }
+    design_ = reference::design_continuous_sector(
+        read_continuous_sector_spec<Ref>(parse_json_exact(kPaper1ContinuousCertifiedSpec)));
+    G_exact_ = (design_.S * design_.spec.A + design_.spec.K * design_.S) / design_.SB;
+    for (int i = 0; i < 2; ++i) {
+      S_[i] = static_cast<double>(design_.S(i));
+      for (int j = 0; j < 2; ++j) D_[i][j] = static_cast<double>(design_.Delta(i, j));
+    }
+    const double alpha = static_cast<double>(design_.spec.alpha);
+    edges_ = sector_edges(S_, D_, 1.0);
+    for (double e : sector_edges(S_, D_, alpha)) edges_.push_back(e);
+  }
+  std::string core() const override { return "pr_sector_continuous"; }
+  std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
+
+  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
+    CaseRng rng(seed, core(), index);
+    const int sigma_prev = static_cast<int>(rng.below(2));
+    // Inside/outside relative to the outer edge or the inner edge, alternately.
+    const double edge_scale = (index / 3) % 2 == 0 ? 1.0 : static_cast<double>(design_.spec.alpha);
+    const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, edge_scale);
+    production::PrSectorContinuous<F, kN> law(gains_);
+    law.set_sigma(sigma_prev == 1);
+    const auto out = law.step(x);
+    reference::Vec<Ref> xr(2);
+    xr << Ref(x[0]), Ref(x[1]);
+    const auto ref = reference::pr_sector_continuous_step(design_, xr, sigma_prev);
+    const SectorBounds<F> b = sector_bounds<F>(design_.S, design_.Delta, xr, ref.delta);
+    const Ref alpha = design_.spec.alpha;
+    const DecisionMargin outer{"outside S: |s| - delta", ref.margin_sector, b.e_s + b.e_d};
+    const DecisionMargin inner{"outside S_i: |s| - alpha delta", ref.margin_inner,
+                               b.e_s + alpha * b.e_d + Ref(gamma_n<F>(2)) * alpha * ref.delta};
+    const bool prod_sigma = out.sigma;
+    Ref u_branch = 0, u_tol = b.ref;
+    const char* u_basis = "sigma = 0: exactly 0";
+    if (prod_sigma) {
+      u_branch = -(G_exact_ * xr).value();
+      Ref g_terms = 0;
+      for (int i = 0; i < 2; ++i) g_terms += abs(G_exact_(i) * xr(i));
+      u_tol += Ref(gamma_n<F>(kN + 1)) * g_terms;
+      u_basis = "gamma_3 sum|G_i x_i|";
+    }
+    std::vector<OutputCheck> checks = {
+        check_output<F>("s", out.s, ref.s, b.e_s + b.ref, "gamma_3 sum|S_i x_i|"),
+        check_output<F>("delta", out.delta, ref.delta, b.e_d + b.ref, "sqrt bound of gamma_4 |x|^T|Delta||x|"),
+        check_output<F>("u", out.u, u_branch, u_tol, u_basis)};
+    SampleVerdict v;
+    bool ok = out.status == production::Status::kOk;
+    for (const OutputCheck& c : checks) ok = ok && c.ok;
+    take_worst(v, checks);
+    const bool same = prod_sigma == (ref.sigma == 1) &&
+                      static_cast<int>(out.region) == static_cast<int>(ref.region);
+    const bool near = outer.near_boundary() || inner.near_boundary();
+    v.verdict = !ok ? Verdict::kMismatch : (near ? Verdict::kBoundary : (same ? Verdict::kMatch : Verdict::kMismatch));
+    v.detail = [x, checks, outer, inner, sigma_prev, prod_sigma, ref_sigma = ref.sigma,
+                ref_region = reference::sector_region_name(ref.region), status = out.status] {
+      Json outputs = Json::object();
+      for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
+      return Json{{"x", hex_state(x)},
+                  {"sigma_prev", sigma_prev},
+                  {"outputs", outputs},
+                  {"decisions", Json::array({outer.to_json(), inner.to_json()})},
+                  {"production_sigma", prod_sigma},
+                  {"reference_sigma", ref_sigma},
+                  {"reference_region", ref_region},
+                  {"status", production::to_string(status)}};
+    };
+    return v;
+  }
+
+ private:
+  production::PrSectorContinuousGains<F, kN> gains_{};
+  reference::ContinuousSectorDesign<Ref> design_;
+  reference::RowVec<Ref> G_exact_;
+  double S_[2], D_[2][2];
+  std::vector<double> edges_;
+};
+
+}  // namespace
+
+std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single, int perturb) {
+  if (single) return std::make_unique<DiscreteSectorBinding<float>>(perturb);
+  return std::make_unique<DiscreteSectorBinding<double>>(perturb);
+}
+
+std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single, int perturb) {
+  if (single) return std::make_unique<ContinuousSectorBinding<float>>(perturb);
+  return std::make_unique<ContinuousSectorBinding<double>>(perturb);
+}
+
+void add_pr_sector_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings) {
+  bindings.push_back(std::make_unique<DiscreteSectorBinding<float>>());
+  bindings.push_back(std::make_unique<DiscreteSectorBinding<double>>());
+  bindings.push_back(std::make_unique<ContinuousSectorBinding<float>>());
+  bindings.push_back(std::make_unique<ContinuousSectorBinding<double>>());
+}
+
+}  // namespace imsmc::oracle

@@ -1,0 +1,52 @@
+// Differential campaigns of the PR-sector cores (oracle/src/diff_pr_sector.cc): the production
+// passes against the reference with the derived tolerances, boundary samples are recognised, and
+// a deliberately wrong production (gains moved by 4096 ulps, a 1e-12 / 2.4e-4 relative error in
+// double / float) is caught. Inputs are generated; expectations are properties, not pasted values.
+#include <gtest/gtest.h>
+
+#include "imsmc/oracle/diff.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed) {
+  std::vector<std::unique_ptr<CoreBinding>> list;
+  list.push_back(std::move(b));
+  return run_campaign(list, "all", cases, seed, Shard{0, 1}, 2, {});
+}
+
+class SectorCampaign : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
+
+TEST_P(SectorCampaign, ProductionMatchesTheReference) {
+  const auto [discrete, single] = GetParam();
+  auto b = discrete ? make_pr_sector_discrete_binding(single) : make_pr_sector_continuous_binding(single);
+  const CampaignSummary s = campaign(std::move(b), 6000, 11);
+  const CoreSummary& r = s.results.at(0);
+  EXPECT_EQ(r.mismatch, 0u) << r.first_mismatch.dump(1);
+  EXPECT_GT(r.match, 3000u);
+  EXPECT_GT(r.boundary, 0u) << "the generator targets the sector edges; some must be within rounding";
+  EXPECT_LE(r.max_error_ratio, 1.0);
+  EXPECT_GT(r.max_error_ratio, 0.0);
+}
+
+TEST_P(SectorCampaign, AWrongProductionIsCaught) {
+  const auto [discrete, single] = GetParam();
+  auto b = discrete ? make_pr_sector_discrete_binding(single, 4096) : make_pr_sector_continuous_binding(single, 4096);
+  const CampaignSummary s = campaign(std::move(b), 600, 12);
+  const CoreSummary& r = s.results.at(0);
+  EXPECT_GT(r.mismatch, 0u);
+  ASSERT_TRUE(r.first_mismatch.is_object());
+  EXPECT_TRUE(r.first_mismatch.contains("x"));
+  EXPECT_TRUE(r.first_mismatch.contains("outputs"));
+  EXPECT_GT(r.max_error_ratio, 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cores, SectorCampaign,
+                         ::testing::Combine(::testing::Bool(), ::testing::Bool()),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param) ? "discrete" : "continuous") +
+                                  (std::get<1>(info.param) ? "_float" : "_double");
+                         });
+
+}  // namespace
+}  // namespace imsmc::oracle
