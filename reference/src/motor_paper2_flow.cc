@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/scalar.hpp"
 
@@ -13,6 +15,9 @@ namespace imsmc::reference {
 namespace {
 
 enum Component : int { kOmega = 0, kPsiA, kPsiB, kIA, kIB, kTheta, kCount };
+
+/// Far beyond any physical state: a 1 ms sample takes 1 step, 10 ms about 7.
+constexpr std::size_t kMaxSteps = 1000000;
 
 }  // namespace
 
@@ -92,7 +97,14 @@ MotorState2<T> paper2_continuous_flow(const MotorParams<T>& m, const T& Ts,
       for (int k = N - 1; k >= 0; --k) acc = acc * h + cf[i][k];
       x[i] = acc;
     }
-    t = (h == remaining) ? Ts : t + h;
+    const T t_next = (h == remaining) ? Ts : T(t + h);
+    // A step that cannot advance time (state so large that the series radius underflows the
+    // time resolution) would loop for ever: report it instead.
+    if (!(t_next > t) || steps >= kMaxSteps) {
+      throw NumericalError("paper2_continuous_flow: Taylor step size underflow at t = " +
+                           std::to_string(static_cast<double>(t)) + " s");
+    }
+    t = t_next;
     ++steps;
   }
   if (stats != nullptr) {

@@ -76,6 +76,7 @@ struct FlowStats {
 /// per step (u = 2^-p the unit roundoff, max-norm of the state with floor 1). At 50 digits this is
 /// a per-sample relative error far below 1e-30 (tests/models compare it with an independent
 /// RKF78 integration). @pre motor validated, Ts > 0.
+/// @throws NumericalError if the step size underflows (states far outside any physical range).
 template <typename T>
 MotorState2<T> paper2_continuous_flow(const MotorParams<T>& motor, const T& Ts,
                                       const MotorState2<T>& x, const Voltage2<T>& u, const T& TL,
