@@ -61,6 +61,9 @@ HybridResult<T> integrate_hybrid(const HybridSystem<T>& system, const Vec<T>& x0
   const T time_tol = options.time_tol.has_value()
                          ? *options.time_tol
                          : T(8) * unit_roundoff<T>() * max(max(T(abs(t0)), T(abs(t1))), T(1e-300));
+  if (!(options.max_step > 0)) {
+    throw InputError("out_of_range", "max_step", "hybrid integration needs max_step > 0");
+  }
   HybridResult<T> result{x0, mode0, {}};
   Vec<T>& x = result.x;
   int& mode = result.mode;
@@ -70,7 +73,11 @@ HybridResult<T> integrate_hybrid(const HybridSystem<T>& system, const Vec<T>& x0
     const T remaining = t1 - t;
     const bool last = !(options.max_step < remaining);
     const T dt = last ? remaining : options.max_step;
-    const T t_next = last ? t1 : t + dt;
+    const T t_next = last ? t1 : T(t + dt);
+    if (!(t_next > t)) {
+      throw NumericalError("integrate_hybrid: max_step below the time resolution at t = " +
+                           std::to_string(static_cast<double>(t)));
+    }
     Vec<T> x_next = system.flow(x, mode, t, dt);
     const T g_next = system.guard(x_next, mode, t_next);
     const bool crossed = g_prev != 0 && (g_next == 0 || sign_of(g_next) != sign_of(g_prev));

@@ -46,7 +46,7 @@ struct HybridSystem {
 
 template <typename T>
 struct HybridOptions {
-  T max_step;                    ///< longest step over which a sign change is looked for [s]
+  T max_step{};                  ///< longest step (> 0) over which a sign change is looked for [s]
   std::optional<T> time_tol;     ///< event-time bracket width; default 8 u max(|t0|, |t1|)
   std::size_t max_events = 100000;  ///< guards against Zeno behaviour (NumericalError beyond)
 };
@@ -71,7 +71,9 @@ struct HybridResult {
 /// every event. An event is a sign change of the guard between the ends of a step (the guard
 /// reaching exactly 0 counts); a guard that starts at exactly 0 arms on its first non-zero value.
 /// Sign changes that cancel within one max_step are not seen: choose max_step below the
-/// shortest interval between events. @throws NumericalError after max_events events.
+/// shortest interval between events.
+/// @throws InputError("out_of_range", "max_step") unless max_step > 0;
+///         NumericalError after max_events events or when t + max_step rounds to t.
 template <typename T>
 HybridResult<T> integrate_hybrid(const HybridSystem<T>& system, const Vec<T>& x0, int mode0,
                                  const T& t0, const T& t1, const HybridOptions<T>& options);
