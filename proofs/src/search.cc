@@ -68,7 +68,7 @@ std::vector<LVec> directions(Eigen::Index n) {
   } else {
     std::mt19937_64 rng(20261212);
     std::normal_distribution<double> normal;
-    for (int k = 0; k < 20000; ++k) {
+    for (int k = 0; k < 4000; ++k) {
       LVec v(n);
       for (Eigen::Index i = 0; i < n; ++i) v(i) = normal(rng);
       out.push_back(v / v.norm());
@@ -138,8 +138,32 @@ std::vector<Vector> propose_cone_counterexamples(const Matrix& M, const Matrix& 
   const detail::LMat Ml = to_long_double(M), Hl = to_long_double(H);
   const Eigen::Index n = Ml.rows();
   std::vector<detail::LVec> candidates = detail::directions(n);
-  for (long double tau : {0.0L, 0.5L, 1.0L, 2.0L, 10.0L, 1e3L}) {
+  // At the dual optimum tau*, the top eigenvector of M - tau* H lies on the cone's boundary
+  // where x^T M x is largest (S-lemma complementarity); add it and a few other taus.
+  const long double tau_star = detail::minimise_lambda_max(Ml, Hl);
+  for (long double tau : {tau_star, tau_star * (1 - 1e-6L), tau_star * (1 + 1e-6L), 0.0L, 0.5L,
+                          1.0L, 2.0L, 10.0L, 1e3L}) {
     for (const auto& v : detail::eigenvectors(Ml - tau * Hl)) candidates.push_back(v);
+  }
+  // Thin cones: from each candidate v with v^T M v > 0, walk along x(c) = v + c u, u the most
+  // negative eigenvector of H, to where the quadratic h(c) = x(c)^T H x(c) crosses zero, and
+  // step just past each crossing into the cone (M's sign is kept by continuity if it is
+  // positive on the boundary).
+  const detail::LVec inward = detail::eigenvectors(-Hl).front();
+  const long double huu = inward.dot(Hl * inward);
+  const std::size_t raw = candidates.size();
+  for (std::size_t k = 0; k < raw && huu < 0; ++k) {
+    const detail::LVec v = candidates[k] / candidates[k].norm();
+    const long double hvv = v.dot(Hl * v), hvu = v.dot(Hl * inward);
+    if (hvv <= 0 || v.dot(Ml * v) <= 0) continue;  // already inside, or no use
+    const long double disc = hvu * hvu - hvv * huu;
+    if (disc < 0) continue;
+    for (long double root : {(-hvu + std::sqrt(disc)) / huu, (-hvu - std::sqrt(disc)) / huu}) {
+      for (long double past : {1e-12L, 1e-9L, 1e-6L, 1e-3L}) {
+        candidates.push_back(v + (root + past * (std::fabs(root) + 1) *
+                                             (root >= 0 ? 1 : -1)) * inward);
+      }
+    }
   }
   // Keep directions strictly inside the cone (so rounding to double keeps them inside) with a
   // positive value of the form, most positive first (relative to |x|^2 and the scale of M).
@@ -148,7 +172,7 @@ std::vector<Vector> propose_cone_counterexamples(const Matrix& M, const Matrix& 
   for (auto v : candidates) {
     v /= v.norm();
     const long double h = v.dot(Hl * v), m = v.dot(Ml * v);
-    if (h < -1e-12L * scale && m > 0) kept.emplace_back(m, v);
+    if (h < -1e-15L * scale && m > 1e-15L * scale) kept.emplace_back(m, v);
   }
   std::sort(kept.begin(), kept.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });

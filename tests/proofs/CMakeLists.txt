@@ -12,3 +12,7 @@ imsmc_add_test(NAME proofs_obligation_tests
   SOURCES obligations_test.cc
   LIBS imsmc_proofs
   LABELS proof unit)
+imsmc_add_test(NAME proofs_obligation_property_tests
+  SOURCES obligations_property_test.cc
+  LIBS imsmc_proofs
+  LABELS proof property)

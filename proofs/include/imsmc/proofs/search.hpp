@@ -19,11 +19,13 @@ namespace imsmc::proofs::search {
 std::vector<Rational> propose_multipliers(const Matrix& M, const Matrix& H);
 
 /// Candidate states x (rational, from doubles) with x^T H x <= 0 and x^T M x > 0, most violating
-/// first: eigenvectors of M - tau H for a grid of tau, and a deterministic sample of directions
-/// (an angle grid in 2-D, a fixed-seed sphere sample otherwise), keeping those strictly inside
-/// the cone. `limit` bounds the number returned.
+/// first: eigenvectors of M - tau H (at the minimiser tau* of lambda_max and a grid of tau), a
+/// deterministic sample of directions (an angle grid in 2-D, a fixed-seed sphere sample
+/// otherwise), and each of these moved along H's most negative eigenvector to just past the
+/// cone's boundary (thin cones); only points strictly inside the cone are kept. `limit`
+/// bounds the number returned.
 std::vector<Vector> propose_cone_counterexamples(const Matrix& M, const Matrix& H,
-                                                 std::size_t limit = 8);
+                                                 std::size_t limit = 32);
 
 /// Smallest c >= 0 (approximately, long double) with c W + N > 0, i.e. max(0, -lambda_min(N, W))
 /// for W > 0: the generalized eigenvalue problem N v = lambda W v. Used to propose K0 in (40).
