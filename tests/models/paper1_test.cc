@@ -1,7 +1,9 @@
 // Paper 1 models: exact ZOH of the position model (6), consistency of the dq model (1) with the
-// field-orientation relations (2)-(4) and the corrected eq. (5), and the PI current loops.
+// field-orientation relations (2)-(4) and the corrected eq. (5), the PI current loops, and the
+// Clarke/Park transforms shared with paper 2.
 #include <gtest/gtest.h>
 
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 
 #include "imsmc/reference/expm.hpp"
@@ -9,6 +11,7 @@
 #include "imsmc/reference/motor_paper1.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "imsmc/reference/transforms.hpp"
 #include "support/compare.hpp"
 
 namespace {
@@ -150,6 +153,46 @@ TEST(Paper1CurrentLoops, QCurrentStepFollowsTheFirstOrderClosedForm) {
   EXPECT_TRUE(imsmc::test::rel_close(x(3), 1.5 * (1 - std::exp(-omega_c * t_end)), 1e-9, 1.0, "i_qs"));
   EXPECT_TRUE(imsmc::test::rel_close(x(2), refs.i_ds, 1e-9, 1.0, "i_ds"));
   EXPECT_GT(x(4), 0.0);  // the motor started turning
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Transforms, ClarkeParkRoundTripsAndInvariances) {
+  // Closed forms: a balanced set A cos(wt - k 2pi/3) maps (amplitude-invariant) to the vector
+  // A (cos wt, sin wt); the power-invariant map preserves v.i; Park by the vector's own angle
+  // gives (A, 0); rotations compose. All exact in real arithmetic; at 50 digits each side is a
+  // few roundings of O(1) terms plus cos/sin: tolerance 64 u absolute.
+  using R = Mp50;
+  using namespace imsmc::reference;
+  const R tol = R(64) * unit_roundoff<R>();
+  const R pi = boost::math::constants::pi<R>();
+  const R A = dec<R>("1.7"), wt = dec<R>("0.65");
+  const ThreePhase<R> abc{A * cos(wt), A * cos(wt - 2 * pi / 3), A * cos(wt + 2 * pi / 3)};
+  const Planar<R> ab = clarke_amplitude_invariant(abc);
+  EXPECT_LE(abs(ab.x - A * cos(wt)), tol);
+  EXPECT_LE(abs(ab.y - A * sin(wt)), tol);
+  const ThreePhase<R> back = inverse_clarke_amplitude_invariant(ab);
+  EXPECT_LE(abs(back.a - abc.a) + abs(back.b - abc.b) + abs(back.c - abc.c), tol);
+  const Planar<R> dq = park(ab, wt);
+  EXPECT_LE(abs(dq.x - A), tol);
+  EXPECT_LE(abs(dq.y), tol);
+  const Planar<R> ab2 = inverse_park(dq, wt);
+  EXPECT_LE(abs(ab2.x - ab.x) + abs(ab2.y - ab.y), tol);
+  // Power invariance: v_abc . i_abc = v_ab . i_ab for zero-sequence-free sets.
+  const ThreePhase<R> iabc{dec<R>("0.3"), dec<R>("-1.1"), dec<R>("0.8")};
+  const Planar<R> v = clarke_power_invariant(abc), i = clarke_power_invariant(iabc);
+  EXPECT_LE(abs(abc.a * iabc.a + abc.b * iabc.b + abc.c * iabc.c - (v.x * i.x + v.y * i.y)), tol);
+  const ThreePhase<R> iback = inverse_clarke_power_invariant(i);
+  EXPECT_LE(abs(iback.a - iabc.a) + abs(iback.b - iabc.b) + abs(iback.c - iabc.c), tol);
+  // Rotations: R(a) R(b) = R(a + b), R(pi/2) = J exactly as rotate_quarter, v^T J w.
+  const Planar<R> w{dec<R>("0.2"), dec<R>("-0.9")};
+  const Planar<R> r1 = rotate(rotate(w, dec<R>("0.4")), dec<R>("1.1")), r2 = rotate(w, dec<R>("1.5"));
+  EXPECT_LE(abs(r1.x - r2.x) + abs(r1.y - r2.y), tol);
+  const Planar<R> jq = rotate_quarter(w), jr = rotate(w, R(pi / 2));
+  EXPECT_LE(abs(jq.x - jr.x) + abs(jq.y - jr.y), tol);
+  EXPECT_EQ(cross_J(Planar<R>{R(2), R(3)}, Planar<R>{R(5), R(7)}), R(3 * 5 - 2 * 7));
 }
 
 }  // namespace
