@@ -2,8 +2,9 @@
 //   step/<core>/<impl>     one step on inputs prepared outside the timed loop (1024 samples
 //                          cycled), DoNotOptimize on every output, counter allocs_per_step;
 //   latency/<core>/<impl>  p50/p99/max [ns] of each step over 10^6 consecutive steps of a
-//                          closed loop (steady_clock around each step; timer_ns is the cost of
-//                          an empty timed region, included in the figures).
+//                          closed loop (lfence+rdtsc around each step, calibrated to ns;
+//                          timer_ns is the cost of an empty timed region, included in the
+//                          figures; max includes any preemption of the process).
 // cores: pr_sector_discrete, pr_sector_continuous, block_control, flux_load_observer,
 // motor_discrete; impls: production_float, production_double, baseline_eigen_dynamic.
 // (reference_float128 / reference_mp50 join when the reference laws exist.)
@@ -13,10 +14,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <random>
 #include <vector>
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#define IMSMC_BENCH_HAVE_TSC 1
+#endif
 
 #include "baseline_eigen_dynamic.hpp"
 #include "imsmc/production.hpp"
@@ -279,43 +285,70 @@ void bm_step(benchmark::State& state) {
 // ---- latency/<core>/<impl>: 10^6 consecutive closed-loop steps -------------------------------
 constexpr int kLatencySteps = 1000000;
 
-double timer_overhead_ns() {
+/// Per-step timer: the time-stamp counter (lfence-serialised rdtsc, calibrated against
+/// steady_clock) where available, else steady_clock. Returns raw ticks; ns_per_tick converts.
+inline std::uint64_t ticks() {
+#ifdef IMSMC_BENCH_HAVE_TSC
+  _mm_lfence();
+  const std::uint64_t t = __rdtsc();
+  _mm_lfence();
+  return t;
+#else
+  return static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+}
+double ns_per_tick() {
+#ifdef IMSMC_BENCH_HAVE_TSC
   using clock = std::chrono::steady_clock;
+  const auto c0 = clock::now();
+  const std::uint64_t t0 = ticks();
+  while (clock::now() - c0 < std::chrono::milliseconds(20)) {
+  }
+  const auto c1 = clock::now();
+  const std::uint64_t t1 = ticks();
+  return std::chrono::duration<double, std::nano>(c1 - c0).count() / static_cast<double>(t1 - t0);
+#else
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::duration(1)).count();
+#endif
+}
+
+double timer_overhead_ns(double npt) {
   std::vector<double> d(10000);
   for (auto& x : d) {
-    const auto t0 = clock::now();
-    const auto t1 = clock::now();
-    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    const std::uint64_t t0 = ticks();
+    const std::uint64_t t1 = ticks();
+    x = static_cast<double>(t1 - t0) * npt;
   }
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
 
-void report(benchmark::State& state, std::vector<double>& ns) {
+void report(benchmark::State& state, std::vector<double>& ns, double npt) {
+  for (auto& x : ns) x *= npt;  // ticks -> ns
   std::sort(ns.begin(), ns.end());
   state.counters["p50_ns"] = ns[ns.size() / 2];
   state.counters["p99_ns"] = ns[static_cast<std::size_t>(0.99 * static_cast<double>(ns.size()))];
   state.counters["max_ns"] = ns.back();
-  state.counters["timer_ns"] = timer_overhead_ns();
+  state.counters["timer_ns"] = timer_overhead_ns(npt);
   state.counters["steps"] = static_cast<double>(ns.size());
 }
 
 /// Times `timed()` once per step of a closed loop `loop(timed)`; the loop drives the plant.
 template <typename Loop>
 void bm_latency(benchmark::State& state, Loop loop) {
-  using clock = std::chrono::steady_clock;
   std::vector<double> ns(kLatencySteps);
+  const double npt = ns_per_tick();
   for (auto _ : state) {
     loop([&](int k, auto&& fn) {
-      const auto t0 = clock::now();
+      const std::uint64_t t0 = ticks();
       auto out = fn();
-      const auto t1 = clock::now();
+      const std::uint64_t t1 = ticks();
       benchmark::DoNotOptimize(out);
-      ns[static_cast<std::size_t>(k)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+      ns[static_cast<std::size_t>(k)] = static_cast<double>(t1 - t0);
       return out;
     });
   }
-  report(state, ns);
+  report(state, ns, npt);
 }
 
 /// Paper-1 position loop (discrete or sampled continuous law) on the exact ZOH plant; the pi
