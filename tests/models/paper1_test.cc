@@ -9,6 +9,7 @@
 #include "imsmc/reference/expm.hpp"
 #include "imsmc/reference/integrate.hpp"
 #include "imsmc/reference/motor_paper1.hpp"
+#include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "imsmc/reference/transforms.hpp"
@@ -193,6 +194,42 @@ TEST(Transforms, ClarkeParkRoundTripsAndInvariances) {
   const Planar<R> jq = rotate_quarter(w), jr = rotate(w, R(pi / 2));
   EXPECT_LE(abs(jq.x - jr.x) + abs(jq.y - jr.y), tol);
   EXPECT_EQ(cross_J(Planar<R>{R(2), R(3)}, Planar<R>{R(5), R(7)}), R(3 * 5 - 2 * 7));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CrossModel, Paper1DqModelIsPaper2ModelInARotatingFrame) {
+  // Two independent transcriptions of the same machine: paper 1's dq model (1) (sigma
+  // dimensionless, gamma') and paper 2's alpha-beta model (sigma an inductance, beta, gamma).
+  // With f = 0, a vector in the frame at angle theta_s obeys d/dt x_dq = R(-theta_s) dx_ab/dt -
+  // omega_s J x_dq, so the flux and current derivatives must agree; the torque differs by the
+  // Park scaling: paper 2's mu carries 3/2 (formulas.md item 1). Terms are <= ~1e4 (i' up to
+  // gamma |i| + |u|/sigma), evaluated in a few roundings each: tolerance 1e4 * 64 u.
+  using R = Mp50;
+  using namespace imsmc::reference;
+  const auto m = machine<R>("0");
+  const R theta_s = dec<R>("0.83"), omega_s = dec<R>("250.5"), TL = dec<R>("0.4");
+  const MotorState2<R> x2{dec<R>("120.5"), dec<R>("0.31"), dec<R>("-0.42"), dec<R>("3.3"), dec<R>("-4.1"), dec<R>("1.2")};
+  const Voltage2<R> u2{dec<R>("210"), dec<R>("-95")};
+  const auto d2 = paper2_continuous_rhs(m, x2, u2, TL);
+  auto to_dq = [&theta_s](const R& a, const R& b) { return park(Planar<R>{a, b}, theta_s); };
+  const auto psi = to_dq(x2.psi_alpha, x2.psi_beta), cur = to_dq(x2.i_alpha, x2.i_beta), v = to_dq(u2.u_alpha, u2.u_beta);
+  const MotorState1<R> x1{psi.x, psi.y, cur.x, cur.y, x2.omega, x2.theta};
+  const auto d1 = paper1_dq_rhs(m, x1, VoltageDq<R>{v.x, v.y}, omega_s, TL);
+  auto expected = [&](const R& da, const R& db, const Planar<R>& x_dq) {
+    const Planar<R> r = park(Planar<R>{da, db}, theta_s);
+    return Planar<R>{r.x + omega_s * x_dq.y, r.y - omega_s * x_dq.x};  // - omega_s J x_dq
+  };
+  const Planar<R> dpsi = expected(d2.psi_alpha, d2.psi_beta, psi), di = expected(d2.i_alpha, d2.i_beta, cur);
+  const R tol = R(640000) * unit_roundoff<R>();
+  EXPECT_LE(abs(d1.psi_dr - dpsi.x), tol);
+  EXPECT_LE(abs(d1.psi_qr - dpsi.y), tol);
+  EXPECT_LE(abs(d1.i_ds - di.x), tol);
+  EXPECT_LE(abs(d1.i_qs - di.y), tol);
+  EXPECT_LE(abs((d1.omega_m + TL / m.J) - R(2) / R(3) * (d2.omega + TL / m.J)), tol);
+  EXPECT_EQ(d1.theta_m, d2.theta);
 }
 
 }  // namespace
