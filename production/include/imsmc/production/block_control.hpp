@@ -72,19 +72,23 @@ class BlockControl {
     const Gains& g = gains_;
     const T w = in.omega, ia = in.i_alpha, ib = in.i_beta, pa = in.psi_alpha, pb = in.psi_beta;
 
-    // 2: Im_hat_{k+1}; i2 = |i|^2 (2 products + 1 sum), im = sqrt(i2), imh_next (3 ops).
+    // 2: Im_hat_{k+1}. E(i2) <= gamma_2 i2; E(sqrt i2) <= (gamma_2/2 + u) |i|;
+    //    E(imh_next) <= gamma_3 (|imh| + g |i| + g |imh|) + g E(|i|).
     const T i2 = ia * ia + ib * ib;
     const T imh_next = im_hat_ + g.g * (std::sqrt(i2) - im_hat_);
-    // 3: tau = i^T J Psi = i_b psi_a - i_a psi_b (2 products, 1 difference).
+    // 3: tau = i^T J Psi = i_b psi_a - i_a psi_b: E(tau) <= gamma_2 (|i_b psi_a| + |i_a psi_b|).
     const T tau = ib * pa - ia * pb;
-    // 4: omega_{k+1} = (w + c1 tau) - (T/J) TL.
+    // 4: omega_{k+1} = (w + c1 tau) - (T/J) TL: E(w1) <= gamma_3 (|w| + |c1 tau| + |load_w|) + c1 E(tau).
     const T load_w = g.T_over_J * in.TL;
     const T w1 = w + g.c1 * tau - load_w;
-    // 5: rotation angle np dtheta (full state, item 5) or np T w (observer, G_k).
+    // 5: rotation angle np dtheta (full state, item 5) or np T w (observer, G_k):
+    //    E(angle) <= np (gamma_4 (|T w| + |c_th tau| + |c_L TL|) + c_th E(tau)) resp. u |angle|.
     const T angle = (g.mode == BlockControlMode::kFullState)
                         ? g.np * (g.T_s * w + g.c_theta * tau - g.c_load_theta * in.TL)
                         : g.npT * w;
     // 6: Psi_{k+1} = R(angle) q, q = a Psi + (1-a) M i; one sincos per step.
+    //    E(q_x) <= gamma_2 (|a psi_x| + |m_i i_x|); E(p1) <= gamma_2 (|c qa| + |s qb|)
+    //    + (|qa| + |qb|)(2u + E(angle)) + |c| E(qa) + |s| E(qb).
     const T qa = g.a * pa + g.m_i * ia;
     const T qb = g.a * pb + g.m_i * ib;
     T c, s;
@@ -92,6 +96,7 @@ class BlockControl {
     const T p1a = c * qa - s * qb;
     const T p1b = s * qa + c * qb;
     // 7: psi = |Psi|^2; psi1 = |Psi_{k+1}|^2 = |q|^2 (rotation-invariant: no sincos error).
+    //    E(psi) <= gamma_2 psi; E(psi1) <= gamma_2 psi1 + 2 (|qa| E(qa) + |qb| E(qb)).
     const T psi = pa * pa + pb * pb;
     const T psi1 = qa * qa + qb * qb;
     if (!(psi >= g.psi2_min && psi1 >= g.psi2_min)) return safe(Status::kFluxTooSmall);
@@ -103,25 +108,31 @@ class BlockControl {
     const T inv_psi = psi1 * r, inv_psi1 = psi * r;
 
     // 8-10: v = -f1 + K1 z1; x2d = (1/psi) W(Psi) diag(1/c1, 1/c2) v; S = x2d - i.
+    //    E(v0) <= gamma_3 (k1 (|w| + |wr0|) + |w| + |load_w| + |wr1|) + E(load_w);
+    //    E(v1) <= gamma_4 (k2 (psi + |psr0|) + a2 psi + m2 i2 + |psr1|) + (k2 + a2) E(psi) + m2 E(i2);
+    //    E(x2d) <= inv_psi (gamma_3 (|pa wv1| + |pb w0|) + |pa| E(wv1) + |pb| E(w0)) + (gamma_3 + E(psi)/psi) |x2d|.
     const T v0 = g.k1 * (w - in.omega_r[0]) - ((w - load_w) - in.omega_r[1]);
     const T v1 = g.k2 * (psi - in.psi_r[0]) - ((g.a2 * psi + g.m2 * i2) - in.psi_r[1]);
     const T w0 = v0 * g.inv_c1, wv1 = v1 * g.inv_c2;
     const T x2d_a = inv_psi * (pa * wv1 - pb * w0);
     const T x2d_b = inv_psi * (pa * w0 + pb * wv1);
 
-    // 11-13: one step ahead, with |i_{k+1}|^2 replaced by Im_hat_{k+1}^2.
+    // 11-13: one step ahead, with |i_{k+1}|^2 replaced by Im_hat_{k+1}^2; the same rules with
+    //    w1, psi1, Psi_{k+1} and E(imh_next^2) <= 2 |imh_next| E(imh_next) + u imh_next^2.
     const T vb0 = g.k1 * (w1 - in.omega_r[1]) - ((w1 - load_w) - in.omega_r[2]);
     const T vb1 = g.k2 * (psi1 - in.psi_r[1]) - ((g.a2 * psi1 + g.m2 * (imh_next * imh_next)) - in.psi_r[2]);
     const T wb0 = vb0 * g.inv_c1, wb1 = vb1 * g.inv_c2;
     const T x2d1_a = inv_psi1 * (p1a * wb1 - p1b * wb0);
     const T x2d1_b = inv_psi1 * (p1a * wb0 + p1b * wb1);
 
-    // 14: phi_k = (1 - T gamma) i + T alpha beta Psi - T np beta w J Psi (3 products, 2 sums).
+    // 14: phi_k = (1 - T gamma) i + T alpha beta Psi - T np beta w J Psi:
+    //    E(phi_x) <= gamma_4 (|phi_ii i_x| + |phi_ipsi psi_x| + |w_psi psi_y|).
     const T w_psi = g.phi_wpsi * w;
     const T phi_a = g.phi_ii * ia + g.phi_ipsi * pa + w_psi * pb;
     const T phi_b = g.phi_ii * ib + g.phi_ipsi * pb - w_psi * pa;
 
-    // 15: u_eq = (sigma/T)(x2d_{k+1} - phi_k)  (deadbeat: i_{k+1} = x2d_{k+1}).
+    // 15: u_eq = (sigma/T)(x2d_{k+1} - phi_k)  (deadbeat: i_{k+1} = x2d_{k+1}):
+    //    E(ueq_x) <= (sigma/T)(E(x2d1_x) + E(phi_x)) + gamma_2 |ueq_x|.
     const T ueq_a = g.sigma_over_T * (x2d1_a - phi_a);
     const T ueq_b = g.sigma_over_T * (x2d1_b - phi_b);
 
