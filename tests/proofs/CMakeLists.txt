@@ -16,3 +16,7 @@ imsmc_add_test(NAME proofs_obligation_property_tests
   SOURCES obligations_property_test.cc
   LIBS imsmc_proofs
   LABELS proof property)
+imsmc_add_test(NAME proofs_deployed_tests
+  SOURCES deployed_test.cc
+  LIBS imsmc_proofs
+  LABELS proof unit)
