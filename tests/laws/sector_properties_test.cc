@@ -306,5 +306,76 @@ TEST(PrSectorDiscreteProperties, PaperStepResponseOnTheZohModel) {
   EXPECT_NEAR((last_outside_2pct + 1) * 0.01, 1.74, 0.015);                 // "about 1.74 s"
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sampled continuous law (item 3: sigma evaluated at each controller sample Ts = 0.01 s, u held)
+// on the exact ZOH of the position model: the discrete design vector's Phi, Gamma are the ZOH of
+// the same (A, B) over Ts = 0.01, so x_{k+1} = Phi x_k + Gamma u_k is the plant exactly.
+// pi-step from x0 = (-3.14, 0), 300 samples = 3 s. Expected values: an independent double-precision
+// Python transcription of items 2-3 on the same sampled model (helper "laws", 2026-12-12):
+//   Q = 100 I:        sigma switches at k = 0, 2, 153, 161, 232, 240; max |u| = 0.773209
+//   Q = diag(1, 0.1): 19 switches (0, 2, 48, 55, ...), max |u| = 2.326278
+// and formulas.md item 9 ("max |iqs*| = 0.77 A" and "2.33 A"). Issue 5's scenario claims are
+// checked on this model too: |x1| < 1 % of the step within 3 s, u = 0 on some intervals,
+// x^T P x non-increasing, switches isolated (never on consecutive samples: no chattering).
+struct SampledLoop {
+  std::vector<int> switches;
+  Mp50 max_u = 0;
+  int last_outside_1pct = -1;
+  int lyapunov_increases = 0;
+  int zero_u_samples = 0;
+};
+
+SampledLoop run_sampled_loop(const reference::ContinuousSectorDesign<Mp50>& d) {
+  const auto& zoh = paper_discrete();
+  SampledLoop out;
+  Vec<Mp50> x(2);
+  x << Mp50("-3.14"), Mp50(0);
+  int sigma = 0;  // sigma(0^-) = 0
+  Mp50 L_prev = quad(d.P, x);
+  for (int k = 0; k < 300; ++k) {
+    using std::abs;
+    const auto step = reference::pr_sector_continuous_step(d, x, sigma);
+    if (step.sigma != sigma) out.switches.push_back(k);
+    sigma = step.sigma;
+    out.max_u = std::max(out.max_u, Mp50(abs(step.u)));
+    out.zero_u_samples += step.u == Mp50(0) ? 1 : 0;
+    if (abs(x(0)) > Mp50("0.0314")) out.last_outside_1pct = k;
+    x = zoh.Phi * x + zoh.Gamma * step.u;
+    const Mp50 L = quad(d.P, x);
+    if (L > L_prev) ++out.lyapunov_increases;
+    L_prev = L;
+  }
+  return out;
+}
+
+void expect_isolated_switches(const std::vector<int>& switches) {
+  for (std::size_t j = 1; j < switches.size(); ++j) {
+    EXPECT_GE(switches[j] - switches[j - 1], 2) << "chattering at k = " << switches[j];
+  }
+}
+
+TEST(PrSectorContinuousSampled, PaperDesignStepResponse) {
+  const SampledLoop loop = run_sampled_loop(paper_continuous());
+  EXPECT_EQ(loop.switches, (std::vector<int>{0, 2, 153, 161, 232, 240}));
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 0.773209, 1e-6);  // Python, 6 digits
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 0.77, 0.005);      // formulas.md item 9
+  EXPECT_LT(loop.last_outside_1pct, 299);                         // |x1| < 1 % before 3 s
+  EXPECT_GT(loop.zero_u_samples, 100);
+  EXPECT_EQ(loop.lyapunov_increases, 0);
+  expect_isolated_switches(loop.switches);
+}
+
+TEST(PrSectorContinuousSampled, CertifiedDesignStepResponse) {
+  const SampledLoop loop = run_sampled_loop(certified_continuous());
+  ASSERT_EQ(loop.switches.size(), 19u);
+  EXPECT_EQ(std::vector<int>(loop.switches.begin(), loop.switches.begin() + 4), (std::vector<int>{0, 2, 48, 55}));
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 2.326278, 1e-6);  // Python, 7 digits
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 2.33, 0.005);      // formulas.md item 9
+  EXPECT_LT(loop.last_outside_1pct, 299);
+  EXPECT_GT(loop.zero_u_samples, 100);
+  EXPECT_EQ(loop.lyapunov_increases, 0);
+  expect_isolated_switches(loop.switches);
+}
+
 }  // namespace
 }  // namespace imsmc::test::laws
