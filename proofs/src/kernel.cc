@@ -154,9 +154,13 @@ Matrix cone_matrix(const Matrix& S, const Matrix& Delta) {
 
 DefinitenessCheck check_s_lemma_certificate(const Matrix& M, const Matrix& S,
                                             const Matrix& Delta, const Rational& tau) {
-  if (tau < 0) throw InputError("negative_multiplier", "tau", "the S-lemma needs tau >= 0");
   require_symmetric(Delta, "Delta");
-  return check_negative_semidefinite(M - tau * cone_matrix(S, Delta), "M - tau (S^T S - Delta)");
+  return check_cone_certificate(M, cone_matrix(S, Delta), tau);
+}
+
+DefinitenessCheck check_cone_certificate(const Matrix& M, const Matrix& H, const Rational& tau) {
+  if (tau < 0) throw InputError("negative_multiplier", "tau", "the S-lemma needs tau >= 0");
+  return check_negative_semidefinite(M - tau * H, "M - tau H");
 }
 
 bool is_cone_counterexample(const Matrix& M, const Matrix& S, const Matrix& Delta,

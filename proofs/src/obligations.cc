@@ -289,6 +289,41 @@ ObligationResult prove_sector_matrix(const std::string& id, const std::string& e
   return r;
 }
 
+namespace {
+
+// "for every x with x^T H x <= 0: x^T M x <= 0": an S-lemma multiplier checked by the kernel, or
+// a state checked exactly, or unknown. `r` arrives with id/claim/equation set.
+ObligationResult prove_cone_claim(ObligationResult r, const Matrix& M, const Matrix& H,
+                                  const std::string& certificate_text) {
+  for (const Rational& tau : search::propose_multipliers(M, H)) {
+    const DefinitenessCheck c = check_cone_certificate(M, H, tau);
+    if (c.holds) {
+      r.status = Status::kProved;
+      r.witness["tau"] = json_exact(tau);
+      r.witness["tau_approx"] = approx(tau);
+      r.witness["certificate"] = certificate_text;
+      r.witness["ldlt_pivots_of_negative"] = pivots_json(c);
+      return r;
+    }
+  }
+  for (const Vector& x : search::propose_cone_counterexamples(M, H)) {
+    const Rational value = quadratic_form(M, x);
+    if (quadratic_form(H, x) <= 0 && value > 0) {
+      r.status = Status::kRefuted;
+      r.witness["x"] = json_exact(x);
+      r.witness["xT_H_x"] = json_exact(quadratic_form(H, x));
+      r.witness["xT_M_x"] = json_exact(value);
+      r.witness["xT_M_x_approx"] = approx(value);
+      return r;
+    }
+  }
+  r.status = Status::kUnknown;
+  r.witness["reason"] = "no multiplier tau passed the exact check and no counterexample was found";
+  return r;
+}
+
+}  // namespace
+
 ObligationResult prove_sector_decrease(const std::string& id, const std::string& claim,
                                        const std::string& equation, const Matrix& D,
                                        const Matrix& S, const Matrix& Delta, const Matrix& R,
@@ -298,33 +333,21 @@ ObligationResult prove_sector_decrease(const std::string& id, const std::string&
   r.witness["eps"] = json_exact(eps);
   const Matrix Ds = symmetric_part(Delta);
   const Matrix M = symmetric_part(D) + (1 - eps) * symmetric_part(R);
-  const Matrix H = cone_matrix(S, Ds);
-  for (const Rational& tau : search::propose_multipliers(M, H)) {
-    const DefinitenessCheck c = check_s_lemma_certificate(M, S, Ds, tau);
-    if (c.holds) {
-      r.status = Status::kProved;
-      r.witness["tau"] = json_exact(tau);
-      r.witness["tau_approx"] = approx(tau);
-      r.witness["certificate"] =
-          "D + (1 - eps) R - tau (S^T S - Delta) <= 0 (exact LDL^T of its negative)";
-      r.witness["ldlt_pivots_of_negative"] = pivots_json(c);
-      return r;
-    }
+  r = prove_cone_claim(std::move(r), M, cone_matrix(S, Ds),
+                       "M - tau H <= 0 with M = D + (1 - eps) R, H = S^T S - Delta "
+                       "(exact LDL^T of its negative)");
+  if (r.status == Status::kRefuted) {
+    // Re-check in the sector's own terms: (S x)^2 <= x^T Delta x and x^T M x > 0.
+    const Vector x = [&] {
+      Vector v;
+      for (const auto& e : r.witness["x"]) v.push_back(exact_text(e.get<std::string>()));
+      return v;
+    }();
+    if (!is_cone_counterexample(M, S, Ds, x))
+      throw std::logic_error("proof kernel: sector counterexample does not re-check");
+    r.witness["s"] = json_exact((S * x)[0]);
+    r.witness["xT_Delta_x"] = json_exact(quadratic_form(Ds, x));
   }
-  for (const Vector& x : search::propose_cone_counterexamples(M, H)) {
-    if (is_cone_counterexample(M, S, Ds, x)) {
-      const Vector s = S * x;
-      r.status = Status::kRefuted;
-      r.witness["x"] = json_exact(x);
-      r.witness["s"] = json_exact(s);
-      r.witness["xT_Delta_x"] = json_exact(quadratic_form(Ds, x));
-      r.witness["xT_(D+(1-eps)R)_x"] = json_exact(quadratic_form(M, x));
-      r.witness["xT_(D+(1-eps)R)_x_approx"] = approx(quadratic_form(M, x));
-      return r;
-    }
-  }
-  r.status = Status::kUnknown;
-  r.witness["reason"] = "no multiplier tau passed the exact check and no counterexample was found";
   return r;
 }
 
@@ -443,6 +466,34 @@ ObligationResult prove_gain_hypothesis(const ContinuousSectorCertificateInput& i
   return r;
 }
 
+ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& in) {
+  validate(in);
+  ObligationResult r = make(
+      "pr_continuous.active_decrease",
+      "for every x with (S x)^2 >= alpha^2 x^T Delta x (outside the inner sector, sigma = 1): "
+      "x^T (A^T P + P A - P B G - G^T B^T P) x <= -eps x^T R x, u = -G x the deployed law, "
+      "eps = " + to_decimal(in.eps, 6),
+      "paper 1 eq. (39) and the proof of its gain condition; formulas.md item 2");
+  const Rational SB = in.SB ? *in.SB : (in.S * in.B)(0, 0);
+  if (!in.G && SB == 0) {
+    r.status = Status::kRefuted;
+    r.witness["violated"] = "SB != 0 fails: the law (39) divides by SB";
+    return r;
+  }
+  const Matrix G = in.G ? *in.G : (1 / SB) * (in.S * in.A + in.K * in.S);
+  require_shape(G, 1, in.A.rows(), "G");
+  const Matrix PB = in.P * in.B;
+  const Matrix M = symmetric_part(in.A.transpose() * in.P + in.P * in.A - PB * G -
+                                  G.transpose() * PB.transpose()) +
+                   in.eps * symmetric_part(in.R);
+  const Matrix H = in.alpha * in.alpha * symmetric_part(in.Delta) - in.S.transpose() * in.S;
+  r.witness["eps"] = json_exact(in.eps);
+  r.witness["G"] = json_exact(G);
+  return prove_cone_claim(std::move(r), M, H,
+                          "M - tau H <= 0 with M = A^T P + P A - P B G - G^T B^T P + eps R, "
+                          "H = alpha^2 Delta - S^T S (exact LDL^T of its negative)");
+}
+
 std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCertificateInput& in) {
   validate(in);
   std::vector<ObligationResult> out;
@@ -462,6 +513,7 @@ std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCert
       "eps = " + to_decimal(in.eps, 6),
       "paper 1 eqs. (31)-(36); formulas.md item 2",
       in.A.transpose() * in.P + in.P * in.A, in.S, in.Delta, in.R, in.eps));
+  out.push_back(prove_active_decrease(in));
   return out;
 }
 

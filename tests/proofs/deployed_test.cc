@@ -82,6 +82,8 @@ TEST(ProofDeployed, ContinuousGainsOfPaper1) {
     const auto results = prove_continuous_sector(
         continuous_sector_input(built.gains, A, B, c.Q, r, Rational(45), c.P, exact_text("1e-6")));
     EXPECT_EQ(find(results, "pr_continuous.gain_hypothesis").status, c.expected_gain);
+    // The stored G = (S A + 45 S)/SB: decreasing outside the inner sector only for diag(1, 0.1).
+    EXPECT_EQ(find(results, "pr_continuous.active_decrease").status, c.expected_gain);
     for (const char* id : {"pr_continuous.P_positive_definite", "pr_continuous.Delta_psd_nonzero",
                            "pr_continuous.R_psd", "pr_continuous.sector_decrease"})
       EXPECT_EQ(find(results, id).status, Status::kProved) << to_json(find(results, id)).dump(2);

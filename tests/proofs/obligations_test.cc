@@ -254,9 +254,20 @@ TEST(ProofObligations, Paper1OwnConfigurationIsRefutedOnTheGainHypothesis) {
   EXPECT_GT(s * s, rec.alpha * rec.alpha * rec.r * quadratic_form(rec.Q, x));  // outside S_i
   const Rational reported = from_json(gain.witness["counterexample_direction"]["dL_dt"]);
   EXPECT_LT(abs(reported - dLdt), dLdt * dec("1e-9"));
+  // The deployed law itself does not decrease L everywhere outside the inner sector at K = 45
+  // (formulas.md item 2: max dL/dt > 0 on the active region for K = 45): refuted with a state,
+  // re-checked here with the identity form above.
+  const ObligationResult& active = find(results, "pr_continuous.active_decrease");
+  ASSERT_EQ(active.status, Status::kRefuted) << to_json(active).dump(2);
+  const Vector xa = vector_from_json(active.witness["x"]);
+  const Rational sa = (rec.S * xa)[0];
+  EXPECT_GE(sa * sa, rec.alpha * rec.alpha * rec.r * quadratic_form(rec.Q, xa));
+  EXPECT_GT(-quadratic_form(rec.Q, xa) -
+                (quadratic_form(N, xa) + (2 * rec.K - rec.SB) * sa * sa) / rec.SB,
+            0);
   // The other four obligations hold for the paper's design.
   for (const auto& r : results)
-    if (r.id != gain.id) {
+    if (r.id != gain.id && r.id != active.id) {
       EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
     }
 }
@@ -271,7 +282,7 @@ TEST(ProofObligations, CertifiedConfigurationIsProvedAtEveryDeployedPrecision) {
       prove_continuous_sector(continuous_input<float>(rec, exact(45.0f), dec("1e-2"))),
       prove_continuous_sector(continuous_input<Rational>(rec, rec.K, dec("1e-30")))};
   for (const auto& results : runs) {
-    ASSERT_EQ(results.size(), 5u);
+    ASSERT_EQ(results.size(), 6u);
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
     const ObligationResult& gain = find(results, "pr_continuous.gain_hypothesis");
     const Rational K0 = from_json(gain.witness["K0"]);

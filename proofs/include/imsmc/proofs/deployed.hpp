@@ -42,7 +42,8 @@ inline Rational exact_alpha_T(const Rational& Rr, const Rational& Lr, const Rati
 /// (S, SB, Delta, alpha as stored) and the spec/design values the record does not carry:
 /// A (n x n), B (n x 1), Q, r (R = (1 - r) Q exactly), the design gain K, and a Lyapunov
 /// matrix P (the reference design's P, exact; it is only a candidate, the firmware never uses
-/// it). Note: the record folds K into G = (S A + K S)/SB; G itself is not an input here.
+/// it). The record folds K into G = (S A + K S)/SB: the stored G is what
+/// pr_continuous.active_decrease checks; K feeds only the gain-hypothesis obligation.
 template <typename T, std::size_t N>
 ContinuousSectorCertificateInput continuous_sector_input(
     const production::PrSectorContinuousGains<T, N>& gains, const Matrix& A, const Matrix& B,
@@ -60,9 +61,11 @@ ContinuousSectorCertificateInput continuous_sector_input(
   in.alpha = exact(gains.alpha, "gains.alpha");
   in.SB = exact(gains.SB, "gains.SB");
   in.S = Matrix(1, N);
+  in.G = Matrix(1, N);
   in.Delta = Matrix(N, N);
   for (std::size_t i = 0; i < N; ++i) {
     in.S(0, i) = exact(gains.S[i], "gains.S");
+    (*in.G)(0, i) = exact(gains.G[i], "gains.G");
     for (std::size_t j = 0; j < N; ++j) in.Delta(i, j) = exact(gains.Delta[i][j], "gains.Delta");
   }
   return in;

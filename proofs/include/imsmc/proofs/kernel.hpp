@@ -78,6 +78,12 @@ Matrix cone_matrix(const Matrix& S, const Matrix& Delta);
 DefinitenessCheck check_s_lemma_certificate(const Matrix& M, const Matrix& S,
                                             const Matrix& Delta, const Rational& tau);
 
+/// The same check for a cone given by its matrix: claim "for every x with x^T H x <= 0:
+/// x^T M x <= 0", certificate tau >= 0 with M - tau H <= 0 (H symmetric). Used for the
+/// complement of the inner sector, H = alpha^2 Delta - S^T S.
+/// @throws InputError("negative_multiplier", "tau", ...) for tau < 0.
+DefinitenessCheck check_cone_certificate(const Matrix& M, const Matrix& H, const Rational& tau);
+
 /// A counterexample to the claim above, checked exactly: true iff x lies in the cone
 /// (|S x|^2 <= x^T Delta x) and x^T M x > 0.
 bool is_cone_counterexample(const Matrix& M, const Matrix& S, const Matrix& Delta,

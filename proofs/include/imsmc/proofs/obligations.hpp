@@ -109,6 +109,9 @@ struct ContinuousSectorCertificateInput {
   Matrix Delta;    ///< sector matrix (35)-(36) as deployed
   Matrix R;        ///< decrease weight as deployed
   std::optional<Rational> SB;  ///< the deployed SB if the firmware stores it; else S B
+  /// The deployed feedback row G of u = -sigma G x (1 x n), when the firmware stores it
+  /// (production folds K into G = (S A + K S)/SB); else formed exactly from S, A, K, SB.
+  std::optional<Matrix> G;
   Rational eps;    ///< margin of the sector claim, 0 <= eps < 1 (the Riccati identity no
                    ///< longer holds exactly after rounding)
 };
@@ -122,8 +125,16 @@ struct ContinuousSectorCertificateInput {
 /// L = x^T P x under (39) with sigma = 1 is positive.
 ObligationResult prove_gain_hypothesis(const ContinuousSectorCertificateInput& in);
 
+/// The decrease the deployed law actually delivers where it is active: for every x outside the
+/// inner sector, (S x)^2 >= alpha^2 x^T Delta x, the derivative of L = x^T P x under
+/// u = -G x (sigma = 1) satisfies x^T (A^T P + P A - P B G - G^T B^T P) x <= -eps x^T R x.
+/// This is what the gain hypothesis is sufficient for (formulas.md item 2); it is checked on the
+/// deployed G directly, by the same S-lemma certificate / counterexample scheme.
+ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& in);
+
 /// Obligations (ids): pr_continuous.P_positive_definite, pr_continuous.Delta_psd_nonzero,
-/// pr_continuous.R_psd, pr_continuous.gain_hypothesis, pr_continuous.sector_decrease.
+/// pr_continuous.R_psd, pr_continuous.gain_hypothesis, pr_continuous.sector_decrease,
+/// pr_continuous.active_decrease.
 /// @throws InputError naming the field for inconsistent dimensions or eps outside [0, 1).
 std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCertificateInput& in);
 
