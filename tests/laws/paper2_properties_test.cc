@@ -122,6 +122,30 @@ void check_saturation() {
 RC_GTEST_PROP(BlockControlProperties, SaturationDouble, ()) { check_saturation<double>(); }
 RC_GTEST_PROP(BlockControlProperties, SaturationMp50, ()) { check_saturation<Mp50>(); }
 
+// Observer mode (item 6 step 5-6): the flux prediction rotates by n_p T w_k, so Psi1 equals the
+// observer's psi_hat_{k+1} of (15) when Psi_k = psi_hat_k; the full-state prediction differs from
+// it only by a rotation (same magnitude), which the mode must not change.
+RC_GTEST_PROP(BlockControlProperties, ObserverModePredictsTheObserverFlux, ()) {
+  auto spec = table2_spec<Mp50>();
+  const auto c = reference::paper2_constants(spec.motor, spec.T_s);
+  const auto drawn = draw_input<Mp50>(1.0, 0.02);
+  spec.mode = reference::BlockControlMode::kObserver;
+  const auto obs_step = reference::block_control_step(spec, c, drawn.in, drawn.refs);
+  spec.mode = reference::BlockControlMode::kFullState;
+  const auto full_step = reference::block_control_step(spec, c, drawn.in, drawn.refs);
+  const reference::FluxLoadEstimate<Mp50> est{Mp50(*uniform(-150, 150)), drawn.in.TL, drawn.in.psi};
+  const auto next = reference::flux_load_observer_step(spec, c, drawn.in.omega, drawn.in.i, est);
+  using std::abs;
+  // Same products in a different association (G(a v + b i) vs a G v + b G i): rounding at |Psi| + M|i|.
+  const Mp50 scale = Mp50(1) + drawn.in.psi.norm() + spec.motor.M * drawn.in.i.norm();
+  RC_ASSERT((obs_step.psi_next - next.psi_hat).norm() <= kRound * scale);
+  RC_ASSERT(abs(obs_step.psi_next.norm() - full_step.psi_next.norm()) <= kRound * scale);
+  RC_ASSERT(obs_step.omega_next == full_step.omega_next);  // step 4 does not depend on the mode
+  RC_ASSERT(obs_step.S == full_step.S);                    // nor does step 10
+  // The two modes' flux predictions differ by the dropped torque/load rotation (item 5: ~1e-5 Wb).
+  RC_TAG((obs_step.psi_next - full_step.psi_next).norm() > Mp50("1e-7") ? "modes differ > 1e-7 Wb" : "modes close");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Current-magnitude observer (item 6): with a constant measured current, e_k = Im - Im_hat_k
 // follows (1 - g)^k e_0. Driven through the law's own Im_hat_next.
