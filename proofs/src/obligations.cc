@@ -401,16 +401,55 @@ std::optional<nlohmann::json> find_increase_direction(const ContinuousSectorCert
 
 }  // namespace
 
+namespace {
+
+struct ConeForms {
+  Matrix M, H;  // claim: x^T H x <= 0  =>  x^T M x <= 0
+};
+
+ConeForms continuous_sector_forms(const ContinuousSectorCertificateInput& in) {
+  return {symmetric_part(in.A.transpose() * in.P + in.P * in.A) + (1 - in.eps) * symmetric_part(in.R),
+          cone_matrix(in.S, symmetric_part(in.Delta))};
+}
+
+Rational deployed_SB(const ContinuousSectorCertificateInput& in) {
+  return in.SB ? *in.SB : (in.S * in.B)(0, 0);
+}
+
+// @pre a stored G, or SB != 0.
+ConeForms active_forms(const ContinuousSectorCertificateInput& in, Matrix& G) {
+  G = in.G ? *in.G : (1 / deployed_SB(in)) * (in.S * in.A + in.K * in.S);
+  require_shape(G, 1, in.A.rows(), "G");
+  const Matrix PB = in.P * in.B;
+  return {symmetric_part(in.A.transpose() * in.P + in.P * in.A - PB * G -
+                         G.transpose() * PB.transpose()) +
+              in.eps * symmetric_part(in.R),
+          in.alpha * in.alpha * symmetric_part(in.Delta) - in.S.transpose() * in.S};
+}
+
+struct GainForms {
+  Rational SB;
+  Matrix W, N;  // (40): K0 W + N > 0
+};
+
+GainForms gain_forms(const ContinuousSectorCertificateInput& in) {
+  const Matrix StS = in.S.transpose() * in.S;
+  return {deployed_SB(in), 2 * in.alpha * in.alpha * in.r * symmetric_part(in.Q),
+          StS * in.A + in.A.transpose() * StS};
+}
+
+}  // namespace
+
 ObligationResult prove_gain_hypothesis(const ContinuousSectorCertificateInput& in) {
   validate(in);
   ObligationResult r = make(
       "pr_continuous.gain_hypothesis",
       "K > max(SB/2, K0) for some K0 > 0 with 2 K0 alpha^2 r Q + S^T S A + A^T S^T S > 0",
       "paper 1 eqs. (39)-(40) (printed 'K > max{2/2, K0}'); formulas.md item 2");
-  const Rational SB = in.SB ? *in.SB : (in.S * in.B)(0, 0);
-  const Matrix StS = in.S.transpose() * in.S;
-  const Matrix N = StS * in.A + in.A.transpose() * StS;
-  const Matrix W = 2 * in.alpha * in.alpha * in.r * symmetric_part(in.Q);  // K0 multiplies W
+  const GainForms forms = gain_forms(in);
+  const Rational& SB = forms.SB;
+  const Matrix& N = forms.N;
+  const Matrix& W = forms.W;  // K0 multiplies W
   r.witness["K"] = json_exact(in.K);
   r.witness["SB"] = json_exact(SB);
   r.witness["SB_half_approx"] = approx(SB / 2);
@@ -474,22 +513,17 @@ ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& i
       "x^T (A^T P + P A - P B G - G^T B^T P) x <= -eps x^T R x, u = -G x the deployed law, "
       "eps = " + to_decimal(in.eps, 6),
       "paper 1 eq. (39) and the proof of its gain condition; formulas.md item 2");
-  const Rational SB = in.SB ? *in.SB : (in.S * in.B)(0, 0);
+  const Rational SB = deployed_SB(in);
   if (!in.G && SB == 0) {
     r.status = Status::kRefuted;
     r.witness["violated"] = "SB != 0 fails: the law (39) divides by SB";
     return r;
   }
-  const Matrix G = in.G ? *in.G : (1 / SB) * (in.S * in.A + in.K * in.S);
-  require_shape(G, 1, in.A.rows(), "G");
-  const Matrix PB = in.P * in.B;
-  const Matrix M = symmetric_part(in.A.transpose() * in.P + in.P * in.A - PB * G -
-                                  G.transpose() * PB.transpose()) +
-                   in.eps * symmetric_part(in.R);
-  const Matrix H = in.alpha * in.alpha * symmetric_part(in.Delta) - in.S.transpose() * in.S;
+  Matrix G;
+  const ConeForms forms = active_forms(in, G);
   r.witness["eps"] = json_exact(in.eps);
   r.witness["G"] = json_exact(G);
-  return prove_cone_claim(std::move(r), M, H,
+  return prove_cone_claim(std::move(r), forms.M, forms.H,
                           "M - tau H <= 0 with M = A^T P + P A - P B G - G^T B^T P + eps R, "
                           "H = alpha^2 Delta - S^T S (exact LDL^T of its negative)");
 }
@@ -529,6 +563,20 @@ Rational frobenius_upper_bound(const Matrix& M) {
   return sqrt_upper_bound(sum);
 }
 
+// Cover for ||Phi' - Phi||_2 <= rho: x^T (Phi'^T P Phi' - Phi^T P Phi) x <= c |x|^2 with
+// c = 2 rho ||P Phi||_2 + rho^2 ||P||_2 <= 2 rho ||P Phi||_F + rho^2 ||P||_F.
+Rational discrete_cover(const DiscreteSectorCertificateInput& in) {
+  const Rational& rho = in.Phi_gap_bound;
+  return 2 * rho * frobenius_upper_bound(in.P * in.Phi) + rho * rho * frobenius_upper_bound(in.P);
+}
+
+ConeForms discrete_sector_forms(const DiscreteSectorCertificateInput& in) {
+  const Matrix D = in.Phi.transpose() * in.P * in.Phi - in.P +
+                   discrete_cover(in) * Matrix::identity(in.Phi.rows());
+  return {symmetric_part(D) + (1 - in.eps) * symmetric_part(in.R),
+          cone_matrix(in.S, symmetric_part(in.Delta))};
+}
+
 }  // namespace
 
 std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertificateInput& in) {
@@ -564,13 +612,9 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   sg.status = SGamma != 0 ? Status::kProved : Status::kRefuted;
   out.push_back(std::move(sg));
 
-  // Cover for ||Phi' - Phi||_2 <= rho: x^T (Phi'^T P Phi' - Phi^T P Phi) x <= c |x|^2 with
-  // c = 2 rho ||P Phi||_2 + rho^2 ||P||_2 <= 2 rho ||P Phi||_F + rho^2 ||P||_F.
   const Rational rho = in.Phi_gap_bound;
-  const Rational cover = 2 * rho * frobenius_upper_bound(in.P * in.Phi) +
-                         rho * rho * frobenius_upper_bound(in.P);
-  const Matrix D =
-      in.Phi.transpose() * in.P * in.Phi - in.P + cover * Matrix::identity(n);
+  const Rational cover = discrete_cover(in);
+  const Matrix D = in.Phi.transpose() * in.P * in.Phi - in.P + cover * Matrix::identity(n);
   ObligationResult dec = prove_sector_decrease(
       "pr_discrete.sector_decrease",
       "for every x with (S_d x)^2 <= x^T Delta_d x and every Phi' with ||Phi' - Phi||_2 <= rho: "
@@ -583,6 +627,108 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   dec.witness["rounding_cover_approx"] = approx(cover);
   out.push_back(std::move(dec));
   return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Re-checking emitted obligations from their JSON with the kernel alone
+
+namespace {
+
+Vector vector_of(const nlohmann::json& j) {
+  Vector v;
+  for (const auto& e : j) v.push_back(exact_text(e.get<std::string>()));
+  return v;
+}
+
+bool same_verdict(const ObligationResult& fresh, const nlohmann::json& o) {
+  return o.at("status") == to_string(fresh.status) && o.at("witness") == fresh.witness;
+}
+
+bool recheck_cone(const ConeForms& f, const Rational& eps, const nlohmann::json& o) {
+  const auto& w = o.at("witness");
+  if (exact_text(w.at("eps").get<std::string>()) != eps) return false;
+  if (o.at("status") == "proved") {
+    const Rational tau = exact_text(w.at("tau").get<std::string>());
+    return tau >= 0 && check_cone_certificate(f.M, f.H, tau).holds;
+  }
+  if (o.at("status") == "refuted") {
+    const Vector x = vector_of(w.at("x"));
+    return x.size() == f.M.rows() && quadratic_form(f.H, x) <= 0 && quadratic_form(f.M, x) > 0;
+  }
+  return false;
+}
+
+template <typename Check>
+bool guarded(Check check) {
+  try {
+    return check();
+  } catch (const std::exception&) {
+    return false;  // malformed JSON, wrong dimensions, unreadable numbers: not re-checked
+  }
+}
+
+}  // namespace
+
+bool recheck(const BlockControlCertificateInput& in, const nlohmann::json& obligation) {
+  return guarded([&] {
+    for (const ObligationResult& fresh : prove_block_control(in))  // no search involved
+      if (obligation.at("id") == fresh.id) return same_verdict(fresh, obligation);
+    return false;
+  });
+}
+
+bool recheck(const ContinuousSectorCertificateInput& in, const nlohmann::json& o) {
+  return guarded([&] {
+    validate(in);
+    const std::string id = o.at("id");
+    if (id == "pr_continuous.P_positive_definite")
+      return same_verdict(prove_positive_definite(id, "P", "", in.P), o);
+    if (id == "pr_continuous.Delta_psd_nonzero")
+      return same_verdict(prove_sector_matrix(id, "", in.Delta), o);
+    if (id == "pr_continuous.R_psd")
+      return same_verdict(prove_positive_semidefinite(id, "R", "", in.R), o);
+    if (id == "pr_continuous.sector_decrease")
+      return recheck_cone(continuous_sector_forms(in), in.eps, o);
+    if (id == "pr_continuous.active_decrease") {
+      if (o.at("witness").contains("violated")) return !in.G && deployed_SB(in) == 0;
+      Matrix G;
+      return recheck_cone(active_forms(in, G), in.eps, o);
+    }
+    if (id == "pr_continuous.gain_hypothesis") {
+      const GainForms f = gain_forms(in);
+      const auto& w = o.at("witness");
+      if (o.at("status") == "proved") {
+        const Rational K0 = exact_text(w.at("K0").get<std::string>());
+        return in.K > f.SB / 2 && K0 > 0 && K0 < in.K &&
+               check_positive_definite(K0 * f.W + f.N, "K0 W + N").holds;
+      }
+      if (o.at("status") != "refuted") return false;
+      if (!(in.K > f.SB / 2)) return true;
+      if (!w.contains("inequality_40_at_K0_equal_K")) return false;
+      const Vector x = vector_of(w.at("inequality_40_at_K0_equal_K").at("x"));
+      return x.size() == in.A.rows() &&
+             check_positive_semidefinite(symmetric_part(in.Q), "Q").holds &&
+             quadratic_form(in.K * f.W + f.N, x) <= 0;
+    }
+    return false;
+  });
+}
+
+bool recheck(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) {
+  return guarded([&] {
+    const std::string id = o.at("id");
+    if (id == "pr_discrete.sector_decrease")
+      return recheck_cone(discrete_sector_forms(in), in.eps, o);
+    if (id == "pr_discrete.P_positive_definite")
+      return same_verdict(prove_positive_definite(id, "P_d", "", in.P), o);
+    if (id == "pr_discrete.Delta_psd_nonzero")
+      return same_verdict(prove_sector_matrix(id, "", in.Delta), o);
+    if (id == "pr_discrete.R_psd")
+      return same_verdict(prove_positive_semidefinite(id, "R_d", "", in.R), o);
+    if (id == "pr_discrete.S_Gamma_nonzero")
+      return o.at("status") == ((in.S * in.Gamma)(0, 0) != 0 ? "proved" : "refuted");
+    return false;
+  });
 }
 
 }  // namespace imsmc::proofs

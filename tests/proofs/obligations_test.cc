@@ -403,3 +403,69 @@ TEST(ProofObligations, DiscreteDesignIsProvedWithTheRoundingCover) {
 
 }  // namespace
 }  // namespace imsmc::proofs
+
+namespace imsmc::proofs {
+namespace {
+
+// Every emitted obligation re-checks from its JSON text alone, and tampering is caught.
+template <typename Input>
+void expect_rechecks(const Input& in, const std::vector<ObligationResult>& results) {
+  for (const auto& r : results) {
+    const nlohmann::json j = nlohmann::json::parse(to_json(r).dump());
+    EXPECT_TRUE(recheck(in, j)) << j.dump(2);
+    nlohmann::json flipped = j;
+    flipped["status"] = j["status"] == "proved" ? "refuted" : "proved";
+    EXPECT_FALSE(recheck(in, flipped)) << flipped.dump(2);
+    nlohmann::json unknown = j;
+    unknown["status"] = "unknown";
+    EXPECT_FALSE(recheck(in, unknown));
+  }
+}
+
+TEST(ProofRecheck, EveryCertificateRechecksFromJsonAlone) {
+  expect_rechecks(table2<double>(), prove_block_control(table2<double>()));
+  auto bad = table2<double>();
+  bad.l2 = dec("0.5");
+  bad.g = dec("2");
+  expect_rechecks(bad, prove_block_control(bad));
+  for (const Rational& q11 : {Rational(100), Rational(1)}) {
+    const auto in = continuous_input<double>(continuous_record(q11), Rational(45), dec("1e-6"));
+    expect_rechecks(in, prove_continuous_sector(in));
+  }
+  auto wide = continuous_input<Rational>(continuous_record(Rational(100)), Rational(45), dec("1e-30"));
+  wide.Delta = Rational(2) * continuous_record(Rational(100)).Q;
+  expect_rechecks(wide, prove_continuous_sector(wide));
+  const auto records = load_records("pr_sector_discrete");
+  const auto din = discrete_input(records[0], true, dec("1e-6"));
+  expect_rechecks(din, prove_discrete_sector(din));
+}
+
+TEST(ProofRecheck, TamperedWitnessesAreRejected) {
+  const auto in = continuous_input<double>(continuous_record(Rational(1)), Rational(45), dec("1e-6"));
+  const auto results = prove_continuous_sector(in);
+  nlohmann::json sector = to_json(find(results, "pr_continuous.sector_decrease"));
+  ASSERT_EQ(sector["status"], "proved");
+  sector["witness"]["tau"] = "1000";  // M - 1000 H is not NSD (H is indefinite)
+  EXPECT_FALSE(recheck(in, sector));
+  sector["witness"]["tau"] = "-1";
+  EXPECT_FALSE(recheck(in, sector));
+  nlohmann::json gain = to_json(find(results, "pr_continuous.gain_hypothesis"));
+  gain["witness"]["K0"] = "45";  // K0 < K fails
+  EXPECT_FALSE(recheck(in, gain));
+  gain["witness"]["K0"] = "1";   // (40) at K0 = 1 < K0_min = 8.56 is not PD
+  EXPECT_FALSE(recheck(in, gain));
+  nlohmann::json p = to_json(find(results, "pr_continuous.P_positive_definite"));
+  p["witness"]["ldlt_pivots"][0] = "1";
+  EXPECT_FALSE(recheck(in, p));
+  // A claimed counterexample that is not one.
+  const auto paper = continuous_input<double>(continuous_record(Rational(100)), Rational(45), dec("1e-9"));
+  nlohmann::json active = to_json(find(prove_continuous_sector(paper), "pr_continuous.active_decrease"));
+  ASSERT_EQ(active["status"], "refuted");
+  active["witness"]["x"] = nlohmann::json::array({"0", "0"});
+  EXPECT_FALSE(recheck(paper, active));
+  active["witness"]["x"] = nlohmann::json::array({"not a number", "1"});
+  EXPECT_FALSE(recheck(paper, active));
+}
+
+}  // namespace
+}  // namespace imsmc::proofs

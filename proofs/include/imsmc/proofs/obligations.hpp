@@ -159,6 +159,19 @@ struct DiscreteSectorCertificateInput {
 /// spectral norms bounded by Frobenius norms (exact rational upper bounds of the square roots).
 std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertificateInput& in);
 
+// ---------------------------------------------------------------------------------------------
+// Re-checking a certificate
+
+/// Re-checks one emitted obligation (its JSON {"id", "status", "witness", ...}) against the
+/// exact inputs with the kernel alone: a "proved" cone claim's tau, or the gain hypothesis's K0,
+/// must pass the exact check; a "refuted" one's state x (or violated inequality) must refute;
+/// obligations decided without any search (ranges, Jury, enclosure, definiteness, S_d Gamma) are
+/// re-decided and must agree in status and witness. Returns false for "unknown", an unknown id,
+/// malformed JSON, or anything that does not re-check.
+bool recheck(const BlockControlCertificateInput& in, const nlohmann::json& obligation);
+bool recheck(const ContinuousSectorCertificateInput& in, const nlohmann::json& obligation);
+bool recheck(const DiscreteSectorCertificateInput& in, const nlohmann::json& obligation);
+
 }  // namespace imsmc::proofs
 
 #endif  // IMSMC_PROOFS_OBLIGATIONS_HPP
