@@ -177,6 +177,35 @@ TEST(PrSectorContinuous, HysteresisAndInitialValueConvention) {
   EXPECT_FALSE(core.sigma());
 }
 
+/// Stateful check of the item-3 hysteresis against an independent model of the rule, over
+/// random sample sequences. With S = [1, 0], Delta = diag(0, 1), alpha = 1/4 the core computes
+/// s = x0 and delta = sqrt(fl(x1^2)) = |x1| exactly (IEEE: sqrt of a correctly rounded square
+/// returns |x1| without under/overflow) and alpha delta exactly, so the model can decide the
+/// regions on exact values: the core must agree bit for bit, including at the boundaries.
+RC_GTEST_PROP(PrSectorContinuousProp, HysteresisMatchesItem3Model, ()) {
+  Core<double> core(region_gains<double>());
+  const auto n = *rc::gen::inRange(1, 60);
+  bool model_sigma = false;  // sigma(0-) = 0
+  for (int k = 0; k < n; ++k) {
+    // Ratios |x0|/|x1| spread over all three regions, exact boundary hits included.
+    const double x1 = *rc::gen::element(1.0, -2.0, 0.5, 3.0);
+    const double ratio = *rc::gen::element(0.0, 0.1, 0.25, 0.3, 0.9, 1.0, 1.1, 5.0);
+    const double x0 = (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0) * ratio * std::fabs(x1);
+    if (*rc::gen::inRange(0, 20) == 0) {
+      core.reset();
+      model_sigma = false;
+    }
+    const auto o = core.step({x0, x1});
+    const double as = std::fabs(x0), d = std::fabs(x1);
+    const SectorRegion region = as > d ? SectorRegion::kOutside : (as <= 0.25 * d ? SectorRegion::kInner : SectorRegion::kOuter);
+    if (region == SectorRegion::kOutside) model_sigma = true;
+    if (region == SectorRegion::kInner) model_sigma = false;
+    RC_ASSERT(o.region == region);
+    RC_ASSERT(o.sigma == model_sigma);
+    RC_ASSERT(o.u == (model_sigma ? -(x0 + 3 * x1) : 0.0));
+  }
+}
+
 /// Paper-1 step scenario, sampled at Ts = 0.01 with ZOH on the exact discretisation of (A, B)
 /// (Phi, Gamma from the reference "design" record of the discrete law: same A, B, Ts).
 template <typename T>

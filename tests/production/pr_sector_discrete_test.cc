@@ -205,6 +205,32 @@ TEST(PrSectorDiscrete, HysteresisFollowsItem3Rule) {
   EXPECT_TRUE(core.step(outer).active);
 }
 
+/// Stateful check of the optional inner-sector hysteresis against an independent model
+/// (item 3 rule; regions decided exactly as explained in the continuous test: s = x0,
+/// delta = |x1|, alpha delta = |x1|/4 are exact), over random sequences with resets.
+RC_GTEST_PROP(PrSectorDiscreteProp, HysteresisMatchesItem3Model, ()) {
+  Core<double> core(region_gains<double>(true));
+  const auto n = *rc::gen::inRange(1, 60);
+  bool model = false;
+  for (int k = 0; k < n; ++k) {
+    const double x1 = *rc::gen::element(1.0, -2.0, 0.5);
+    const double ratio = *rc::gen::element(0.0, 0.2, 0.25, 0.5, 1.0, 1.5);
+    const double x0 = (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0) * ratio * std::fabs(x1);
+    if (*rc::gen::inRange(0, 20) == 0) {
+      core.reset();
+      model = false;
+    }
+    const auto o = core.step({x0, x1});
+    const double as = std::fabs(x0), d = std::fabs(x1);
+    if (as > d) model = true;
+    if (as <= 0.25 * d) model = false;
+    RC_ASSERT(o.in_sector == (as <= d));
+    RC_ASSERT(o.active == model);
+    // u = -(F x + kappa sign(s) delta) with F = [2, 0], kappa = 1/2 (exact in binary).
+    RC_ASSERT(o.u == (model ? -(2 * x0 + (x0 > 0 ? 0.5 : -0.5) * d) : 0.0));
+  }
+}
+
 TEST(PrSectorDiscrete, WithoutHysteresisSectorDecidesAlone) {
   Core<float> core(region_gains<float>(false));
   EXPECT_TRUE(core.step({2.0f, 1.0f}).active);
