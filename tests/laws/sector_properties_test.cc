@@ -138,6 +138,20 @@ RC_GTEST_PROP(PrSectorContinuousProperties, ActiveControlDecreasesLyapunovWhenCe
   RC_ASSERT(Ldot <= -rate * xQx + kDataTol * scale);
 }
 
+// While sigma = 1 the law (39) imposes ds/dt = S (A x + B u) = -K s (item 2), on both designs.
+RC_GTEST_PROP(PrSectorContinuousProperties, ActiveLawImposesSDotEqualsMinusKs, ()) {
+  const bool certified = *rc::gen::arbitrary<bool>();
+  const auto& d = certified ? certified_continuous() : paper_continuous();
+  const Vec<Mp50> x = *gen_state2();
+  const auto step = reference::pr_sector_continuous_step(d, x, 1);
+  RC_PRE(step.sigma == 1);
+  const Mp50 sdot = (d.S * (d.spec.A * x + d.spec.B * step.u)).value();
+  using std::abs;
+  // S B = SB up to the 45-digit data (S is given, not recomputed): kDataTol of the terms.
+  const Mp50 tol = kDataTol * (abs((d.S * d.spec.A * x).value()) + d.spec.K * abs(step.s));
+  RC_ASSERT(abs(sdot + d.spec.K * step.s) <= tol);
+}
+
 // The same property fails for the paper's own design (Q = 100 I, K = 45 < SB/2 = 913.7): the
 // sufficient condition is genuinely needed (item 2). A scan of directions finds dL/dt > 0.
 TEST(PrSectorContinuousProperties, PaperDesignViolatesActiveDecreaseSomewhere) {
