@@ -6,6 +6,8 @@
 // (|u_eq| ~ 1e2 from terms ~ 1e4 on the saturated vector), together < 1e6, so errors stay < 1e-40.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "imsmc/oracle/json_io.hpp"
 #include "imsmc/oracle/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
@@ -76,6 +78,39 @@ TEST(FluxLoadObserverVectors, MatchEveryVector) {
                       {"psi_hat", oracle::write_vector(next.psi_hat)}};
     expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
   }
+}
+
+// formulas.md item 6 settles B-bar_1 = W(Psi_{k+1})^{-1} diag(c1, c2)^{-1}; the paper prints
+// diag(c1, c2) W(Psi_{k+1})^{-1}. The independent vectors side with the resolution: the printed
+// order, rebuilt here from the law's own intermediates, misses the expected u_eq by far more
+// than any rounding (the two matrices do not commute; c1/c2 = 15.2).
+TEST(BlockControlVectors, PrintedBbar1OrderContradictsTheVectors) {
+  const reference::ScopedDigits digits(50);
+  const auto v = load_vectors("block_control.step").front();  // full state, not saturated
+  const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
+  const auto c = reference::paper2_constants(spec.motor, spec.T_s);
+  const Json& x = v.request.at("x");
+  reference::BlockControlInput<Mp50> in;
+  in.omega = oracle::read_scalar<Mp50>(x.at("omega"), "x.omega");
+  in.psi = pair_from(x, "psi_alpha", "psi_beta", "x");
+  in.i = pair_from(x, "i_alpha", "i_beta", "x");
+  in.TL = oracle::read_scalar<Mp50>(v.request.at("TL"), "TL");
+  in.Im_hat = oracle::read_scalar<Mp50>(v.request.at("Im_hat"), "Im_hat");
+  reference::BlockControlRefs<Mp50> refs;
+  for (std::size_t k = 0; k < 3; ++k) {
+    refs.omega_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("omega_r")[k], "refs.omega_r");
+    refs.psi_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("psi_r")[k], "refs.psi_r");
+  }
+  const auto step = reference::block_control_step(spec, c, in, refs);
+  const Eigen::Matrix<Mp50, 2, 2> D = AlphaBetaVec<Mp50>(c.c1, c.c2).asDiagonal();
+  const Eigen::Matrix<Mp50, 2, 2> W1 = reference::block_W(step.psi_next);
+  const AlphaBetaVec<Mp50> rhs = D * W1 * step.x2d_next;  // = -f1bar + K1 z1_{k+1}
+  const AlphaBetaVec<Mp50> printed = D * W1.inverse() * rhs;
+  const AlphaBetaVec<Mp50> u_eq_printed = c.sigma / spec.T_s * (printed - step.phi);
+  const auto expected = oracle::read_vector<Mp50>(v.expected.at("u_eq"), "u_eq");
+  const AlphaBetaVec<Mp50> e(expected(0), expected(1));
+  EXPECT_GT((u_eq_printed - e).norm() / e.norm(), Mp50("0.01"));
+  EXPECT_LT((step.u_eq - e).norm() / e.norm(), Mp50("1e-30"));
 }
 
 TEST(BlockControl, ZeroFluxIsAnInputError) {
