@@ -1,0 +1,106 @@
+// The papers' simulation scenarios (issue 5, part 2; formulas.md items 3, 4, 6, 8, 9) behind
+// `imsmc simulate`: configuration (built-in or from a scenario JSON file), the closed loops, the
+// per-sample trace and the summary metrics.
+//
+// Plants are simulated in double (they are the "truth" against which a controller is judged;
+// their error is far below the controller's rounding and the tracking tolerances):
+// - paper 1: the design model (6) dx/dt = A x + B u, integrated EXACTLY over each controller
+//   sample with u held (ZOH Phi = e^{A Ts}, Gamma = int_0^Ts e^{A t} dt B): the sampled states are
+//   the exact continuous states, so "sampled" is the only approximation of the continuous law.
+// - paper 2: the continuous voltage-fed alpha-beta model (formulas.md item 5) integrated over
+//   each sample T with u and T_L held (reference::paper2_continuous_flow, Taylor to working
+//   precision in double).
+// Controllers: `Impl::kReference` runs the reference laws at double on a reference design;
+// kDouble / kFloat run the production cores on deployment gains computed at MpDyn (the digits
+// passed in) and rounded once (oracle/deployment.hpp).
+#ifndef IMSMC_ORACLE_SCENARIOS_HPP
+#define IMSMC_ORACLE_SCENARIOS_HPP
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "imsmc/oracle/json_io.hpp"
+
+namespace imsmc::oracle {
+
+/// Which closed loop a scenario runs.
+enum class ScenarioKind {
+  kPaper1Continuous,  ///< continuous PR-sector law (39) with hysteresis, sampled with ZOH at Ts
+  kPaper1Discrete,    ///< discrete PR-sector law (sec. 5), at the design's Ts
+  kPaper2FullState,   ///< block control with the plant's flux and load (item 6)
+  kPaper2Observer,    ///< block control on the flux/load observer's estimates (items 6-7)
+  kPaper2OpenLoop,    ///< Fig. 1: continuous model against the discrete model (4), same inputs
+};
+
+/// Controller implementation.
+enum class Impl { kReference, kDouble, kFloat };
+
+/// "reference" | "double" | "float"; @throws InputError("invalid_value", "impl", ...).
+Impl parse_impl(const std::string& text);
+const char* impl_name(Impl impl);
+const char* scenario_kind_name(ScenarioKind kind);
+
+/// A scenario. Times in s, angles in rad, speeds in rad/s, flux in Wb (psi_r: Wb^2), torque N m,
+/// voltage V. Defaults are formulas.md items 8-9.
+struct ScenarioConfig {
+  std::string name;
+  ScenarioKind kind = ScenarioKind::kPaper1Discrete;
+  Json spec;                ///< design spec (as for `imsmc design`; its "law" must match `kind`)
+  double duration = 3.0;    ///< simulated time [s] (> 0)
+  // Paper 1.
+  double Ts = 0.01;                          ///< controller period of the continuous law [s]
+  std::array<double, 2> x0{-3.14, 0.0};      ///< initial design-model state (x1 = theta - theta_ref [rad], x2 [rad/s])
+  double position_step = 3.14;               ///< theta_ref [rad] (theta = x1 + position_step)
+  // Paper 2.
+  double omega_r_amplitude = 70.0;   ///< omega_r(t) = A sin(w t) [rad/s]
+  double omega_r_frequency = 3.0;    ///< w [rad/s]
+  double psi_r_final = 0.2;          ///< psi_r(t) = P (1 - exp(-t/tau)) [Wb^2]
+  double psi_r_tau = 0.01;           ///< tau [s] (> 0)
+  double load_amplitude = 1.1;       ///< T_L(t) = -A for (t mod period) < period/2, else +A [N m]
+  double load_period = 2.0;          ///< [s] (> 0)
+  std::array<double, 2> psi0{0.001, 0.001};  ///< initial plant flux AND observer flux estimate [Wb]
+  double open_loop_voltage = 100.0;    ///< open loop: u = U (cos 2 pi f t, sin 2 pi f t) [V]
+  double open_loop_frequency = 5.0;    ///< f [Hz]
+};
+
+/// The binding names of architecture.md.
+std::vector<std::string> builtin_scenario_names();
+/// @throws InputError("unknown_scenario", "scenario", ...) for an unknown name.
+ScenarioConfig builtin_scenario(const std::string& name);
+/// A scenario file: {"scenario": NAME-OR-LABEL, "kind": "paper1-continuous" | "paper1-discrete" |
+/// "paper2-full-state" | "paper2-observer" | "paper2-open-loop", "base": BUILTIN (optional; its
+/// values are the defaults), "spec": {...}, and any field of ScenarioConfig by its name}.
+/// Numbers may be JSON numbers or decimal strings. @throws InputError naming the field
+/// (e.g. "scenario.duration").
+ScenarioConfig read_scenario(const Json& j);
+/// A name of builtin_scenario_names() or a path to a scenario JSON file.
+ScenarioConfig resolve_scenario(const std::string& name_or_path);
+
+/// Per-sample trace: column names with units, one row per sample.
+struct Trace {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  /// Index of a column; @throws std::out_of_range if absent.
+  std::size_t column(const std::string& name) const;
+  std::vector<double> values(const std::string& name) const;
+};
+
+struct ScenarioResult {
+  Trace trace;
+  Json summary;  ///< scenario, impl, metrics (see docs/scenarios.md)
+  /// Extra values the plots need (e.g. sector-line slopes of the phase plane).
+  std::vector<double> sector_slopes;        ///< outer sector lines x2 = m x1 (paper 1)
+  std::vector<double> inner_sector_slopes;  ///< inner sector lines (continuous law)
+};
+
+/// Runs the scenario. `digits`: MpDyn precision of the deployment-gain computation (production
+/// impls). @throws InputError for invalid specs/fields, NumericalError on plant failure.
+ScenarioResult run_scenario(const ScenarioConfig& config, Impl impl, unsigned digits);
+
+/// CSV text: header row, then rows with 17 significant digits (round-trip double).
+std::string trace_csv(const Trace& trace);
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_SCENARIOS_HPP

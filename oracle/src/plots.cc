@@ -1,0 +1,201 @@
+// gnuplot scripts for the scenario figures (see plots.hpp).
+#include "imsmc/oracle/plots.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "imsmc/oracle/contract.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+class Script {
+ public:
+  Script(const Trace& trace, std::vector<std::string>& files) : trace_(trace), files_(files) {
+    out_ << "set terminal pngcairo size 900,600 enhanced font 'Sans,10'\n"
+         << "set datafile separator ','\nset grid\nset key top right\n";
+  }
+  std::string col(const std::string& name) const { return std::to_string(trace_.column(name) + 1); }
+  /// One figure: file name, title, axis labels, and plot clauses "X:Y|title|style".
+  void figure(const std::string& file, const std::string& title, const std::string& xlabel,
+              const std::string& ylabel, const std::vector<std::string>& clauses, const std::string& extra = {}) {
+    files_.push_back(file);
+    out_ << "set output '" << file << "'\nset title \"" << title << "\"\nset xlabel \"" << xlabel
+         << "\"\nset ylabel \"" << ylabel << "\"\n"
+         << extra << "plot ";
+    for (std::size_t i = 0; i < clauses.size(); ++i) out_ << (i ? ", \\\n     " : "") << clauses[i];
+    out_ << "\nunset arrow\nunset label\n";
+  }
+  /// A data clause 'trace.csv' skip 1 using X:Y.
+  std::string data(const std::string& x, const std::string& y, const std::string& title,
+                   const std::string& style = "lines") const {
+    return "'trace.csv' skip 1 using " + col(x) + ":" + col(y) + " with " + style + " title \"" + title + "\"";
+  }
+  std::string text() const { return out_.str(); }
+
+ private:
+  const Trace& trace_;
+  std::vector<std::string>& files_;
+  std::ostringstream out_;
+};
+
+void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r) {
+  const bool cont = c.kind == ScenarioKind::kPaper1Continuous;
+  const std::string f = cont ? "fig2" : "fig3";
+  const std::string law = cont ? "continuous PR-sector law (39), sampled Ts" : "discrete PR-sector law";
+  p.figure(f + "a_position.png", "(a) position, " + law, "t [s]", "theta [rad]",
+           {p.data("t [s]", "theta [rad]", "theta"), std::to_string(c.position_step) + " with lines dt 2 title \"reference\""});
+  p.figure(f + "b_speed.png", "(b) speed", "t [s]", "omega [rad/s]", {p.data("t [s]", "x2 [rad/s]", "x2 = d theta/dt")});
+  p.figure(f + "c_control.png", "(c) control iqs* (held over each sample)", "t [s]", "u [A]",
+           {p.data("t [s]", "u [A]", "u", "steps")});
+  std::vector<std::string> phase{p.data("x1 [rad]", "x2 [rad/s]", "trajectory", "linespoints pt 7 ps 0.3")};
+  std::ostringstream extra;
+  double xmin = std::min(0.0, c.x0[0]), xmax = std::max(0.0, c.x0[0]);
+  if (xmax - xmin == 0.0) xmax = xmin + 1.0;
+  const double pad = 0.1 * (xmax - xmin);
+  const auto x2 = r.trace.values("x2 [rad/s]");
+  double ymin = 0.0, ymax = 0.0;
+  for (double v : x2) {
+    ymin = std::min(ymin, v);
+    ymax = std::max(ymax, v);
+  }
+  if (ymax - ymin == 0.0) ymax = ymin + 1.0;
+  const double ypad = 0.2 * (ymax - ymin);
+  extra << "set xrange [" << xmin - pad << ":" << xmax + pad << "]\nset yrange [" << ymin - ypad << ":"
+        << ymax + ypad << "]\nset samples 1000\n";
+  bool first = true;
+  for (double m : r.sector_slopes) {
+    phase.push_back(std::to_string(m) + "*x with lines dt 2 lc rgb 'red' " +
+                    (first ? "title \"sector boundary |s| = delta\"" : "notitle"));
+    first = false;
+  }
+  first = true;
+  for (double m : r.inner_sector_slopes) {
+    phase.push_back(std::to_string(m) + "*x with lines dt 3 lc rgb 'blue' " +
+                    (first ? "title \"inner sector |s| = alpha delta\"" : "notitle"));
+    first = false;
+  }
+  p.figure(f + "d_phase_plane.png", "(d) phase plane with sector boundaries", "x1 [rad]", "x2 [rad/s]", phase,
+           extra.str());
+  std::vector<std::string> surf{p.data("t [s]", "s [-]", "s = S x"), p.data("t [s]", "delta [-]", "delta"),
+                                "'trace.csv' skip 1 using " + p.col("t [s]") + ":(-$" + p.col("delta [-]") +
+                                    ") with lines title \"-delta\""};
+  p.figure(f + "e_surface.png", "(e) switching function and sector half-width", "t [s]", "s, delta", surf,
+           "set autoscale x\nset autoscale y\n");
+  p.figure(f + "f_pnorm.png", "(f) P-norm x^T P x", "t [s]", "L [-]", {p.data("t [s]", "L [-]", "x^T P x")},
+           "set logscale y\n");
+  p.figure(f + "_sigma.png", "hysteresis state sigma (1 = control active)", "t [s]", "sigma",
+           {p.data("t [s]", "sigma", "sigma", "steps")}, "unset logscale y\nset yrange [-0.1:1.1]\n");
+}
+
+void paper2_figures(Script& p, const ScenarioConfig& c) {
+  if (c.kind == ScenarioKind::kPaper2OpenLoop) {
+    p.figure("fig1_speed_comparison.png", "Fig. 1: open-loop speed, continuous vs discrete model (4)", "t [s]",
+             "omega [rad/s]",
+             {p.data("t [s]", "omega_continuous [rad/s]", "continuous"),
+              p.data("t [s]", "omega_discrete [rad/s]", "discrete (4)")});
+    p.figure("fig1_speed_difference.png", "continuous minus discrete speed", "t [s]", "delta omega [rad/s]",
+             {p.data("t [s]", "omega_difference [rad/s]", "omega_c - omega_d")});
+    return;
+  }
+  const bool obs = c.kind == ScenarioKind::kPaper2Observer;
+  p.figure("fig2_current_magnitude_observer.png", "Fig. 2: |i| and its observer Im_hat", "t [s]", "[A]",
+           {p.data("t [s]", "Im [A]", "|i|"), p.data("t [s]", "Im_hat [A]", "Im hat")}, "set xrange [0:0.2]\n");
+  p.figure("fig3_load.png", "Fig. 3: load torque", "t [s]", "T_L [N m]", {p.data("t [s]", "TL [N m]", "T_L", "steps")},
+           "set autoscale x\nset yrange [-1.5:1.5]\n");
+  p.figure("fig4_speed.png", "Fig. 4: speed and reference", "t [s]", "omega [rad/s]",
+           {p.data("t [s]", "omega [rad/s]", "omega"), p.data("t [s]", "omega_r [rad/s]", "omega_r")},
+           "set autoscale y\n");
+  p.figure("fig5_speed_error.png", "Fig. 5: speed tracking error", "t [s]", "e_omega [rad/s]",
+           {p.data("t [s]", "e_omega [rad/s]", "omega - omega_r")}, "set yrange [-2:2]\n");
+  p.figure("fig6_flux.png", "Fig. 6: squared flux magnitude and reference", "t [s]", "|Psi|^2 [Wb^2]",
+           {p.data("t [s]", "psi2 [Wb^2]", "|Psi|^2"), p.data("t [s]", "psi2_r [Wb^2]", "psi_r")}, "set autoscale y\n");
+  p.figure("fig7_flux_error.png", "Fig. 7: squared flux tracking error", "t [s]", "e_psi [Wb^2]",
+           {p.data("t [s]", "e_psi2 [Wb^2]", "|Psi|^2 - psi_r")}, "set yrange [-0.05:0.05]\n");
+  if (obs) {
+    p.figure("fig8_flux_observer.png", "Fig. 8: rotor flux and its estimate", "t [s]", "[Wb]",
+             {p.data("t [s]", "psi_alpha [Wb]", "psi alpha"), p.data("t [s]", "psi_hat_alpha [Wb]", "psi hat alpha"),
+              p.data("t [s]", "psi_beta [Wb]", "psi beta"), p.data("t [s]", "psi_hat_beta [Wb]", "psi hat beta")},
+             "set autoscale y\nset xrange [3.5:4]\n");
+    p.figure("fig9_load_observer.png", "Fig. 9: load torque and its estimate", "t [s]", "[N m]",
+             {p.data("t [s]", "TL [N m]", "T_L", "steps"), p.data("t [s]", "TL_hat [N m]", "T_L hat"),
+              "'trace.csv' skip 1 using " + p.col("t [s]") + ":($" + p.col("TL [N m]") + "-$" + p.col("TL_hat [N m]") +
+                  ") with lines title \"error\""},
+             "set autoscale x\nset autoscale y\n");
+  }
+  p.figure("currents.png", "stator currents", "t [s]", "[A]",
+           {p.data("t [s]", "i_alpha [A]", "i alpha"), p.data("t [s]", "i_beta [A]", "i beta")},
+           "set autoscale x\nset autoscale y\n");
+  p.figure("voltages.png", "stator voltages (||u|| <= u0)", "t [s]", "[V]",
+           {p.data("t [s]", "u_alpha [V]", "u alpha"), p.data("t [s]", "u_beta [V]", "u beta"),
+            p.data("t [s]", "u_norm [V]", "||u||")});
+  p.figure("sliding_variable.png", "sliding variable S_k = x2d_k - i_k", "t [s]", "[A]",
+           {p.data("t [s]", "S_alpha [A]", "S alpha"), p.data("t [s]", "S_beta [A]", "S beta")}, "set yrange [-5:5]\n");
+}
+
+std::string find_on_path(const std::string& exe) {
+  if (exe.find('/') != std::string::npos) return std::filesystem::exists(exe) ? exe : std::string();
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return {};
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    if (dir.empty()) continue;
+    const auto candidate = std::filesystem::path(dir) / exe;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate.string();
+  }
+  return {};
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string gnuplot_script(const ScenarioConfig& config, const ScenarioResult& result, std::vector<std::string>& files) {
+  Script p(result.trace, files);
+  if (config.kind == ScenarioKind::kPaper1Continuous || config.kind == ScenarioKind::kPaper1Discrete) {
+    paper1_figures(p, config, result);
+  } else {
+    paper2_figures(p, config);
+  }
+  return p.text();
+}
+
+PlotOutcome write_plots(const std::filesystem::path& dir, const ScenarioConfig& config, const ScenarioResult& result) {
+  PlotOutcome outcome;
+  std::vector<std::string> files;
+  write_file_atomic(dir / "plots.gp", gnuplot_script(config, result, files));
+  const char* env = std::getenv("IMSMC_GNUPLOT");
+  const std::string exe_name = env != nullptr ? std::string(env) : std::string("gnuplot");
+  if (exe_name.empty()) {
+    outcome.reason = "plotting disabled (IMSMC_GNUPLOT is empty)";
+    return outcome;
+  }
+  const std::string exe = find_on_path(exe_name);
+  if (exe.empty()) {
+    outcome.reason = "gnuplot not found on PATH; plots.gp written, PNGs skipped";
+    return outcome;
+  }
+  const std::string cmd =
+      "cd " + shell_quote(dir.string()) + " && " + shell_quote(exe) + " plots.gp > plots.log 2>&1";
+  const int rc = std::system(cmd.c_str());
+  bool all = rc == 0;
+  for (const auto& f : files) all = all && std::filesystem::exists(dir / f);
+  if (!all) {
+    outcome.reason = "gnuplot failed (exit " + std::to_string(rc) + "); see plots.log";
+    return outcome;
+  }
+  std::error_code ec;
+  std::filesystem::remove(dir / "plots.log", ec);
+  outcome.written = true;
+  outcome.files = files;
+  return outcome;
+}
+
+}  // namespace imsmc::oracle

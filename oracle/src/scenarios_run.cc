@@ -1,0 +1,500 @@
+// The closed loops of the papers' scenarios (see scenarios.hpp for plants and controllers).
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/production.hpp"
+#include "imsmc/reference/block_control.hpp"
+#include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/expm.hpp"
+#include "imsmc/reference/motor_paper2.hpp"
+#include "imsmc/reference/observers.hpp"
+#include "imsmc/reference/pr_sector_laws.hpp"
+#include "imsmc/reference/scalar.hpp"
+#include "imsmc/reference/sector_design.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+using reference::Mat;
+using reference::Vec;
+using RowVec2 = reference::RowVec<double>;
+
+const GainsRecord& find_record(const std::vector<GainsRecord>& records, const std::string& core) {
+  for (const auto& r : records) {
+    if (r.core == core) return r;
+  }
+  throw NumericalError("deployment records lack core " + core);
+}
+
+void check_status(production::Status st, double t) {
+  if (st != production::Status::kOk && st != production::Status::kSaturated) {
+    throw NumericalError(std::string("production core fault ") + production::to_string(st) + " at t = " +
+                         std::to_string(t) + " s");
+  }
+}
+
+/// Samples covering [0, duration): round(duration / period).
+std::size_t sample_count(double duration, double period, const std::string& field) {
+  const double n = std::round(duration / period);
+  if (!(n >= 1.0) || n > 5e6) throw InputError("out_of_range", field, "duration / period must be in [1, 5e6]");
+  return static_cast<std::size_t>(n);
+}
+
+/// Slopes m of the lines x2 = m x1 where (S x)^2 = c^2 x^T Delta x (sector boundaries in the
+/// phase plane): (S1 + S2 m)^2 - c^2 (D11 + 2 D12 m + D22 m^2) = 0.
+std::vector<double> boundary_slopes(const RowVec2& S, const Mat<double>& D, double c) {
+  const double qa = S(0, 1) * S(0, 1) - c * c * D(1, 1);
+  const double qb = 2.0 * (S(0, 0) * S(0, 1) - c * c * D(0, 1));
+  const double qc = S(0, 0) * S(0, 0) - c * c * D(0, 0);
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (!(disc >= 0.0) || qa == 0.0) return {};
+  const double r = std::sqrt(disc);
+  return {(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)};
+}
+
+// ------------------------------------------------------------------------------------------
+// Paper 1
+// ------------------------------------------------------------------------------------------
+
+struct Paper1Sample {
+  double u, s, delta;
+  int sigma;
+  int region;  // 0 inner, 1 outer, 2 outside
+  bool in_sector;
+};
+
+Json paper1_metrics(const Trace& tr, double step, double duration) {
+  const auto t = tr.values("t [s]");
+  const auto x1 = tr.values("x1 [rad]");
+  const auto u = tr.values("u [A]");
+  const auto sigma = tr.values("sigma");
+  const auto L = tr.values("L [-]");
+  const double band = 0.02 * std::abs(step);
+  double settling = 0.0;
+  bool settled = false;
+  for (std::size_t k = x1.size(); k-- > 0;) {
+    if (std::abs(x1[k]) > band) {
+      settling = k + 1 < t.size() ? t[k + 1] : duration;
+      settled = k + 1 < t.size();
+      break;
+    }
+    if (k == 0) settled = true;
+  }
+  double max_u = 0.0, max_L_increase = 0.0;
+  std::size_t active = 0, switches = 0, zero_u_intervals = 0;
+  bool in_zero = false;
+  double min_switch_gap = std::numeric_limits<double>::infinity(), last_switch = -1.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    max_u = std::max(max_u, std::abs(u[k]));
+    if (sigma[k] != 0.0) ++active;
+    const int prev = k == 0 ? 0 : static_cast<int>(sigma[k - 1]);
+    if (static_cast<int>(sigma[k]) != prev) {
+      ++switches;
+      if (last_switch >= 0.0) min_switch_gap = std::min(min_switch_gap, t[k] - last_switch);
+      last_switch = t[k];
+    }
+    if (u[k] == 0.0 && !in_zero) ++zero_u_intervals;
+    in_zero = u[k] == 0.0;
+    if (k > 0) max_L_increase = std::max(max_L_increase, (L[k] - L[k - 1]) / L[0]);
+  }
+  Json m;
+  m["step_rad"] = step;
+  m["settling_time_2pct_s"] = settled ? Json(settling) : Json(nullptr);
+  m["final_abs_x1_rad"] = std::abs(x1.back());
+  m["final_abs_x1_over_step"] = std::abs(x1.back()) / std::abs(step);
+  m["max_abs_u_A"] = max_u;
+  m["active_samples"] = active;
+  m["samples"] = t.size();
+  m["sigma_switches"] = switches;
+  m["min_time_between_switches_s"] = std::isfinite(min_switch_gap) ? Json(min_switch_gap) : Json(nullptr);
+  m["zero_u_intervals"] = zero_u_intervals;
+  m["max_relative_L_increase"] = max_L_increase;
+  m["L_non_increasing"] = max_L_increase <= 0.0;
+  return m;
+}
+
+ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
+  const bool continuous = c.kind == ScenarioKind::kPaper1Continuous;
+  const std::string sp = "scenario.spec";
+  Mat<double> A, B, P, Delta;
+  RowVec2 S;
+  double Ts = c.Ts;
+  Json design_json;
+  std::vector<double> outer, inner;
+  std::optional<reference::ContinuousSectorDesign<double>> cdesign;
+  std::optional<reference::DiscreteSectorDesign<double>> ddesign;
+  if (continuous) {
+    cdesign = reference::design_continuous_sector(read_continuous_sector_spec<double>(c.spec, sp));
+    A = cdesign->spec.A;
+    B = cdesign->spec.B;
+    P = cdesign->P;
+    S = cdesign->S;
+    Delta = cdesign->Delta;
+    design_json = {{"law", "pr_sector_continuous"}, {"SB", cdesign->SB},      {"K0", cdesign->K0},
+                   {"K_min", cdesign->K_min},       {"K", cdesign->spec.K}, {"K_ok", cdesign->K_ok},
+                   {"alpha", cdesign->spec.alpha},  {"r", cdesign->spec.r}, {"S", {S(0, 0), S(0, 1)}}};
+    outer = boundary_slopes(S, Delta, 1.0);
+    inner = boundary_slopes(S, Delta, cdesign->spec.alpha);
+  } else {
+    ddesign = reference::design_discrete_sector(read_discrete_sector_spec<double>(c.spec, sp));
+    A = ddesign->spec.A;
+    B = ddesign->spec.B;
+    P = ddesign->P;
+    S = ddesign->S;
+    Delta = ddesign->Delta;
+    Ts = ddesign->spec.Ts;
+    design_json = {{"law", "pr_sector_discrete"}, {"SGamma", ddesign->SGamma}, {"Kd", ddesign->spec.Kd},
+                   {"r", ddesign->spec.r},         {"Ts", Ts},                  {"S", {S(0, 0), S(0, 1)}}};
+    outer = boundary_slopes(S, Delta, 1.0);
+  }
+  if (A.rows() != 2) throw InputError("bad_dimension", sp + ".A", "paper 1 scenarios need the 2nd-order model (6)");
+  // Exact ZOH flow of the design model over one controller period (plant).
+  const auto z = reference::zoh<double>(A, B, Ts);
+  const std::size_t n_samples = sample_count(c.duration, Ts, "scenario.duration");
+
+  // Production cores (only for impl double/float).
+  std::vector<GainsRecord> records;
+  if (impl != Impl::kReference) {
+    reference::ScopedDigits scoped(digits);
+    records = deployment_records(c.spec, "");
+  }
+  std::function<Paper1Sample(const Vec<double>&)> controller;
+  int sigma_prev = 0;
+  auto region_index = [](auto r) { return static_cast<int>(r); };
+  if (impl == Impl::kReference) {
+    if (continuous) {
+      controller = [&](const Vec<double>& x) {
+        const auto o = reference::pr_sector_continuous_step(*cdesign, x, sigma_prev);
+        sigma_prev = o.sigma;
+        return Paper1Sample{o.u, o.s, o.delta, o.sigma, region_index(o.region),
+                            o.region != reference::SectorRegion::kOutside};
+      };
+    } else {
+      controller = [&](const Vec<double>& x) {
+        const auto o = reference::pr_sector_discrete_step(*ddesign, x, sigma_prev);
+        sigma_prev = o.sigma;
+        return Paper1Sample{o.u, o.s, o.delta, o.sigma, o.in_sector ? 0 : 2, o.in_sector};
+      };
+    }
+  } else {
+    auto make = [&]<typename F>(F) {
+      if (continuous) {
+        auto core = std::make_shared<production::PrSectorContinuous<F, 2>>(
+            continuous_sector_gains<F, 2>(find_record(records, "pr_sector_continuous")));
+        controller = [core](const Vec<double>& x) {
+          const auto o = core->step({static_cast<F>(x(0)), static_cast<F>(x(1))});
+          check_status(o.status, 0.0);
+          return Paper1Sample{double(o.u), double(o.s), double(o.delta), o.sigma ? 1 : 0,
+                              static_cast<int>(o.region), o.region != production::SectorRegion::kOutside};
+        };
+      } else {
+        auto core = std::make_shared<production::PrSectorDiscrete<F, 2>>(
+            discrete_sector_gains<F, 2>(find_record(records, "pr_sector_discrete")));
+        controller = [core](const Vec<double>& x) {
+          const auto o = core->step({static_cast<F>(x(0)), static_cast<F>(x(1))});
+          check_status(o.status, 0.0);
+          return Paper1Sample{double(o.u), double(o.s), double(o.delta), o.active ? 1 : 0,
+                              o.in_sector ? 0 : 2, o.in_sector};
+        };
+      }
+    };
+    if (impl == Impl::kDouble) make(double{});
+    else make(float{});
+  }
+
+  ScenarioResult res;
+  res.trace.columns = {"t [s]",     "theta [rad]", "x1 [rad]",   "x2 [rad/s]", "u [A]", "s [-]",
+                       "delta [-]", "sigma",       "region",     "in_sector",  "L [-]"};
+  Vec<double> x(2);
+  x << c.x0[0], c.x0[1];
+  for (std::size_t k = 0; k < n_samples; ++k) {
+    const double t = static_cast<double>(k) * Ts;
+    const Paper1Sample o = controller(x);
+    const double L = (x.transpose() * P * x)(0, 0);
+    res.trace.rows.push_back({t, x(0) + c.position_step, x(0), x(1), o.u, o.s, o.delta, double(o.sigma),
+                              double(o.region), o.in_sector ? 1.0 : 0.0, L});
+    x = z.Phi * x + z.Gamma * o.u;
+    if (!std::isfinite(x(0)) || !std::isfinite(x(1))) throw NumericalError("paper 1 plant state not finite");
+  }
+  Json s;
+  s["scenario"] = c.name;
+  s["kind"] = scenario_kind_name(c.kind);
+  s["impl"] = impl_name(impl);
+  s["plant"] = "design model (6), exact ZOH flow over each controller period";
+  s["controller_period_s"] = Ts;
+  s["duration_s"] = c.duration;
+  if (continuous) {
+    s["evaluation"] =
+        "continuous law (39) sampled at Ts with ZOH (hysteresis sigma evaluated at the samples; "
+        "event-located continuous evaluation not used)";
+    s["K_ok"] = cdesign->K_ok;
+    if (!cdesign->K_ok) {
+      s["warning"] = "K = " + std::to_string(cdesign->spec.K) + " does NOT meet the sufficient condition K > K_min = " +
+                     std::to_string(cdesign->K_min) + " (formulas.md item 2); the scenario runs anyway";
+    }
+  }
+  s["design"] = design_json;
+  s["metrics"] = paper1_metrics(res.trace, c.position_step, c.duration);
+  res.summary = s;
+  res.sector_slopes = outer;
+  res.inner_sector_slopes = inner;
+  return res;
+}
+
+// ------------------------------------------------------------------------------------------
+// Paper 2
+// ------------------------------------------------------------------------------------------
+
+struct Paper2Refs {
+  const ScenarioConfig& c;
+  double omega_r(double t) const { return c.omega_r_amplitude * std::sin(c.omega_r_frequency * t); }
+  double psi_r(double t) const { return c.psi_r_final * (1.0 - std::exp(-t / c.psi_r_tau)); }
+  double load(double t) const {
+    const double phase = std::fmod(t, c.load_period);
+    return phase < 0.5 * c.load_period ? -c.load_amplitude : c.load_amplitude;
+  }
+};
+
+struct Paper2ControlOut {
+  double u_alpha, u_beta, S_alpha, S_beta, Im_hat_next;
+  bool saturated;
+};
+
+ScenarioResult run_paper2_open_loop(const ScenarioConfig& c) {
+  const auto spec = read_block_control_spec<double>(c.spec, "scenario.spec");
+  const double T = spec.T_s;
+  const std::size_t n = sample_count(c.duration, T, "scenario.duration");
+  reference::MotorState2<double> xc{0.0, c.psi0[0], c.psi0[1], 0.0, 0.0, 0.0};
+  auto xd = xc;
+  ScenarioResult res;
+  res.trace.columns = {"t [s]",
+                       "u_alpha [V]",
+                       "u_beta [V]",
+                       "omega_continuous [rad/s]",
+                       "omega_discrete [rad/s]",
+                       "omega_difference [rad/s]",
+                       "psi2_continuous [Wb^2]",
+                       "psi2_discrete [Wb^2]",
+                       "i_alpha_continuous [A]",
+                       "i_alpha_discrete [A]"};
+  double max_diff = 0.0, max_omega = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * T;
+    const double ph = 2.0 * std::numbers::pi * c.open_loop_frequency * t;
+    const reference::Voltage2<double> u{c.open_loop_voltage * std::cos(ph), c.open_loop_voltage * std::sin(ph)};
+    const double dw = xc.omega - xd.omega;
+    max_diff = std::max(max_diff, std::abs(dw));
+    max_omega = std::max(max_omega, std::abs(xc.omega));
+    res.trace.rows.push_back({t, u.u_alpha, u.u_beta, xc.omega, xd.omega, dw,
+                              xc.psi_alpha * xc.psi_alpha + xc.psi_beta * xc.psi_beta,
+                              xd.psi_alpha * xd.psi_alpha + xd.psi_beta * xd.psi_beta, xc.i_alpha, xd.i_alpha});
+    xc = reference::paper2_continuous_flow(spec.motor, T, xc, u, 0.0);
+    xd = reference::paper2_discrete_step(spec.motor, T, xd, u, 0.0);
+  }
+  Json s;
+  s["scenario"] = c.name;
+  s["kind"] = scenario_kind_name(c.kind);
+  s["impl"] = "reference";
+  s["plant"] = "continuous alpha-beta model (exact Taylor flow, double) vs discrete model (4) with c1 = (mu/alpha)(1-a)";
+  s["inputs"] = {{"voltage_amplitude_V", c.open_loop_voltage}, {"frequency_Hz", c.open_loop_frequency},
+                 {"load_Nm", 0.0}};
+  s["duration_s"] = c.duration;
+  s["metrics"] = {{"max_abs_omega_difference_rad_s", max_diff},
+                  {"max_abs_omega_continuous_rad_s", max_omega},
+                  {"final_omega_continuous_rad_s", xc.omega},
+                  {"final_omega_discrete_rad_s", xd.omega}};
+  res.summary = s;
+  return res;
+}
+
+ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
+  const bool observer = c.kind == ScenarioKind::kPaper2Observer;
+  const auto spec = read_block_control_spec<double>(c.spec, "scenario.spec");
+  const auto constants = reference::paper2_constants(spec.motor, spec.T_s);
+  const double T = spec.T_s;
+  const std::size_t n = sample_count(c.duration, T, "scenario.duration");
+  const Paper2Refs refs{c};
+
+  // Observer estimate (both impls keep it here as doubles; production runs its own core).
+  reference::FluxLoadEstimate<double> est{0.0, 0.0, reference::AlphaBetaVec<double>(c.psi0[0], c.psi0[1])};
+  double im_hat = 0.0;
+
+  std::function<Paper2ControlOut(const reference::MotorState2<double>&, double, double)> control;
+  std::function<void(const reference::MotorState2<double>&)> observe;
+  std::vector<GainsRecord> records;
+  if (impl != Impl::kReference) {
+    reference::ScopedDigits scoped(digits);
+    records = deployment_records(c.spec, "");
+  }
+  auto psi_used = [&](const reference::MotorState2<double>& x) {
+    return observer ? est.psi_hat : reference::AlphaBetaVec<double>(x.psi_alpha, x.psi_beta);
+  };
+  if (impl == Impl::kReference) {
+    control = [&](const reference::MotorState2<double>& x, double t, double TL) {
+      reference::BlockControlInput<double> in{x.omega, psi_used(x), {x.i_alpha, x.i_beta}, observer ? est.TL_hat : TL,
+                                              im_hat};
+      reference::BlockControlRefs<double> r{{refs.omega_r(t), refs.omega_r(t + T), refs.omega_r(t + 2 * T)},
+                                            {refs.psi_r(t), refs.psi_r(t + T), refs.psi_r(t + 2 * T)}};
+      const auto o = reference::block_control_step(spec, constants, in, r);
+      return Paper2ControlOut{o.u(0), o.u(1), o.S(0), o.S(1), o.Im_hat_next, o.saturated};
+    };
+    observe = [&](const reference::MotorState2<double>& x) {
+      est = reference::flux_load_observer_step(spec, constants, x.omega, {x.i_alpha, x.i_beta}, est);
+    };
+  } else {
+    auto make = [&]<typename F>(F) {
+      auto bc = std::make_shared<production::BlockControl<F>>(block_control_gains<F>(find_record(records, "block_control")));
+      auto ob = std::make_shared<production::FluxLoadObserver<F>>(
+          flux_load_observer_gains<F>(find_record(records, "flux_load_observer")),
+          production::FluxLoadEstimate<F>{F(0), F(0), static_cast<F>(c.psi0[0]), static_cast<F>(c.psi0[1])});
+      control = [&, bc](const reference::MotorState2<double>& x, double t, double TL) {
+        const auto psi = psi_used(x);
+        production::BlockControlInput<F> in{
+            F(x.omega),
+            F(x.i_alpha),
+            F(x.i_beta),
+            F(psi(0)),
+            F(psi(1)),
+            F(observer ? est.TL_hat : TL),
+            {F(refs.omega_r(t)), F(refs.omega_r(t + T)), F(refs.omega_r(t + 2 * T))},
+            {F(refs.psi_r(t)), F(refs.psi_r(t + T)), F(refs.psi_r(t + 2 * T))}};
+        const auto o = bc->step(in);
+        check_status(o.status, t);
+        return Paper2ControlOut{double(o.u[0]), double(o.u[1]), double(o.S[0]), double(o.S[1]), double(o.Im_hat_next),
+                                o.saturated};
+      };
+      observe = [&, ob](const reference::MotorState2<double>& x) {
+        const auto o = ob->step(F(x.omega), F(x.i_alpha), F(x.i_beta));
+        check_status(o.status, 0.0);
+        est.omega_hat = o.next.omega_hat;
+        est.TL_hat = o.next.TL_hat;
+        est.psi_hat = {o.next.psi_hat_alpha, o.next.psi_hat_beta};
+      };
+    };
+    if (impl == Impl::kDouble) make(double{});
+    else make(float{});
+  }
+
+  ScenarioResult res;
+  res.trace.columns = {"t [s]",
+                       "omega [rad/s]",
+                       "omega_r [rad/s]",
+                       "e_omega [rad/s]",
+                       "psi2 [Wb^2]",
+                       "psi2_r [Wb^2]",
+                       "e_psi2 [Wb^2]",
+                       "psi_alpha [Wb]",
+                       "psi_beta [Wb]",
+                       "i_alpha [A]",
+                       "i_beta [A]",
+                       "Im [A]",
+                       "Im_hat [A]",
+                       "u_alpha [V]",
+                       "u_beta [V]",
+                       "u_norm [V]",
+                       "saturated",
+                       "S_alpha [A]",
+                       "S_beta [A]",
+                       "TL [N m]",
+                       "TL_hat [N m]",
+                       "omega_hat [rad/s]",
+                       "psi_hat_alpha [Wb]",
+                       "psi_hat_beta [Wb]"};
+  reference::MotorState2<double> x{0.0, c.psi0[0], c.psi0[1], 0.0, 0.0, 0.0};
+  double max_ew = 0.0, max_ep = 0.0, max_u = 0.0, max_eTL = 0.0, max_epsi_est = 0.0, max_ew_all = 0.0;
+  std::size_t saturated = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * T;
+    const double TL = refs.load(t);
+    const double Im = std::hypot(x.i_alpha, x.i_beta);
+    const auto est_k = est;  // estimates at k, before the observer's update with sample k
+    const Paper2ControlOut o = control(x, t, TL);
+    const double un = std::hypot(o.u_alpha, o.u_beta);
+    const double psi2 = x.psi_alpha * x.psi_alpha + x.psi_beta * x.psi_beta;
+    const double ew = x.omega - refs.omega_r(t), ep = psi2 - refs.psi_r(t);
+    res.trace.rows.push_back({t,
+                              x.omega,
+                              refs.omega_r(t),
+                              ew,
+                              psi2,
+                              refs.psi_r(t),
+                              ep,
+                              x.psi_alpha,
+                              x.psi_beta,
+                              x.i_alpha,
+                              x.i_beta,
+                              Im,
+                              im_hat,
+                              o.u_alpha,
+                              o.u_beta,
+                              un,
+                              o.saturated ? 1.0 : 0.0,
+                              o.S_alpha,
+                              o.S_beta,
+                              TL,
+                              est_k.TL_hat,
+                              est_k.omega_hat,
+                              est_k.psi_hat(0),
+                              est_k.psi_hat(1)});
+    max_u = std::max(max_u, un);
+    if (o.saturated) ++saturated;
+    max_ew_all = std::max(max_ew_all, std::abs(ew));
+    if (t >= 2.0 && t <= 4.0) {
+      max_ew = std::max(max_ew, std::abs(ew));
+      max_ep = std::max(max_ep, std::abs(ep));
+      max_eTL = std::max(max_eTL, std::abs(TL - est_k.TL_hat));
+      max_epsi_est = std::max(max_epsi_est, std::hypot(x.psi_alpha - est_k.psi_hat(0), x.psi_beta - est_k.psi_hat(1)));
+    }
+    observe(x);
+    im_hat = o.Im_hat_next;
+    x = reference::paper2_continuous_flow(spec.motor, T, x, {o.u_alpha, o.u_beta}, TL);
+    if (!std::isfinite(x.omega) || !std::isfinite(x.i_alpha)) throw NumericalError("paper 2 plant state not finite");
+  }
+  Json s;
+  s["scenario"] = c.name;
+  s["kind"] = scenario_kind_name(c.kind);
+  s["impl"] = impl_name(impl);
+  s["mode"] = observer ? "observer" : "full_state";
+  s["plant"] = "continuous voltage-fed alpha-beta model, exact Taylor flow in double over each T with u, T_L held";
+  s["duration_s"] = c.duration;
+  Json m;
+  const bool window = c.duration > 2.0;
+  m["window_s"] = {2.0, std::min(4.0, c.duration)};
+  m["max_abs_e_omega_window_rad_s"] = window ? Json(max_ew) : Json(nullptr);
+  m["max_abs_e_psi2_window_Wb2"] = window ? Json(max_ep) : Json(nullptr);
+  m["max_abs_e_omega_rad_s"] = max_ew_all;
+  m["max_u_norm_V"] = max_u;
+  m["u0_V"] = spec.u0;
+  m["saturated_samples"] = saturated;
+  m["samples"] = n;
+  if (observer) {
+    m["max_abs_TL_estimate_error_window_Nm"] = window ? Json(max_eTL) : Json(nullptr);
+    m["max_flux_estimate_error_window_Wb"] = window ? Json(max_epsi_est) : Json(nullptr);
+  }
+  s["metrics"] = m;
+  res.summary = s;
+  return res;
+}
+
+}  // namespace
+
+ScenarioResult run_scenario(const ScenarioConfig& config, Impl impl, unsigned digits) {
+  switch (config.kind) {
+    case ScenarioKind::kPaper1Continuous:
+    case ScenarioKind::kPaper1Discrete:
+      return run_paper1(config, impl, digits);
+    case ScenarioKind::kPaper2FullState:
+    case ScenarioKind::kPaper2Observer:
+      return run_paper2(config, impl, digits);
+    case ScenarioKind::kPaper2OpenLoop:
+      return run_paper2_open_loop(config);
+  }
+  throw NumericalError("unknown scenario kind");
+}
+
+}  // namespace imsmc::oracle
