@@ -12,7 +12,7 @@ namespace {
 
 class Script {
  public:
-  Script(const Trace& trace, std::vector<std::string>& files) : trace_(trace), files_(files) {
+  Script(const ScenarioTrace& trace, std::vector<std::string>& files) : trace_(trace), files_(files) {
     out_ << "set terminal pngcairo size 900,600 enhanced font 'Sans,10'\n"
          << "set datafile separator ','\nset grid\nset key top right\n";
   }
@@ -35,7 +35,7 @@ class Script {
   std::string text() const { return out_.str(); }
 
  private:
-  const Trace& trace_;
+  const ScenarioTrace& trace_;
   std::vector<std::string>& files_;
   std::ostringstream out_;
 };

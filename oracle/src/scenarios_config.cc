@@ -175,14 +175,14 @@ ScenarioConfig resolve_scenario(const std::string& name_or_path) {
   return read_scenario(read_json_file(name_or_path));
 }
 
-std::size_t Trace::column(const std::string& name) const {
+std::size_t ScenarioTrace::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == name) return i;
   }
   throw std::out_of_range("no trace column " + name);
 }
 
-std::vector<double> Trace::values(const std::string& name) const {
+std::vector<double> ScenarioTrace::values(const std::string& name) const {
   const std::size_t c = column(name);
   std::vector<double> v;
   v.reserve(rows.size());
@@ -190,7 +190,7 @@ std::vector<double> Trace::values(const std::string& name) const {
   return v;
 }
 
-std::string trace_csv(const Trace& trace) {
+std::string trace_csv(const ScenarioTrace& trace) {
   std::ostringstream out;
   out.precision(17);
   for (std::size_t i = 0; i < trace.columns.size(); ++i) out << (i ? "," : "") << trace.columns[i];

@@ -68,7 +68,7 @@ struct Paper1Sample {
   bool in_sector;
 };
 
-Json paper1_metrics(const Trace& tr, double step, double duration) {
+Json paper1_metrics(const ScenarioTrace& tr, double step, double duration) {
   const auto t = tr.values("t [s]");
   const auto x1 = tr.values("x1 [rad]");
   const auto u = tr.values("u [A]");

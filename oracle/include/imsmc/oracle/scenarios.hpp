@@ -78,7 +78,7 @@ ScenarioConfig read_scenario(const Json& j);
 ScenarioConfig resolve_scenario(const std::string& name_or_path);
 
 /// Per-sample trace: column names with units, one row per sample.
-struct Trace {
+struct ScenarioTrace {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   /// Index of a column; @throws std::out_of_range if absent.
@@ -87,7 +87,7 @@ struct Trace {
 };
 
 struct ScenarioResult {
-  Trace trace;
+  ScenarioTrace trace;
   Json summary;  ///< scenario, impl, metrics (see docs/scenarios.md)
   /// Extra values the plots need (e.g. sector-line slopes of the phase plane).
   std::vector<double> sector_slopes;        ///< outer sector lines x2 = m x1 (paper 1)
@@ -99,7 +99,7 @@ struct ScenarioResult {
 ScenarioResult run_scenario(const ScenarioConfig& config, Impl impl, unsigned digits);
 
 /// CSV text: header row, then rows with 17 significant digits (round-trip double).
-std::string trace_csv(const Trace& trace);
+std::string trace_csv(const ScenarioTrace& trace);
 
 }  // namespace imsmc::oracle
 
