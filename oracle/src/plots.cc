@@ -13,7 +13,7 @@ namespace {
 class Script {
  public:
   Script(const ScenarioTrace& trace, std::vector<std::string>& files) : trace_(trace), files_(files) {
-    out_ << "set terminal pngcairo size 900,600 enhanced font 'Sans,10'\n"
+    out_ << "set terminal pngcairo size 900,600 noenhanced font 'Sans,10'\n"
          << "set datafile separator ','\nset grid\nset key top right\n";
   }
   std::string col(const std::string& name) const { return std::to_string(trace_.column(name) + 1); }
