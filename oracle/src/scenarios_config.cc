@@ -109,7 +109,7 @@ ScenarioConfig read_scenario(const Json& j) {
   const std::string p = "scenario";
   if (!j.is_object()) throw InputError("wrong_type", p, "a scenario file must hold a JSON object");
   reject_unknown_fields(j,
-                        {"scenario", "kind", "base", "spec", "duration", "Ts", "x0", "position_step",
+                        {"scenario", "kind", "base", "spec", "duration", "Ts", "evaluation", "x0", "position_step",
                          "omega_r_amplitude", "omega_r_frequency", "psi_r_final", "psi_r_tau", "load_amplitude",
                          "load_period", "psi0", "open_loop_voltage", "open_loop_frequency"},
                         p);
@@ -145,6 +145,12 @@ ScenarioConfig read_scenario(const Json& j) {
   if (c.kind == ScenarioKind::kPaper2Observer) c.spec["mode"] = "observer";
   if (const Json* v = optional(j, "duration", p)) c.duration = read_positive(*v, p + ".duration");
   if (const Json* v = optional(j, "Ts", p)) c.Ts = read_positive(*v, p + ".Ts");
+  if (const Json* v = optional(j, "evaluation", p)) {
+    if (!v->is_string() || (v->get<std::string>() != "sampled" && v->get<std::string>() != "event_located")) {
+      throw InputError("invalid_value", p + ".evaluation", "expected \"sampled\" or \"event_located\"");
+    }
+    c.evaluation = v->get<std::string>();
+  }
   if (const Json* v = optional(j, "x0", p)) c.x0 = read_pair(*v, p + ".x0");
   if (const Json* v = optional(j, "position_step", p)) c.position_step = read_finite(*v, p + ".position_step");
   if (const Json* v = optional(j, "omega_r_amplitude", p)) c.omega_r_amplitude = read_finite(*v, p + ".omega_r_amplitude");

@@ -10,6 +10,7 @@
 #include "imsmc/production.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/events.hpp"
 #include "imsmc/reference/expm.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/observers.hpp"
@@ -212,7 +213,47 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
                        "delta [-]", "sigma",       "region",     "in_sector",  "L [-]"};
   Vec<double> x(2);
   x << c.x0[0], c.x0[1];
-  for (std::size_t k = 0; k < n_samples; ++k) {
+  const bool event_located = continuous && c.evaluation == "event_located";
+  std::size_t events = 0;
+  if (event_located) {
+    if (impl != Impl::kReference) {
+      throw InputError("invalid_value", "scenario.evaluation", "event_located needs --impl reference");
+    }
+    // The law evaluated continuously (formulas.md item 3): mode sigma in {0, 1}; flows are exact
+    // matrix exponentials of A (sigma = 0) and of the closed loop A - B G, G = (S A + K S)/SB
+    // (sigma = 1, ds/dt = -K s); guards |s| - delta (switch on) and |s| - alpha delta (switch off).
+    const Mat<double> G = (S * A + cdesign->spec.K * S) / cdesign->SB;
+    const Mat<double> Acl = A - B * G;
+    const double alpha = cdesign->spec.alpha;
+    reference::HybridSystem<double> sys;
+    sys.flow = [&](const Vec<double>& x0, int mode, const double&, const double& dt) -> Vec<double> {
+      return reference::expm<double>((mode == 0 ? A : Acl) * dt) * x0;
+    };
+    sys.guard = [&](const Vec<double>& xx, int mode, const double&) {
+      const double sv = (S * xx)(0, 0), dv = std::sqrt((xx.transpose() * Delta * xx)(0, 0));
+      return std::abs(sv) - (mode == 0 ? 1.0 : alpha) * dv;
+    };
+    sys.reset = [](Vec<double>&, int& mode, const double&) { mode = 1 - mode; };
+    reference::HybridOptions<double> opts;
+    opts.max_step = Ts / 10.0;
+    // sigma(0-) = 0: on at t = 0 iff |s0| > delta0 (item 3 convention).
+    const double s0 = (S * x)(0, 0), d0 = std::sqrt((x.transpose() * Delta * x)(0, 0));
+    int mode = std::abs(s0) > d0 ? 1 : 0;
+    for (std::size_t k = 0; k < n_samples; ++k) {
+      const double t = static_cast<double>(k) * Ts;
+      const double sv = (S * x)(0, 0), dv = std::sqrt((x.transpose() * Delta * x)(0, 0));
+      const double u = mode == 1 ? -(G * x)(0, 0) : 0.0;
+      const int region = std::abs(sv) <= alpha * dv ? 0 : std::abs(sv) <= dv ? 1 : 2;
+      const double L = (x.transpose() * P * x)(0, 0);
+      res.trace.rows.push_back({t, x(0) + c.position_step, x(0), x(1), u, sv, dv, double(mode), double(region),
+                                region != 2 ? 1.0 : 0.0, L});
+      const auto h = reference::integrate_hybrid(sys, x, mode, t, t + Ts, opts);
+      x = h.x;
+      mode = h.mode;
+      events += h.events.size();
+    }
+  }
+  for (std::size_t k = 0; k < (event_located ? 0 : n_samples); ++k) {
     const double t = static_cast<double>(k) * Ts;
     const Paper1Sample o = controller(x);
     const double L = (x.transpose() * P * x)(0, 0);
@@ -225,13 +266,20 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
   s["scenario"] = c.name;
   s["kind"] = scenario_kind_name(c.kind);
   s["impl"] = impl_name(impl);
-  s["plant"] = "design model (6), exact ZOH flow over each controller period";
+  s["plant"] = event_located ? "design model (6), exact flow" : "design model (6), exact ZOH flow over each controller period";
   s["controller_period_s"] = Ts;
   s["duration_s"] = c.duration;
   if (continuous) {
-    s["evaluation"] =
-        "continuous law (39) sampled at Ts with ZOH (hysteresis sigma evaluated at the samples; "
-        "event-located continuous evaluation not used)";
+    if (event_located) {
+      s["evaluation"] =
+          "continuous law (39) evaluated continuously: exact flows per mode, switching events located by "
+          "integrate_hybrid; the trace samples the continuous trajectory at Ts (u is NOT held)";
+      s["events"] = events;
+    } else {
+      s["evaluation"] =
+          "continuous law (39) sampled at Ts with ZOH (hysteresis sigma evaluated at the samples; "
+          "event-located continuous evaluation not used)";
+    }
     s["K_ok"] = cdesign->K_ok;
     if (!cdesign->K_ok) {
       s["warning"] = "K = " + std::to_string(cdesign->spec.K) + " does NOT meet the sufficient condition K > K_min = " +

@@ -83,6 +83,25 @@ TEST(Paper1StepProduction, DoubleAndFloatCoresSettleWithIdleIntervals) {
   }
 }
 
+// The continuous law evaluated continuously (switching events located by integrate_hybrid,
+// exact flows per mode): the same claims hold along the continuous trajectory sampled at Ts, and
+// the located events are few (a chattering loop would hit max_events).
+TEST(Paper1ContinuousEventLocated, SettlesWithIdleIntervalsNonIncreasingPNormAndFewEvents) {
+  for (const char* name : {"paper1-continuous", "paper1-continuous-certified"}) {
+    ScenarioConfig c = builtin_scenario(name);
+    c.evaluation = "event_located";
+    const ScenarioResult r = run_scenario(c, Impl::kReference, 34);
+    const Paper1Check chk = check_paper1(r, kStep);
+    EXPECT_GE(chk.first_time_within_1pct_for_good, 0.0) << name;
+    EXPECT_LT(chk.first_time_within_1pct_for_good, 3.0) << name;
+    EXPECT_GT(chk.zero_u_samples, 0u) << name;
+    EXPECT_LE(chk.max_L_increase_rel, kLRoundingRel) << name;
+    const auto events = r.summary.at("events").get<std::size_t>();
+    EXPECT_GE(events, 1u) << name;
+    EXPECT_LE(events, 30u) << name;
+  }
+}
+
 TEST(Paper1Continuous, SummaryFlagsTheGainCondition) {
   const ScenarioResult bad = run_scenario(builtin_scenario("paper1-continuous"), Impl::kReference, 34);
   EXPECT_FALSE(bad.summary.at("K_ok").get<bool>());  // K = 45 < SB/2 = 913.7 (formulas.md item 2)

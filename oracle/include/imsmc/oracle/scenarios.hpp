@@ -52,6 +52,9 @@ struct ScenarioConfig {
   double Ts = 0.01;                          ///< controller period of the continuous law [s]
   std::array<double, 2> x0{-3.14, 0.0};      ///< initial design-model state (x1 = theta - theta_ref [rad], x2 [rad/s])
   double position_step = 3.14;               ///< theta_ref [rad] (theta = x1 + position_step)
+  /// Continuous law only: "sampled" (sigma and u at t_k, ZOH; every impl) or "event_located"
+  /// (law evaluated continuously with located switching events; --impl reference only).
+  std::string evaluation = "sampled";
   // Paper 2.
   double omega_r_amplitude = 70.0;   ///< omega_r(t) = A sin(w t) [rad/s]
   double omega_r_frequency = 3.0;    ///< w [rad/s]
