@@ -4,10 +4,12 @@
 namespace imsmc::oracle {
 
 void add_pr_sector_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);  // diff_pr_sector.cc
+void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);     // diff_paper2.cc
 
 std::vector<std::unique_ptr<CoreBinding>> make_bindings() {
   std::vector<std::unique_ptr<CoreBinding>> bindings;
   add_pr_sector_bindings(bindings);
+  add_paper2_bindings(bindings);
   return bindings;
 }
 

@@ -1,0 +1,37 @@
+// Differential bindings of the paper-2 cores (oracle/src/diff_paper2.cc): production
+// BlockControl (both modes, alternately), FluxLoadObserver and MotorDiscrete at float and double
+// against the reference at Float128, with the production's rounded deployment gains.
+#ifndef IMSMC_ORACLE_DIFF_PAPER2_HPP
+#define IMSMC_ORACLE_DIFF_PAPER2_HPP
+
+#include <memory>
+#include <vector>
+
+#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/paper2_budget.hpp"
+
+namespace imsmc::oracle {
+
+/// Which deployment coefficient a deliberately wrong production has moved (tests only).
+enum class Paper2Perturbation { kNone, kC1, kInvC1, kA };
+
+/// `perturb_ulps` != 0 moves the coefficient `which` by that many ulps of F in the production's
+/// gains (the reference and the tolerances are unchanged): the oracle must report mismatches.
+std::unique_ptr<CoreBinding> make_block_control_binding(bool single_precision, int perturb_ulps = 0,
+                                                        Paper2Perturbation which = Paper2Perturbation::kInvC1);
+std::unique_ptr<CoreBinding> make_flux_load_observer_binding(bool single_precision, int perturb_ulps = 0,
+                                                             Paper2Perturbation which = Paper2Perturbation::kC1);
+std::unique_ptr<CoreBinding> make_motor_discrete_binding(bool single_precision, int perturb_ulps = 0,
+                                                         Paper2Perturbation which = Paper2Perturbation::kC1);
+
+/// Appends the six paper-2 bindings (block_control, flux_load_observer, motor_discrete; float
+/// then double each) to the registry.
+void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);
+
+/// Exact (Float128) paper-2 coefficients of the built-in reference design kPaper2BlockControlSpec
+/// (deployment records at 50 digits).
+const budget::Paper2Coefficients& paper2_reference_coefficients();
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_DIFF_PAPER2_HPP

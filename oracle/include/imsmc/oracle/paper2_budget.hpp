@@ -1,0 +1,195 @@
+// Running-error evaluators of the paper-2 production cores (block control, flux/load observer,
+// discrete motor), evaluated at the oracle's Float128 with the reference's exact coefficients.
+//
+// Each evaluator repeats the core's operation sequence (production/include/imsmc/production/
+// {block_control,flux_load_observer,motor_discrete}.hpp) on Er<F> values: `v` is the value of
+// that sequence in exact coefficients and Float128 arithmetic, `e` a first-order-plus-product
+// bound on |the sequence evaluated in F (coefficients rounded once to F) - exact|. These are the
+// rules written next to the production's arithmetic (u = unit roundoff of F):
+//   a +- b : E(a) + E(b) + u|a +- b|        a * b : |a|E(b) + |b|E(a) + E(a)E(b) + u|ab|
+//   1/a    : E(a)/(|a|(|a| - E(a))) + u/|a|  sqrt a: sqrt(a) - sqrt(a - E(a)) + u sqrt(a)
+//   cos, sin (production internal::sincos, <= 2u relative): E(angle) + 2u|.|
+//   coefficient: rounded once to F, (u + 2^-110)|c| (the 2^-110 covers the exact rational's
+//   conversion to Float128); input: an exact F value, E = 0.
+// The same rules as tests/production/paper2_budget.hpp (which evaluates them in long double for
+// the production's own tests); this copy is independent of the test tree so the oracle library
+// can use it. Requires E(a) < |a| for 1/a (guaranteed away from the kFluxTooSmall threshold).
+#ifndef IMSMC_ORACLE_PAPER2_BUDGET_HPP
+#define IMSMC_ORACLE_PAPER2_BUDGET_HPP
+
+#include <array>
+#include <limits>
+
+#include "imsmc/oracle/compare.hpp"
+
+namespace imsmc::oracle::budget {
+
+/// A value of the exact operation sequence with a bound on the F-evaluation's error.
+template <typename F>
+struct Er {
+  Ref v;
+  Ref e = 0;
+  static Ref u() { return Ref(unit_roundoff_of<F>()); }
+  /// An exact input value (E = 0).
+  static Er in(const Ref& x) { return Er{x, Ref(0)}; }
+  /// A coefficient rounded once to F from its exact value x.
+  static Er coef(const Ref& x) { return Er{x, (u() + ldexp(Ref(1), -110)) * abs(x)}; }
+};
+template <typename F>
+Er<F> operator+(const Er<F>& a, const Er<F>& b) {
+  const Ref v = a.v + b.v;
+  return {v, a.e + b.e + Er<F>::u() * abs(v)};
+}
+template <typename F>
+Er<F> operator-(const Er<F>& a, const Er<F>& b) {
+  const Ref v = a.v - b.v;
+  return {v, a.e + b.e + Er<F>::u() * abs(v)};
+}
+template <typename F>
+Er<F> operator*(const Er<F>& a, const Er<F>& b) {
+  const Ref v = a.v * b.v;
+  return {v, abs(a.v) * b.e + abs(b.v) * a.e + a.e * b.e + Er<F>::u() * abs(v)};
+}
+template <typename F>
+Er<F> reciprocal(const Er<F>& a) {
+  const Ref v = Ref(1) / a.v;
+  return {v, a.e / (abs(a.v) * (abs(a.v) - a.e)) + Er<F>::u() * abs(v)};
+}
+template <typename F>
+Er<F> er_sqrt(const Er<F>& a) {
+  const Ref v = sqrt(a.v);
+  const Ref lo_arg = a.v - a.e;
+  const Ref lo = lo_arg > 0 ? Ref(sqrt(lo_arg)) : Ref(0);
+  return {v, (v - lo) + Er<F>::u() * v};
+}
+template <typename F>
+Er<F> er_cos(const Er<F>& a) {
+  const Ref v = cos(a.v);
+  return {v, a.e + 2 * Er<F>::u() * abs(v)};
+}
+template <typename F>
+Er<F> er_sin(const Er<F>& a) {
+  const Ref v = sin(a.v);
+  return {v, a.e + 2 * Er<F>::u() * abs(v)};
+}
+
+/// Exact (Float128) values of the paper-2 deployment coefficients, named as the production
+/// Gains members (the union of BlockControlGains, FluxLoadObserverGains, MotorDiscreteGains).
+struct Paper2Coefficients {
+  Ref T_s, a, a2, c1, inv_c1, inv_c2, T_over_J, c_theta, c_load_theta, np, npT, m_i, m2, phi_ii,
+      phi_ipsi, phi_wpsi, sigma_over_T, T_over_sigma, k1, k2, u0, u0_sq, g, l1, l2;
+};
+
+/// Budget of BlockControl::step: outputs and intermediates the oracle judges.
+template <typename F>
+struct BlockControlBudget {
+  std::array<Er<F>, 2> u_eq, S, u_sat;  ///< u_sat: the saturated branch u0 u_eq/||u_eq||
+  Er<F> im_hat_next, psi, psi1;
+  Er<F> ueq_norm;  ///< ||u_eq|| evaluated as the production does (sqrt of n2)
+};
+
+/// Inputs of one block-control sample (exact F values, as Float128).
+struct BlockControlPoint {
+  Ref omega, i_alpha, i_beta, psi_alpha, psi_beta, TL, im_hat;
+  std::array<Ref, 3> omega_r, psi_r;
+};
+
+/// Evaluator of production BlockControl<F>::step (same operation order, both modes).
+template <typename F>
+BlockControlBudget<F> block_control_budget(const Paper2Coefficients& k, bool observer_mode,
+                                           const BlockControlPoint& x) {
+  using E = Er<F>;
+  const E w = E::in(x.omega), ia = E::in(x.i_alpha), ib = E::in(x.i_beta), pa = E::in(x.psi_alpha),
+          pb = E::in(x.psi_beta), TL = E::in(x.TL), imh = E::in(x.im_hat);
+  const std::array<E, 3> wr{E::in(x.omega_r[0]), E::in(x.omega_r[1]), E::in(x.omega_r[2])};
+  const std::array<E, 3> pr{E::in(x.psi_r[0]), E::in(x.psi_r[1]), E::in(x.psi_r[2])};
+  const E a = E::coef(k.a), a2 = E::coef(k.a2), c1 = E::coef(k.c1), inv_c1 = E::coef(k.inv_c1),
+          inv_c2 = E::coef(k.inv_c2), TJ = E::coef(k.T_over_J), cth = E::coef(k.c_theta),
+          cL = E::coef(k.c_load_theta), np = E::coef(k.np), npT = E::coef(k.npT), mi = E::coef(k.m_i),
+          m2 = E::coef(k.m2), phi_ii = E::coef(k.phi_ii), phi_ipsi = E::coef(k.phi_ipsi),
+          phi_wpsi = E::coef(k.phi_wpsi), sOT = E::coef(k.sigma_over_T), K1 = E::coef(k.k1),
+          K2 = E::coef(k.k2), G = E::coef(k.g), Ts = E::coef(k.T_s), U0 = E::coef(k.u0);
+  BlockControlBudget<F> b{};
+  const E i2 = ia * ia + ib * ib;
+  b.im_hat_next = imh + G * (er_sqrt(i2) - imh);
+  const E tau = ib * pa - ia * pb;
+  const E load_w = TJ * TL;
+  const E w1 = w + c1 * tau - load_w;
+  const E angle = observer_mode ? npT * w : np * (Ts * w + cth * tau - cL * TL);
+  const E qa = a * pa + mi * ia, qb = a * pb + mi * ib;
+  const E c = er_cos(angle), s = er_sin(angle);
+  const E p1a = c * qa - s * qb, p1b = s * qa + c * qb;
+  b.psi = pa * pa + pb * pb;
+  b.psi1 = qa * qa + qb * qb;
+  const E r = reciprocal(b.psi * b.psi1);
+  const E inv_psi = b.psi1 * r, inv_psi1 = b.psi * r;
+  const E v0 = K1 * (w - wr[0]) - ((w - load_w) - wr[1]);
+  const E v1 = K2 * (b.psi - pr[0]) - ((a2 * b.psi + m2 * i2) - pr[1]);
+  const E w0 = v0 * inv_c1, wv1 = v1 * inv_c2;
+  const E x2d_a = inv_psi * (pa * wv1 - pb * w0), x2d_b = inv_psi * (pa * w0 + pb * wv1);
+  const E vb0 = K1 * (w1 - wr[1]) - ((w1 - load_w) - wr[2]);
+  const E vb1 = K2 * (b.psi1 - pr[1]) - ((a2 * b.psi1 + m2 * (b.im_hat_next * b.im_hat_next)) - pr[2]);
+  const E wb0 = vb0 * inv_c1, wb1 = vb1 * inv_c2;
+  const E x2d1_a = inv_psi1 * (p1a * wb1 - p1b * wb0), x2d1_b = inv_psi1 * (p1a * wb0 + p1b * wb1);
+  const E w_psi = phi_wpsi * w;
+  const E phi_a = phi_ii * ia + phi_ipsi * pa + w_psi * pb;
+  const E phi_b = phi_ii * ib + phi_ipsi * pb - w_psi * pa;
+  b.u_eq = {sOT * (x2d1_a - phi_a), sOT * (x2d1_b - phi_b)};
+  b.S = {x2d_a - ia, x2d_b - ib};
+  const E n2 = b.u_eq[0] * b.u_eq[0] + b.u_eq[1] * b.u_eq[1];
+  b.ueq_norm = er_sqrt(n2);
+  const E scale = U0 * reciprocal(b.ueq_norm);
+  b.u_sat = {b.u_eq[0] * scale, b.u_eq[1] * scale};
+  return b;
+}
+
+/// Evaluator of production FluxLoadObserver<F>::advance: omega_hat, TL_hat, psi_hat_a, psi_hat_b.
+template <typename F>
+std::array<Er<F>, 4> observer_budget(const Paper2Coefficients& k, const Ref& omega, const Ref& i_alpha,
+                                     const Ref& i_beta, const Ref& omega_hat, const Ref& TL_hat,
+                                     const Ref& psi_hat_alpha, const Ref& psi_hat_beta) {
+  using E = Er<F>;
+  const E w = E::in(omega), ia = E::in(i_alpha), ib = E::in(i_beta), wh = E::in(omega_hat),
+          tlh = E::in(TL_hat), pha = E::in(psi_hat_alpha), phb = E::in(psi_hat_beta);
+  const E c1 = E::coef(k.c1), TJ = E::coef(k.T_over_J), l1 = E::coef(k.l1), l2 = E::coef(k.l2),
+          a = E::coef(k.a), mi = E::coef(k.m_i), npT = E::coef(k.npT);
+  const E d = w - wh;
+  const E tau = ib * pha - ia * phb;
+  const E w_next = w + c1 * tau - TJ * tlh + l1 * d;
+  const E tl_next = tlh + l2 * d;
+  const E angle = npT * w;
+  const E c = er_cos(angle), s = er_sin(angle);
+  const E qa = a * pha + mi * ia, qb = a * phb + mi * ib;
+  return {w_next, tl_next, c * qa - s * qb, s * qa + c * qb};
+}
+
+/// Evaluator of production MotorDiscrete<F>::advance: omega, psi_a, psi_b, i_a, i_b, theta.
+template <typename F>
+std::array<Er<F>, 6> motor_budget(const Paper2Coefficients& k, const std::array<Ref, 6>& x, const Ref& u_alpha,
+                                  const Ref& u_beta, const Ref& load) {
+  using E = Er<F>;
+  const E w = E::in(x[0]), pa = E::in(x[1]), pb = E::in(x[2]), ia = E::in(x[3]), ib = E::in(x[4]),
+          th = E::in(x[5]);
+  const E ua = E::in(u_alpha), ub = E::in(u_beta), TL = E::in(load);
+  const E a = E::coef(k.a), c1 = E::coef(k.c1), TJ = E::coef(k.T_over_J), cth = E::coef(k.c_theta),
+          cL = E::coef(k.c_load_theta), np = E::coef(k.np), mi = E::coef(k.m_i), phi_ii = E::coef(k.phi_ii),
+          phi_ipsi = E::coef(k.phi_ipsi), phi_wpsi = E::coef(k.phi_wpsi), TS = E::coef(k.T_over_sigma),
+          Ts = E::coef(k.T_s);
+  const E tau = ib * pa - ia * pb;
+  const E w1 = w + c1 * tau - TJ * TL;
+  const E dth = Ts * w + cth * tau - cL * TL;
+  const E angle = np * dth;
+  const E c = er_cos(angle), s = er_sin(angle);
+  const E qa = a * pa + mi * ia, qb = a * pb + mi * ib;
+  const E w_psi = phi_wpsi * w;
+  return {w1,
+          c * qa - s * qb,
+          s * qa + c * qb,
+          phi_ii * ia + phi_ipsi * pa + w_psi * pb + TS * ua,
+          phi_ii * ib + phi_ipsi * pb - w_psi * pa + TS * ub,
+          th + dth};
+}
+
+}  // namespace imsmc::oracle::budget
+
+#endif  // IMSMC_ORACLE_PAPER2_BUDGET_HPP
