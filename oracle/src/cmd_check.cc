@@ -11,6 +11,7 @@
 // `boundary` row when the margin is within it (either branch accepted, both outputs reported).
 #include <iostream>
 
+#include "imsmc/oracle/check_paper2.hpp"
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/compare.hpp"
 #include "imsmc/oracle/contract.hpp"
@@ -171,9 +172,10 @@ int run_check(const CheckOptions& options) {
     const Trace trace = read_trace_csv(options.trace_path, required);
     tally = options.scalar == "float" ? check_sector<float>(spec, law, trace) : check_sector<double>(spec, law, trace);
   } else {
-    throw InputError("not_supported", "law",
-                     "imsmc check supports pr_sector_discrete and pr_sector_continuous traces so far "
-                     "(block_control and flux_load_observer: open work, issue 7)");
+    // block_control spec: a block_control or flux_load_observer trace (oracle/src/check_paper2.cc).
+    const Paper2TraceTally t = check_paper2_trace(spec, options.trace_path, options.scalar);
+    tally.match = t.match, tally.boundary = t.boundary, tally.mismatch = t.mismatch;
+    tally.max_error_ulps = t.max_error_ulps, tally.first_mismatch = t.first_mismatch;
   }
   Json report{{"spec", options.spec_path}, {"trace", options.trace_path}, {"scalar", options.scalar},
               {"law", law_name(law)},      {"rows", tally.match + tally.boundary + tally.mismatch},

@@ -365,6 +365,11 @@ class MotorDiscreteBinding final : public CoreBinding {
 
 }  // namespace
 
+budget::Paper2Coefficients paper2_coefficients(const Json& spec) {
+  reference::ScopedDigits digits(50);
+  return coefficients_of(deployment_records(spec, ""));
+}
+
 const budget::Paper2Coefficients& paper2_reference_coefficients() {
   static const budget::Paper2Coefficients k = coefficients_of(paper2_records());
   return k;

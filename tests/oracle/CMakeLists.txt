@@ -28,3 +28,4 @@ target_compile_definitions(deployment_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}
 imsmc_add_test(NAME diff_campaign_tests SOURCES diff_pr_sector_test.cc LABELS differential)
 imsmc_add_test(NAME check_tests SOURCES check_test.cc LABELS differential)
 imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME check_paper2_tests SOURCES check_paper2_test.cc LABELS differential)

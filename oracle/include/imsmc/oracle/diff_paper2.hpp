@@ -32,6 +32,10 @@ void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);
 /// (deployment records at 50 digits).
 const budget::Paper2Coefficients& paper2_reference_coefficients();
 
+/// Exact (Float128) paper-2 coefficients of a block_control spec (deployment records at 50 digits).
+/// @throws InputError naming the invalid spec field.
+budget::Paper2Coefficients paper2_coefficients(const Json& block_control_spec);
+
 }  // namespace imsmc::oracle
 
 #endif  // IMSMC_ORACLE_DIFF_PAPER2_HPP
