@@ -35,6 +35,10 @@ TEST_P(Paper2Campaign, ProductionMatchesTheReference) {
   const CampaignSummary s = campaign(make(core, single), 3000, 21);
   const CoreSummary& r = s.results.at(0);
   EXPECT_EQ(r.mismatch, 0u) << r.first_mismatch.dump(1);
+  RecordProperty("match", static_cast<int>(r.match));
+  RecordProperty("boundary", static_cast<int>(r.boundary));
+  RecordProperty("max_error_ulps", std::to_string(r.max_error_ulps));
+  RecordProperty("max_error_ratio", std::to_string(r.max_error_ratio));
   EXPECT_GT(r.match, 2000u);
   EXPECT_LE(r.max_error_ratio, 1.0);
   EXPECT_GT(r.max_error_ratio, 0.0) << "the production rounds: some error must be visible";
