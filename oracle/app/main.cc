@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
   DiffOptions diff;
   auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
   diff_cmd->add_option("--law", diff.law, "Law or core to compare (or all)")->capture_default_str();
-  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core")->capture_default_str();
-  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator")->capture_default_str();
+  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core")->check(CLI::NonNegativeNumber)->capture_default_str();
+  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator")->check(CLI::NonNegativeNumber)->capture_default_str();
   diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign")->capture_default_str();
   diff_cmd->add_option("--out", diff.out_path, "Summary file (JSON)");
   diff_cmd->add_option("--merge", diff.merge, "Merge shard summaries instead of running");
@@ -88,8 +88,9 @@ int main(int argc, char** argv) {
   EvidenceOptions evidence;
   auto* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");
   evidence_cmd->add_option("--out", evidence.out_dir, "Output directory")->capture_default_str();
-  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")->capture_default_str();
-  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size (0: default)");
+  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  // Unsigned options reject a sign: CLI11 would otherwise wrap "-3" to 2^64 - 3.
+  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size (0: default)")->check(CLI::NonNegativeNumber);
 
   app.add_subcommand("version", "Tool and library versions (JSON)");
 

@@ -1,10 +1,231 @@
-// `imsmc evidence` (not implemented yet: see the open issues).
-#include <stdexcept>
+// `imsmc evidence --out DIR [--seed S] [--cases N]`: the evidence bundle (issue 7, item 5).
+//
+// DIR/designs/*.json      design records of every default configuration (50 digits)
+// DIR/gains/*             deployment gains (JSON + C++ header) for float and double
+// DIR/campaign/diff.json  differential campaign of every production core against the reference
+// DIR/report.md, .html    designs, errata, campaign table, traceability
+// DIR/manifest.json       SHA-256 of every file, tool and library versions, seeds
+// The bundle is built in a staging directory and renamed into place: a failed run leaves
+// nothing. Same inputs give the same bytes, except manifest.json's "created" timestamp.
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
 
 #include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/sha256.hpp"
+#include "imsmc/oracle/version_info.hpp"
+#include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/scalar.hpp"
 
 namespace imsmc::oracle {
+namespace fs = std::filesystem;
+namespace {
 
-int run_evidence(const EvidenceOptions&) { throw std::runtime_error("imsmc evidence is not implemented yet"); }
+struct DefaultConfig {
+  const char* name;
+  const char* spec;
+  const char* note;
+};
+
+const DefaultConfig kDefaults[] = {
+    {"paper1-continuous", kPaper1ContinuousSpec, "paper 1 continuous law as published (Q = 100 I, K = 45)"},
+    {"paper1-continuous-certified", kPaper1ContinuousCertifiedSpec, "certified alternative Q = diag(1, 0.1), K = 45"},
+    {"paper1-discrete", kPaper1DiscreteSpec, "paper 1 discrete law (Ts = 0.01 s, Kd = 0.012)"},
+    {"paper2-block-control", kPaper2BlockControlSpec, "paper 2 Tables 1-2, full-state block control"},
+};
+
+// Paper equation -> reference -> production -> tests (the traceability table).
+struct Trace {
+  const char* equation;
+  const char* reference;
+  const char* production;
+  const char* tests;
+};
+const Trace kTraceability[] = {
+    {"P1 (30) CARE", "reference::care, design_continuous_sector", "(design only)", "tests/design/*"},
+    {"P1 (40) gain condition, K0", "design_continuous_sector (K0, K_min, K_ok)", "(design only)",
+     "tests/design/*, tests/proofs/obligations_test.cc"},
+    {"P1 (39) continuous law + sigma (item 3)", "reference::pr_sector_continuous_step",
+     "production::PrSectorContinuous", "tests/laws/sector_*, tests/production/pr_sector_continuous_test.cc, campaign"},
+    {"P1 (41) ZOH Phi, Gamma", "reference::zoh", "(design only)", "tests/design/*, tests/models/paper1_test.cc"},
+    {"P1 (47) DARE, S_d", "reference::dare, design_discrete_sector", "PrSectorDiscreteGains", "tests/design/*, tests/oracle/deployment_test.cc"},
+    {"P1 sec. 5 discrete law", "reference::pr_sector_discrete_step", "production::PrSectorDiscrete",
+     "tests/laws/sector_*, tests/production/pr_sector_discrete_test.cc, tests/oracle/check_test.cc, campaign"},
+    {"P1 (1)-(6) dq model, FOC, position model", "reference/motor_paper1.hpp", "production/transforms.hpp",
+     "tests/models/paper1_test.cc, tests/production/transforms_test.cc"},
+    {"P2 (1) alpha-beta model", "reference::paper2_continuous_rhs / continuous_flow", "(plant)", "tests/models/*"},
+    {"P2 (3)-(4) discrete model (derived torque factor)", "reference::paper2_discrete_step",
+     "production::MotorDiscrete", "tests/models/paper2_test.cc, tests/production/motor_observer_test.cc"},
+    {"P2 (5)-(13) block control", "reference::block_control_step", "production::BlockControl",
+     "tests/laws/paper2_*, tests/production/block_control_test.cc"},
+    {"P2 (15)-(19) flux/load observer, Jury", "reference/observers.hpp", "production::FluxLoadObserver",
+     "tests/laws/paper2_*, tests/production/motor_observer_test.cc, tests/proofs/*"},
+};
+
+const char* kErrata[] = {
+    "P1 (5) lacks the torque term (Kt/J) iqs; (30) etc. print P A^T for P A; Gamma lacks B (item 4).",
+    "P1: the continuous gain condition is K > max(SB/2, K0) with (40) a matrix inequality; the paper's "
+    "K = 45 with Q = 100 I violates it (K_min = 913.7) - see the design record K_ok = false.",
+    "P1: 0 <= Kd <= 1 does not guarantee one-step sector entry; alpha is unused by the printed discrete law.",
+    "P2 (4): spurious M in the omega/theta updates and in c1 = (mu/alpha)(1-a) (tests/models/paper2_test.cc "
+    "measures the discrepancy against the integrated current-fed model).",
+    "P2: B1_bar order, missing squares in f1_bar, k_i > 0 must be 0 < k_i < 1, Jury region garbled (items 6-7).",
+};
+
+std::string fmt_double(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+// A table rendered as Markdown and HTML from the same cells.
+struct Table {
+  std::vector<std::string> head;
+  std::vector<std::vector<std::string>> rows;
+  std::string markdown() const {
+    std::string md = "|";
+    for (const auto& h : head) md += " " + h + " |";
+    md += "\n|";
+    for (std::size_t i = 0; i < head.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& r : rows) {
+      md += "|";
+      for (const auto& c : r) md += " " + c + " |";
+      md += "\n";
+    }
+    return md;
+  }
+  std::string html() const {
+    std::string h = "<table>\n<tr>";
+    for (const auto& c : head) h += "<th>" + html_escape(c) + "</th>";
+    h += "</tr>\n";
+    for (const auto& r : rows) {
+      h += "<tr>";
+      for (const auto& c : r) h += "<td>" + html_escape(c) + "</td>";
+      h += "</tr>\n";
+    }
+    return h + "</table>\n";
+  }
+};
+
+std::string field_or(const Json& j, const char* key) {
+  if (!j.contains(key)) return "-";
+  const Json& v = j[key];
+  if (v.is_string()) {
+    // Decimal strings at 50 digits: shown with 7 significant digits (the record has them all).
+    if (const auto q = reference::parse_exact(v.get<std::string>())) {
+      return reference::to_decimal(reference::from_rational<double>(*q), 7);
+    }
+    return v.get<std::string>();
+  }
+  return v.dump();
+}
+
+}  // namespace
+
+int run_evidence(const EvidenceOptions& options) {
+  reference::ScopedDigits digits(kDefaultDigits);
+  StagedDirectory out(options.out_dir);
+  const fs::path root = out.staging();
+  fs::create_directories(root / "designs");
+  fs::create_directories(root / "gains");
+  fs::create_directories(root / "campaign");
+  std::vector<std::string> files;
+  auto put = [&](const std::string& rel, const std::string& text) {
+    write_file_atomic(root / rel, text);
+    files.push_back(rel);
+  };
+
+  Table designs{{"configuration", "law", "key results", "residual"}, {}};
+  for (const DefaultConfig& c : kDefaults) {
+    const Json spec = parse_json_exact(c.spec);
+    const Json record = design_record(spec, "");
+    put(std::string("designs/") + c.name + ".json", record.dump(2) + "\n");
+    const std::string spec_hash = sha256_hex(c.spec);
+    const auto records = deployment_records(spec, "");
+    for (const char* scalar : {"float", "double"}) {
+      put(std::string("gains/") + c.name + "." + scalar + ".json", gains_json(records, scalar, spec_hash).dump(2) + "\n");
+      put(std::string("gains/") + c.name + "." + scalar + ".hpp", gains_header(records, scalar, spec_hash));
+    }
+    std::string key;
+    if (record.contains("K_min")) {
+      key = "K_min = " + field_or(record, "K_min") + ", K0 = " + field_or(record, "K0") + ", SB = " +
+            field_or(record, "SB") + ", K_ok = " + field_or(record, "K_ok");
+    } else if (record.contains("SGamma")) {
+      key = "S_d Gamma = " + field_or(record, "SGamma");
+    } else if (record.contains("observer")) {
+      key = "jury_ok = " + record["observer"].value("jury_ok", Json()).dump() + ", c1 = " +
+            field_or(record["constants"], "c1");
+    }
+    designs.rows.push_back({c.name, record.value("law", std::string("?")), key, field_or(record, "riccati_residual")});
+  }
+
+  const std::uint64_t cases = options.cases == 0 ? 200000 : options.cases;
+  const CampaignSummary campaign = run_campaign(make_bindings(), "all", cases, options.seed, Shard{0, 1}, 0, {});
+  put("campaign/diff.json", campaign.to_json().dump(2) + "\n");
+  Table table{{"core", "scalar", "match", "boundary", "mismatch", "max error [ulps]", "max error / tolerance"}, {}};
+  for (const CoreSummary& r : campaign.results) {
+    table.rows.push_back({r.core, r.scalar, std::to_string(r.match), std::to_string(r.boundary),
+                          std::to_string(r.mismatch), fmt_double(r.max_error_ulps), fmt_double(r.max_error_ratio)});
+  }
+  Table trace{{"paper equation", "reference", "production", "tests"}, {}};
+  for (const Trace& t : kTraceability) trace.rows.push_back({t.equation, t.reference, t.production, t.tests});
+
+  std::ostringstream md, html;
+  md << "# imsmc evidence bundle\n\nTool: imsmc " << tool_version() << ". Campaign seed " << options.seed << ", "
+     << cases << " cases per core. Reference at " << kDefaultDigits
+     << " digits (designs) and float128 (campaign).\n\n## Designs of the default configurations\n\n"
+     << designs.markdown() << "\nFull records: `designs/`. Deployment gains (rounded once from the reference): `gains/`.\n\n"
+     << "## Errata of the papers (formulas.md)\n\n";
+  for (const char* e : kErrata) md << "- " << e << "\n";
+  md << "\n## Differential campaign (production against reference)\n\n" << table.markdown()
+     << "\nEvery sample is `match`, `boundary` (a decision margin inside its rounding sensitivity: either "
+        "branch accepted) or `mismatch`. Tolerances are derived from each core's error budget; see "
+        "`campaign/diff.json` for the worst samples with their inputs as hex floats.\n\n"
+     << "## Traceability\n\n" << trace.markdown();
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>imsmc evidence</title></head><body>\n"
+       << "<h1>imsmc evidence bundle</h1>\n<p>Tool: imsmc " << tool_version() << ". Campaign seed " << options.seed
+       << ", " << cases << " cases per core.</p>\n<h2>Designs</h2>\n" << designs.html() << "<h2>Errata</h2>\n<ul>\n";
+  for (const char* e : kErrata) html << "<li>" << html_escape(e) << "</li>\n";
+  html << "</ul>\n<h2>Differential campaign</h2>\n" << table.html() << "<h2>Traceability</h2>\n" << trace.html()
+       << "</body></html>\n";
+  put("report.md", md.str());
+  put("report.html", html.str());
+
+  Json manifest{{"tool", "imsmc " + tool_version()}, {"versions", version_info()},
+                {"seeds", {{"campaign", options.seed}}}, {"cases_per_core", cases}, {"files", Json::array()}};
+  const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  manifest["created"] = stamp;  // the only field that differs between identical runs
+  for (const std::string& f : files) {
+    manifest["files"].push_back({{"path", f}, {"sha256", sha256_file((root / f).string())},
+                                 {"bytes", fs::file_size(root / f)}});
+  }
+  write_file_atomic(root / "manifest.json", manifest.dump(2) + "\n");
+  out.commit();
+  std::cout << Json{{"out", options.out_dir}, {"files", files.size() + 1}, {"mismatches", campaign.any_mismatch()}}.dump()
+            << std::endl;
+  return campaign.any_mismatch() ? kExitViolation : kExitOk;
+}
 
 }  // namespace imsmc::oracle

@@ -1,10 +1,129 @@
-// `imsmc prove` (not implemented yet: see the open issues).
-#include <stdexcept>
+// `imsmc prove SPEC.json [--scalar float|double]`: exact-rational certificate that the deployed
+// design (the gains rounded once to the scalar, as `imsmc design --emit-gains` writes them)
+// meets the papers' stability conditions (issue 8). Exit 0 when every obligation is proved.
+//
+// What is deployed is what is checked: the production Gains (S, G, SB, Delta; S_d, Delta_d;
+// k_i, u0, g, l1, l2, T/J, a) come from oracle/deployment.hpp. Quantities the firmware does not
+// store but the theorems need (P, Phi, Gamma, R) are the reference's values rounded to the same
+// scalar; the gap between the rounded and the exact Phi is covered by a rigorous bound rho.
+// Margins eps of the sector claims: double 1e-6, float 1e-2 (the Riccati identity holds only
+// up to the rounding of the stored coefficients, ~1e-14 resp. ~1e-5 relative).
+#include <iostream>
 
 #include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/sha256.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/proofs/deployed.hpp"
+#include "imsmc/proofs/obligations.hpp"
+#include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/sector_design.hpp"
 
 namespace imsmc::oracle {
+namespace {
 
-int run_prove(const ProveOptions&) { throw std::runtime_error("imsmc prove is not implemented yet"); }
+using reference::MpDyn;
+using Rational = proofs::Rational;
+
+// The exact value of a reference matrix rounded once to F.
+template <typename F>
+proofs::Matrix deployed_matrix(const reference::Mat<MpDyn>& M) {
+  proofs::Matrix out(static_cast<std::size_t>(M.rows()), static_cast<std::size_t>(M.cols()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j)
+      out(static_cast<std::size_t>(i), static_cast<std::size_t>(j)) =
+          reference::to_rational(reference::from_rational<F>(reference::to_rational(M(i, j))));
+  return out;
+}
+
+// The exact value of a spec matrix as written (decimal text read exactly).
+proofs::Matrix spec_matrix(const Json& j, const std::string& field) {
+  proofs::Matrix out(j.size(), j.at(0).size());
+  for (std::size_t i = 0; i < j.size(); ++i)
+    for (std::size_t k = 0; k < j[i].size(); ++k) {
+      const Json& v = j[i][k];
+      out(i, k) = v.is_string() ? proofs::exact_text(v.get<std::string>())
+                                : Rational(v.get<std::int64_t>());
+      (void)field;
+    }
+  return out;
+}
+
+Rational spec_scalar(const Json& spec, const char* key) {
+  const Json& v = require(spec, key);
+  return v.is_string() ? proofs::exact_text(v.get<std::string>()) : Rational(v.get<std::int64_t>());
+}
+
+template <typename F>
+std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
+  const Rational eps = proofs::exact_text(std::is_same_v<F, float> ? "1e-2" : "1e-6");
+  const auto records = deployment_records(spec, "");
+  if (law == Law::kBlockControl) {
+    const auto s = read_block_control_spec<MpDyn>(spec);
+    const auto control = block_control_gains<F>(records.at(0));
+    const auto observer = flux_load_observer_gains<F>(records.at(1));
+    const Json& motor = require(spec, "motor");
+    const Rational alpha_T =
+        proofs::exact_alpha_T(spec_scalar(motor, "Rr"), spec_scalar(motor, "Lr"), spec_scalar(spec, "T"));
+    (void)s;
+    return proofs::prove_block_control(proofs::block_control_input(control, observer, alpha_T));
+  }
+  const Json& A = require(spec, "A");
+  if (A.size() != 2) {
+    throw InputError("not_supported", "A", "imsmc prove handles the paper's n = 2 sector designs so far");
+  }
+  const Rational r = spec_scalar(spec, "r");
+  const proofs::Matrix Q = spec_matrix(require(spec, "Q"), "Q");
+  if (law == Law::kPrSectorContinuous) {
+    const auto design = reference::design_continuous_sector(read_continuous_sector_spec<MpDyn>(spec));
+    const auto gains = continuous_sector_gains<F, 2>(records.at(0));
+    return proofs::prove_continuous_sector(proofs::continuous_sector_input(
+        gains, spec_matrix(A, "A"), spec_matrix(require(spec, "B"), "B"), Q, r, spec_scalar(spec, "K"),
+        deployed_matrix<F>(design.P), eps));
+  }
+  const auto design = reference::design_discrete_sector(read_discrete_sector_spec<MpDyn>(spec));
+  const auto gains = discrete_sector_gains<F, 2>(records.at(0));
+  proofs::DiscreteSectorCertificateInput in;
+  in.Phi = deployed_matrix<F>(design.Phi);
+  in.Gamma = deployed_matrix<F>(design.Gamma);
+  // rho >= ||Phi_exact - Phi_deployed||_2: the Frobenius norm of the difference at 50 digits,
+  // raised by 1e-40 for the reference's own error (its ZOH is accurate to ~1e-45).
+  MpDyn gap2 = 0;
+  for (Eigen::Index i = 0; i < design.Phi.rows(); ++i)
+    for (Eigen::Index j = 0; j < design.Phi.cols(); ++j) {
+      const MpDyn d = design.Phi(i, j) - MpDyn(reference::from_rational<F>(reference::to_rational(design.Phi(i, j))));
+      gap2 += d * d;
+    }
+  in.Phi_gap_bound = reference::to_rational(MpDyn(sqrt(gap2) * MpDyn(1.000001))) + proofs::exact_text("1e-40");
+  in.P = deployed_matrix<F>(design.P);
+  in.S = proofs::Matrix(1, 2);
+  in.Delta = proofs::Matrix(2, 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    in.S(0, i) = proofs::exact(gains.S_d[i], "gains.S_d");
+    for (std::size_t j = 0; j < 2; ++j) in.Delta(i, j) = proofs::exact(gains.Delta_d[i][j], "gains.Delta_d");
+  }
+  in.R = deployed_matrix<F>(design.R);
+  in.eps = eps;
+  return proofs::prove_discrete_sector(in);
+}
+
+}  // namespace
+
+int run_prove(const ProveOptions& options) {
+  reference::ScopedDigits digits(kDefaultDigits);
+  const Json spec = read_json_file(options.spec_path);
+  const Law law = read_law(spec);
+  (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
+  const auto results = options.scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
+  Json certificate{{"spec_sha256", sha256_file(options.spec_path)},
+                   {"scalar", options.scalar},
+                   {"law", law_name(law)},
+                   {"obligations", Json::array()},
+                   {"all_proved", proofs::all_proved(results)}};
+  for (const auto& r : results) certificate["obligations"].push_back(proofs::to_json(r));
+  std::cout << certificate.dump(2) << std::endl;
+  return proofs::all_proved(results) ? kExitOk : kExitViolation;
+}
 
 }  // namespace imsmc::oracle
