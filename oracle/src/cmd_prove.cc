@@ -38,14 +38,13 @@ proofs::Matrix deployed_matrix(const reference::Mat<MpDyn>& M) {
 }
 
 // The exact value of a spec matrix as written (decimal text read exactly).
-proofs::Matrix spec_matrix(const Json& j, const std::string& field) {
+proofs::Matrix spec_matrix(const Json& j) {
   proofs::Matrix out(j.size(), j.at(0).size());
   for (std::size_t i = 0; i < j.size(); ++i)
     for (std::size_t k = 0; k < j[i].size(); ++k) {
       const Json& v = j[i][k];
       out(i, k) = v.is_string() ? proofs::exact_text(v.get<std::string>())
                                 : Rational(v.get<std::int64_t>());
-      (void)field;
     }
   return out;
 }
@@ -60,13 +59,11 @@ std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
   const Rational eps = proofs::exact_text(std::is_same_v<F, float> ? "1e-2" : "1e-6");
   const auto records = deployment_records(spec, "");
   if (law == Law::kBlockControl) {
-    const auto s = read_block_control_spec<MpDyn>(spec);
     const auto control = block_control_gains<F>(records.at(0));
     const auto observer = flux_load_observer_gains<F>(records.at(1));
     const Json& motor = require(spec, "motor");
     const Rational alpha_T =
         proofs::exact_alpha_T(spec_scalar(motor, "Rr"), spec_scalar(motor, "Lr"), spec_scalar(spec, "T"));
-    (void)s;
     return proofs::prove_block_control(proofs::block_control_input(control, observer, alpha_T));
   }
   const Json& A = require(spec, "A");
@@ -74,12 +71,12 @@ std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
     throw InputError("not_supported", "A", "imsmc prove handles the paper's n = 2 sector designs so far");
   }
   const Rational r = spec_scalar(spec, "r");
-  const proofs::Matrix Q = spec_matrix(require(spec, "Q"), "Q");
+  const proofs::Matrix Q = spec_matrix(require(spec, "Q"));
   if (law == Law::kPrSectorContinuous) {
     const auto design = reference::design_continuous_sector(read_continuous_sector_spec<MpDyn>(spec));
     const auto gains = continuous_sector_gains<F, 2>(records.at(0));
     return proofs::prove_continuous_sector(proofs::continuous_sector_input(
-        gains, spec_matrix(A, "A"), spec_matrix(require(spec, "B"), "B"), Q, r, spec_scalar(spec, "K"),
+        gains, spec_matrix(A), spec_matrix(require(spec, "B")), Q, r, spec_scalar(spec, "K"),
         deployed_matrix<F>(design.P), eps));
   }
   const auto design = reference::design_discrete_sector(read_discrete_sector_spec<MpDyn>(spec));
