@@ -80,10 +80,13 @@ int main(int argc, char** argv) {
 
   ProveOptions prove;
   auto* prove_cmd = app.add_subcommand("prove", "Exact-rational certificate for a deployed design");
-  prove_cmd->add_option("SPEC", prove.spec_path, "Spec file (JSON)")->required();
+  auto* prove_spec = prove_cmd->add_option("SPEC", prove.spec_path, "Spec file (JSON)");
   prove_cmd->add_option("--scalar", prove.scalar, "Scalar of the deployed gains")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
+  prove_cmd->add_option("--recheck", prove.recheck_path,
+                        "Re-check a certificate (JSON) with the kernel from its own inputs")
+      ->excludes(prove_spec);
 
   EvidenceOptions evidence;
   auto* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");

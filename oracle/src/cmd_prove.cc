@@ -15,6 +15,7 @@
 #include "imsmc/oracle/deployment.hpp"
 #include "imsmc/oracle/sha256.hpp"
 #include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/proofs/deployed.hpp"
 #include "imsmc/proofs/obligations.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -54,8 +55,18 @@ Rational spec_scalar(const Json& spec, const char* key) {
   return v.is_string() ? proofs::exact_text(v.get<std::string>()) : Rational(v.get<std::int64_t>());
 }
 
+struct Proof {
+  std::vector<proofs::ObligationResult> results;
+  Json inputs;  // the exact inputs the obligations were decided on (certificate_json.hpp)
+};
+
+template <typename Input>
+Proof decide(const Input& in, std::vector<proofs::ObligationResult> (*prove)(const Input&)) {
+  return {prove(in), proofs::inputs_to_json(in)};
+}
+
 template <typename F>
-std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
+Proof prove_spec(const Json& spec, Law law) {
   const Rational eps = proofs::exact_text(std::is_same_v<F, float> ? "1e-2" : "1e-6");
   const auto records = deployment_records(spec, "");
   if (law == Law::kBlockControl) {
@@ -64,7 +75,7 @@ std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
     const Json& motor = require(spec, "motor");
     const Rational alpha_T =
         proofs::exact_alpha_T(spec_scalar(motor, "Rr"), spec_scalar(motor, "Lr"), spec_scalar(spec, "T"));
-    return proofs::prove_block_control(proofs::block_control_input(control, observer, alpha_T));
+    return decide(proofs::block_control_input(control, observer, alpha_T), &proofs::prove_block_control);
   }
   const Json& A = require(spec, "A");
   if (A.size() != 2) {
@@ -75,9 +86,9 @@ std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
   if (law == Law::kPrSectorContinuous) {
     const auto design = reference::design_continuous_sector(read_continuous_sector_spec<MpDyn>(spec));
     const auto gains = continuous_sector_gains<F, 2>(records.at(0));
-    return proofs::prove_continuous_sector(proofs::continuous_sector_input(
-        gains, spec_matrix(A), spec_matrix(require(spec, "B")), Q, r, spec_scalar(spec, "K"),
-        deployed_matrix<F>(design.P), eps));
+    return decide(proofs::continuous_sector_input(gains, spec_matrix(A), spec_matrix(require(spec, "B")), Q, r,
+                                                  spec_scalar(spec, "K"), deployed_matrix<F>(design.P), eps),
+                  &proofs::prove_continuous_sector);
   }
   const auto design = reference::design_discrete_sector(read_discrete_sector_spec<MpDyn>(spec));
   const auto gains = discrete_sector_gains<F, 2>(records.at(0));
@@ -102,25 +113,42 @@ std::vector<proofs::ObligationResult> prove_spec(const Json& spec, Law law) {
   }
   in.R = deployed_matrix<F>(design.R);
   in.eps = eps;
-  return proofs::prove_discrete_sector(in);
+  return decide(in, &proofs::prove_discrete_sector);
+}
+
+// `imsmc prove --recheck CERT.json`: the kernel alone re-decides every obligation from the
+// certificate's own exact inputs; nothing of the spec, the reference or the search is used.
+int run_recheck(const std::string& certificate_path) {
+  const proofs::RecheckReport report = proofs::recheck_certificate(read_json_file(certificate_path));
+  Json out{{"certificate_sha256", sha256_file(certificate_path)},
+           {"obligations", report.obligations},
+           {"failed", report.failed},
+           {"all_proved_consistent", report.all_proved_consistent},
+           {"rechecked", report.ok()}};
+  std::cout << out.dump(2) << std::endl;
+  return report.ok() ? kExitOk : kExitViolation;
 }
 
 }  // namespace
 
 int run_prove(const ProveOptions& options) {
+  if (!options.recheck_path.empty()) return run_recheck(options.recheck_path);
+  if (options.spec_path.empty()) throw InputError("usage", "SPEC", "give a spec file, or --recheck CERT.json");
   reference::ScopedDigits digits(kDefaultDigits);
   const Json spec = read_json_file(options.spec_path);
   const Law law = read_law(spec);
   (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
-  const auto results = options.scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
+  const Proof proof = options.scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
+  const bool all_proved = proofs::all_proved(proof.results);
   Json certificate{{"spec_sha256", sha256_file(options.spec_path)},
                    {"scalar", options.scalar},
                    {"law", law_name(law)},
                    {"obligations", Json::array()},
-                   {"all_proved", proofs::all_proved(results)}};
-  for (const auto& r : results) certificate["obligations"].push_back(proofs::to_json(r));
+                   {"all_proved", all_proved},
+                   {"inputs", proof.inputs}};
+  for (const auto& r : proof.results) certificate["obligations"].push_back(proofs::to_json(r));
   std::cout << certificate.dump(2) << std::endl;
-  return proofs::all_proved(results) ? kExitOk : kExitViolation;
+  return all_proved ? kExitOk : kExitViolation;
 }
 
 }  // namespace imsmc::oracle

@@ -60,6 +60,7 @@ int run_diff(const DiffOptions& options);
 struct ProveOptions {
   std::string spec_path;
   std::string scalar = "double";
+  std::string recheck_path;  ///< --recheck CERT.json: re-check a certificate instead of proving
 };
 int run_prove(const ProveOptions& options);
 
