@@ -3,7 +3,12 @@
 // DIR/designs/*.json      design records of every default configuration (50 digits)
 // DIR/gains/*             deployment gains (JSON + C++ header) for float and double
 // DIR/campaign/diff.json  differential campaign of every production core against the reference
-// DIR/report.md, .html    designs, errata, campaign table, traceability
+// DIR/certificates/*.json exact-rational certificates of the deployed gains (float, double),
+//                         each re-checked by the kernel from its own JSON before it is listed
+// DIR/scenarios/NAME/*    every built-in scenario with the reference controller: trace.csv,
+//                         summary.json, plots.gp and the PNG figures
+// DIR/report.md, .html    designs, errata, certificates, campaign table, scenarios with their
+//                         figures, traceability
 // DIR/manifest.json       SHA-256 of every file, tool and library versions, seeds
 // The bundle is built in a staging directory and renamed into place: a failed run leaves
 // nothing. Same inputs give the same bytes, except manifest.json's "created" timestamp.
@@ -19,6 +24,8 @@
 #include "imsmc/oracle/diff.hpp"
 #include "imsmc/oracle/eval.hpp"
 #include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/prove.hpp"
+#include "imsmc/oracle/scenario_outputs.hpp"
 #include "imsmc/oracle/sha256.hpp"
 #include "imsmc/oracle/version_info.hpp"
 #include "imsmc/reference/numeric_io.hpp"
@@ -179,6 +186,30 @@ int run_evidence(const EvidenceOptions& options) {
     designs.rows.push_back({c.name, record.value("law", std::string("?")), key, field_or(record, "riccati_residual")});
   }
 
+  // Certificates of what is deployed, re-checked by the kernel from the JSON alone.
+  Table certificates{{"configuration", "scalar", "proved", "refuted", "unknown", "re-checked", "refuted obligations"}, {}};
+  fs::create_directories(root / "certificates");
+  bool all_rechecked = true;
+  for (const DefaultConfig& c : kDefaults) {
+    for (const char* scalar : {"float", "double"}) {
+      const Json cert = prove_certificate(parse_json_exact(c.spec), sha256_hex(c.spec), scalar);
+      const Json recheck = recheck_report(cert);
+      all_rechecked = all_rechecked && recheck["rechecked"].get<bool>();
+      put(std::string("certificates/") + c.name + "." + scalar + ".json", cert.dump(2) + "\n");
+      std::size_t proved = 0, refuted = 0, unknown = 0;
+      std::string refuted_ids;
+      for (const Json& o : cert["obligations"]) {
+        const std::string status = o["status"];
+        if (status == "proved") ++proved;
+        else if (status == "refuted") ++refuted, refuted_ids += (refuted_ids.empty() ? "" : ", ") + o["id"].get<std::string>();
+        else ++unknown;
+      }
+      certificates.rows.push_back({c.name, scalar, std::to_string(proved), std::to_string(refuted),
+                                   std::to_string(unknown), recheck["rechecked"].get<bool>() ? "yes" : "NO",
+                                   refuted_ids.empty() ? "-" : refuted_ids});
+    }
+  }
+
   const std::uint64_t cases = options.cases == 0 ? 200000 : options.cases;
   const CampaignSummary campaign = run_campaign(make_bindings(), "all", cases, options.seed, Shard{0, 1}, 0, {});
   put("campaign/diff.json", campaign.to_json().dump(2) + "\n");
@@ -187,6 +218,30 @@ int run_evidence(const EvidenceOptions& options) {
     table.rows.push_back({r.core, r.scalar, std::to_string(r.match), std::to_string(r.boundary),
                           std::to_string(r.mismatch), fmt_double(r.max_error_ulps), fmt_double(r.max_error_ratio)});
   }
+  // Every built-in scenario with the reference controller (architecture.md names).
+  Table scenarios{{"scenario", "impl", "metrics"}, {}};
+  std::vector<std::pair<std::string, std::vector<std::string>>> figures;  // scenario -> PNGs
+  for (const std::string& name : builtin_scenario_names()) {
+    const fs::path dir = root / "scenarios" / name;
+    fs::create_directories(dir);
+    const ScenarioConfig config = builtin_scenario(name);
+    const ScenarioOutputs written =
+        write_scenario_outputs(dir, config, run_scenario(config, Impl::kReference, kDefaultDigits),
+                               kDefaultDigits, std::nullopt);
+    for (const std::string& f : written.files) files.push_back("scenarios/" + name + "/" + f);
+    std::string metrics;
+    const Json metric_values = written.summary.value("metrics", Json::object());  // named: items() refers to it
+    for (const auto& [key, value] : metric_values.items()) {
+      metrics += (metrics.empty() ? "" : ", ") + key + " = " + (value.is_number_float() ? fmt_double(value.get<double>()) : value.dump());
+    }
+    if (written.summary.contains("warning")) metrics += ". WARNING: " + written.summary["warning"].get<std::string>();
+    if (!written.plots.written) metrics += ". Plots skipped: " + written.plots.reason;
+    scenarios.rows.push_back({name, "reference", metrics});
+    std::vector<std::string> pngs;
+    for (const std::string& f : written.plots.files) pngs.push_back("scenarios/" + name + "/" + f);
+    figures.emplace_back(name, pngs);
+  }
+
   Table trace{{"paper equation", "reference", "production", "tests"}, {}};
   for (const Trace& t : kTraceability) trace.rows.push_back({t.equation, t.reference, t.production, t.tests});
 
@@ -197,17 +252,35 @@ int run_evidence(const EvidenceOptions& options) {
      << designs.markdown() << "\nFull records: `designs/`. Deployment gains (rounded once from the reference): `gains/`.\n\n"
      << "## Errata of the papers (formulas.md)\n\n";
   for (const char* e : kErrata) md << "- " << e << "\n";
+  md << "\n## Certificates of the deployed gains (exact rational arithmetic)\n\n" << certificates.markdown()
+     << "\nEach certificate (`certificates/`) carries its exact inputs and was re-checked by the kernel from "
+        "the JSON alone (`imsmc prove --recheck FILE`). Paper 1's own continuous configuration is refuted on "
+        "the gain hypothesis (formulas.md item 2); the obligations and their derivations: `proofs/docs/`.\n";
   md << "\n## Differential campaign (production against reference)\n\n" << table.markdown()
      << "\nEvery sample is `match`, `boundary` (a decision margin inside its rounding sensitivity: either "
         "branch accepted) or `mismatch`. Tolerances are derived from each core's error budget; see "
         "`campaign/diff.json` for the worst samples with their inputs as hex floats.\n\n"
-     << "## Traceability\n\n" << trace.markdown();
+     << "## Scenarios (reference controller)\n\n" << scenarios.markdown() << "\n";
+  for (const auto& [name, pngs] : figures) {
+    if (pngs.empty()) continue;
+    md << "### " << name << "\n\n";
+    for (const std::string& png : pngs) md << "![" << png << "](" << png << ")\n";
+    md << "\n";
+  }
+  md << "## Traceability\n\n" << trace.markdown();
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>imsmc evidence</title></head><body>\n"
        << "<h1>imsmc evidence bundle</h1>\n<p>Tool: imsmc " << tool_version() << ". Campaign seed " << options.seed
        << ", " << cases << " cases per core.</p>\n<h2>Designs</h2>\n" << designs.html() << "<h2>Errata</h2>\n<ul>\n";
   for (const char* e : kErrata) html << "<li>" << html_escape(e) << "</li>\n";
-  html << "</ul>\n<h2>Differential campaign</h2>\n" << table.html() << "<h2>Traceability</h2>\n" << trace.html()
-       << "</body></html>\n";
+  html << "</ul>\n<h2>Certificates</h2>\n" << certificates.html() << "<h2>Differential campaign</h2>\n"
+       << table.html() << "<h2>Scenarios (reference controller)</h2>\n" << scenarios.html();
+  for (const auto& [name, pngs] : figures) {
+    if (pngs.empty()) continue;
+    html << "<h3>" << html_escape(name) << "</h3>\n<p>";
+    for (const std::string& png : pngs) html << "<img src=\"" << png << "\" alt=\"" << png << "\" width=\"480\">\n";
+    html << "</p>\n";
+  }
+  html << "<h2>Traceability</h2>\n" << trace.html() << "</body></html>\n";
   put("report.md", md.str());
   put("report.html", html.str());
 
@@ -223,8 +296,11 @@ int run_evidence(const EvidenceOptions& options) {
   }
   write_file_atomic(root / "manifest.json", manifest.dump(2) + "\n");
   out.commit();
-  std::cout << Json{{"out", options.out_dir}, {"files", files.size() + 1}, {"mismatches", campaign.any_mismatch()}}.dump()
+  std::cout << Json{{"out", options.out_dir}, {"files", files.size() + 1}, {"mismatches", campaign.any_mismatch()},
+                    {"certificates_rechecked", all_rechecked}}.dump()
             << std::endl;
+  // A certificate the kernel does not re-check is a defect of the tool, not of the design.
+  if (!all_rechecked) return kExitInternal;
   return campaign.any_mismatch() ? kExitViolation : kExitOk;
 }
 

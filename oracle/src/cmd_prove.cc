@@ -13,6 +13,7 @@
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/contract.hpp"
 #include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/prove.hpp"
 #include "imsmc/oracle/sha256.hpp"
 #include "imsmc/oracle/spec_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
@@ -116,39 +117,45 @@ Proof prove_spec(const Json& spec, Law law) {
   return decide(in, &proofs::prove_discrete_sector);
 }
 
-// `imsmc prove --recheck CERT.json`: the kernel alone re-decides every obligation from the
-// certificate's own exact inputs; nothing of the spec, the reference or the search is used.
-int run_recheck(const std::string& certificate_path) {
-  const proofs::RecheckReport report = proofs::recheck_certificate(read_json_file(certificate_path));
-  Json out{{"certificate_sha256", sha256_file(certificate_path)},
-           {"obligations", report.obligations},
-           {"failed", report.failed},
-           {"all_proved_consistent", report.all_proved_consistent},
-           {"rechecked", report.ok()}};
-  std::cout << out.dump(2) << std::endl;
-  return report.ok() ? kExitOk : kExitViolation;
-}
-
 }  // namespace
 
-int run_prove(const ProveOptions& options) {
-  if (!options.recheck_path.empty()) return run_recheck(options.recheck_path);
-  if (options.spec_path.empty()) throw InputError("usage", "SPEC", "give a spec file, or --recheck CERT.json");
-  reference::ScopedDigits digits(kDefaultDigits);
-  const Json spec = read_json_file(options.spec_path);
+Json prove_certificate(const Json& spec, const std::string& spec_sha256, const std::string& scalar) {
   const Law law = read_law(spec);
   (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
-  const Proof proof = options.scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
-  const bool all_proved = proofs::all_proved(proof.results);
-  Json certificate{{"spec_sha256", sha256_file(options.spec_path)},
-                   {"scalar", options.scalar},
+  const Proof proof = scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
+  Json certificate{{"spec_sha256", spec_sha256},
+                   {"scalar", scalar},
                    {"law", law_name(law)},
                    {"obligations", Json::array()},
-                   {"all_proved", all_proved},
+                   {"all_proved", proofs::all_proved(proof.results)},
                    {"inputs", proof.inputs}};
   for (const auto& r : proof.results) certificate["obligations"].push_back(proofs::to_json(r));
+  return certificate;
+}
+
+// The kernel alone re-decides every obligation from the certificate's own exact inputs; nothing
+// of the spec, the reference or the search is used.
+Json recheck_report(const Json& certificate) {
+  const proofs::RecheckReport report = proofs::recheck_certificate(certificate);
+  return {{"obligations", report.obligations},
+          {"failed", report.failed},
+          {"all_proved_consistent", report.all_proved_consistent},
+          {"rechecked", report.ok()}};
+}
+
+int run_prove(const ProveOptions& options) {
+  if (!options.recheck_path.empty()) {
+    Json report = recheck_report(read_json_file(options.recheck_path));
+    report["certificate_sha256"] = sha256_file(options.recheck_path);
+    std::cout << report.dump(2) << std::endl;
+    return report["rechecked"].get<bool>() ? kExitOk : kExitViolation;
+  }
+  if (options.spec_path.empty()) throw InputError("usage", "SPEC", "give a spec file, or --recheck CERT.json");
+  reference::ScopedDigits digits(kDefaultDigits);
+  const Json certificate = prove_certificate(read_json_file(options.spec_path), sha256_file(options.spec_path),
+                                             options.scalar);
   std::cout << certificate.dump(2) << std::endl;
-  return all_proved ? kExitOk : kExitViolation;
+  return certificate["all_proved"].get<bool>() ? kExitOk : kExitViolation;
 }
 
 }  // namespace imsmc::oracle

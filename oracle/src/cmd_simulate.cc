@@ -6,11 +6,30 @@
 
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/plots.hpp"
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/scenario_outputs.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {
+
+ScenarioOutputs write_scenario_outputs(const std::filesystem::path& dir, const ScenarioConfig& config,
+                                       const ScenarioResult& result, unsigned digits,
+                                       std::optional<double> run_time_s) {
+  ScenarioOutputs out;
+  write_file_atomic(dir / "trace.csv", trace_csv(result.trace));
+  out.plots = write_plots(dir, config, result);
+  out.summary = result.summary;
+  if (run_time_s) out.summary["run_time_s"] = *run_time_s;
+  out.summary["digits"] = digits;
+  out.summary["trace"] = {{"file", "trace.csv"}, {"rows", result.trace.rows.size()}, {"columns", result.trace.columns}};
+  out.summary["plots"] = {{"written", out.plots.written}, {"files", out.plots.files}, {"script", "plots.gp"}};
+  if (!out.plots.written) out.summary["plots"]["skipped"] = out.plots.reason;
+  write_file_atomic(dir / "summary.json", out.summary.dump(2) + "\n");
+  out.files = {"trace.csv", "plots.gp"};
+  if (std::filesystem::exists(dir / "plots.log")) out.files.push_back("plots.log");  // gnuplot failed
+  if (out.plots.written) out.files.insert(out.files.end(), out.plots.files.begin(), out.plots.files.end());
+  out.files.push_back("summary.json");
+  return out;
+}
 
 int run_simulate(const SimulateOptions& options) {
   const Impl impl = parse_impl(options.impl);
@@ -23,18 +42,10 @@ int run_simulate(const SimulateOptions& options) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   StagedDirectory out(options.out_dir);
-  write_file_atomic(out.staging() / "trace.csv", trace_csv(result.trace));
-  const PlotOutcome plots = write_plots(out.staging(), config, result);
-  Json summary = result.summary;
-  summary["run_time_s"] = seconds;
-  summary["digits"] = options.digits;
-  summary["trace"] = {{"file", "trace.csv"}, {"rows", result.trace.rows.size()}, {"columns", result.trace.columns}};
-  summary["plots"] = {{"written", plots.written}, {"files", plots.files}, {"script", "plots.gp"}};
-  if (!plots.written) summary["plots"]["skipped"] = plots.reason;
-  write_file_atomic(out.staging() / "summary.json", summary.dump(2) + "\n");
+  const ScenarioOutputs written = write_scenario_outputs(out.staging(), config, result, options.digits, seconds);
   out.commit();
-  std::cout << summary.dump(2) << "\n";
-  if (!plots.written) std::cerr << "imsmc simulate: plots skipped: " << plots.reason << "\n";
+  std::cout << written.summary.dump(2) << "\n";
+  if (!written.plots.written) std::cerr << "imsmc simulate: plots skipped: " << written.plots.reason << "\n";
   return kExitOk;
 }
 

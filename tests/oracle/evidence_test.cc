@@ -21,7 +21,10 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   const Json manifest = read_json_file(dir + "/a/manifest.json");
   EXPECT_EQ(manifest["seeds"]["campaign"], 5);
   ASSERT_GT(manifest["files"].size(), 10u);
-  for (const char* must : {"report.md", "report.html", "campaign/diff.json", "designs/paper1-continuous.json"}) {
+  for (const char* must : {"report.md", "report.html", "campaign/diff.json", "designs/paper1-continuous.json",
+                           "certificates/paper1-continuous.double.json", "certificates/paper2-block-control.float.json",
+                           "scenarios/paper1-discrete/trace.csv", "scenarios/paper2-observer/summary.json",
+                           "scenarios/paper2-open-loop/plots.gp"}) {
     bool listed = false;
     for (const Json& f : manifest["files"]) listed = listed || f["path"] == must;
     EXPECT_TRUE(listed) << must;
@@ -35,7 +38,30 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   ma.erase("created");
   mb.erase("created");
   EXPECT_EQ(ma, mb);
+  // Nothing in the bundle escapes the manifest.
+  std::size_t on_disk = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir + "/a")) {
+    if (!entry.is_regular_file() || entry.path().filename() == "manifest.json") continue;
+    ++on_disk;
+    const std::string rel = fs::relative(entry.path(), dir + "/a").string();
+    bool listed = false;
+    for (const Json& f : manifest["files"]) listed = listed || f["path"] == rel;
+    EXPECT_TRUE(listed) << rel << " is in the bundle but not in the manifest";
+  }
+  EXPECT_EQ(on_disk, manifest["files"].size());
+  // Certificates: the paper's own continuous configuration is refuted on the gain hypothesis,
+  // and each certificate re-checks from its own JSON (the bundle lists "yes" for every one).
+  const Json cert = read_json_file(dir + "/a/certificates/paper1-continuous.double.json");
+  EXPECT_FALSE(cert["all_proved"].get<bool>());
+  EXPECT_TRUE(read_json_file(dir + "/a/certificates/paper1-discrete.float.json")["all_proved"].get<bool>());
   const std::string report = test::read_text(dir + "/a/report.md");
+  EXPECT_NE(report.find("pr_continuous.gain_hypothesis"), std::string::npos);
+  EXPECT_EQ(report.find("| NO |"), std::string::npos) << "a certificate did not re-check";
+  // Every figure the report links exists in the bundle.
+  for (std::size_t at = report.find("]("); at != std::string::npos; at = report.find("](", at + 2)) {
+    const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
+    EXPECT_TRUE(fs::exists(dir + "/a/" + link)) << link;
+  }
   EXPECT_NE(report.find("K_ok = false"), std::string::npos) << "paper 1's K = 45 with Q = 100 I is flagged";
   EXPECT_NE(report.find("Traceability"), std::string::npos);
   fs::remove_all(dir);
