@@ -163,6 +163,7 @@ int run_check(const CheckOptions& options) {
   const Law law = read_law(spec);
   std::vector<std::string> required{"k"};
   Tally tally;
+  std::string core = law_name(law);  // which core the trace records (paper 2: told by its header)
   if (law == Law::kPrSectorContinuous || law == Law::kPrSectorDiscrete) {
     const Json A = require(spec, "A");
     const std::size_t n = A.is_array() ? A.size() : 0;
@@ -176,9 +177,11 @@ int run_check(const CheckOptions& options) {
     const Paper2TraceTally t = check_paper2_trace(spec, options.trace_path, options.scalar);
     tally.match = t.match, tally.boundary = t.boundary, tally.mismatch = t.mismatch;
     tally.max_error_ulps = t.max_error_ulps, tally.first_mismatch = t.first_mismatch;
+    core = t.trace_kind;
   }
   Json report{{"spec", options.spec_path}, {"trace", options.trace_path}, {"scalar", options.scalar},
-              {"law", law_name(law)},      {"rows", tally.match + tally.boundary + tally.mismatch},
+              {"law", law_name(law)},      {"core", core},
+              {"rows", tally.match + tally.boundary + tally.mismatch},
               {"match", tally.match},      {"boundary", tally.boundary},
               {"mismatch", tally.mismatch}, {"max_error_ulps", tally.max_error_ulps},
               {"first_mismatch", tally.first_mismatch}};

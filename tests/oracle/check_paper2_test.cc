@@ -104,13 +104,15 @@ TEST(CheckPaper2, FaithfulProductionTracesPass) {
     for (bool observer_mode : {false, true}) {
       const Traces t = traces_of(scalar, observer_mode, 300);
       const std::string spec = observer_mode ? obs : full;
-      for (const std::string& csv : {t.block_control, t.observer}) {
+      for (const auto& [csv, core] : {std::pair{t.block_control, "block_control"}, std::pair{t.observer, "flux_load_observer"}}) {
         const std::string trace = f.put("t.csv", csv);
         const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--scalar", scalar,
                                         "--report", f.dir + "/report.json"});
         EXPECT_EQ(r.exit_code, 0) << scalar << " observer_mode=" << observer_mode << "\n" << r.out << r.err;
         const Json rep = parse_json_exact(test::read_text(f.dir + "/report.json"));
         EXPECT_EQ(rep.at("mismatch").get<int>(), 0);
+        EXPECT_EQ(rep.at("core").get<std::string>(), core) << "the report names the core the trace records";
+        EXPECT_EQ(rep.at("law").get<std::string>(), "block_control");
         EXPECT_EQ(rep.at("rows").get<int>(), 300);
         EXPECT_GT(rep.at("match").get<int>(), 250);
       }
