@@ -27,3 +27,4 @@ gtest_discover_tests(production_unit_tests
 imsmc_add_test(NAME production_no_heap_tests
   SOURCES zero_allocation_test.cc
   LABELS unit)
+imsmc_add_test(NAME production_hysteresis_stateful_tests SOURCES hysteresis_stateful_test.cc LABELS property)
