@@ -87,6 +87,21 @@ void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r)
            "set logscale y\n");
   p.figure(f + "_sigma.png", "hysteresis state sigma (1 = control active)", "t [s]", "sigma",
            {p.data("t [s]", "sigma", "sigma", "steps")}, "unset logscale y\nset yrange [-0.1:1.1]\n");
+  if (c.plant != "dq_pi") return;
+  // dq plant (paper 1 Fig. 2 g-h: the rotor flux components held at psi_dr = 1 Wb, psi_qr = 0).
+  const std::string ref = std::to_string(c.psi_r_ref);
+  p.figure(f + "g_psi_dr.png", "(g) direct rotor flux psi_dr (dq plant, PI current loops)", "t [s]", "psi_dr [Wb]",
+           {p.data("t [s]", "psi_dr [Wb]", "psi_dr"), ref + " with lines dt 2 title \"psi_r*\""},
+           "set autoscale y\n");
+  p.figure(f + "h_psi_qr.png", "(h) quadrature rotor flux psi_qr (dq plant, PI current loops)", "t [s]",
+           "psi_qr [Wb]", {p.data("t [s]", "psi_qr [Wb]", "psi_qr"), "0 with lines dt 2 title \"reference 0\""});
+  p.figure(f + "_dq_currents.png", "stator currents and their references (dq frame)", "t [s]", "[A]",
+           {p.data("t [s]", "i_ds [A]", "i_ds"), p.data("t [s]", "i_ds_ref [A]", "i_ds*", "lines dt 2"),
+            p.data("t [s]", "i_qs [A]", "i_qs"), p.data("t [s]", "i_qs_ref [A]", "i_qs* = u", "steps")});
+  p.figure(f + "_dq_torque.png", "electromagnetic torque T_e = np (Lm/Lr)(psi_dr i_qs - psi_qr i_ds)", "t [s]",
+           "T_e [N m]", {p.data("t [s]", "T_e [N m]", "T_e")});
+  p.figure(f + "_dq_voltages.png", "PI current-loop voltages (at t_k+, for the new reference)", "t [s]", "[V]",
+           {p.data("t [s]", "v_ds [V]", "v_ds"), p.data("t [s]", "v_qs [V]", "v_qs")});
 }
 
 void paper2_figures(Script& p, const ScenarioConfig& c) {

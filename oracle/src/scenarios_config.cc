@@ -15,7 +15,10 @@ Impl parse_impl(const std::string& text) {
   if (text == "reference") return Impl::kReference;
   if (text == "double") return Impl::kDouble;
   if (text == "float") return Impl::kFloat;
-  throw InputError("invalid_value", "impl", "expected reference, double or float, got \"" + text + "\"");
+  if (text == "reference_float128") return Impl::kReferenceFloat128;
+  if (text == "reference_mpdyn") return Impl::kReferenceMpDyn;
+  throw InputError("invalid_value", "impl",
+                   "expected reference, double, float, reference_float128 or reference_mpdyn, got \"" + text + "\"");
 }
 
 const char* impl_name(Impl impl) {
@@ -23,6 +26,8 @@ const char* impl_name(Impl impl) {
     case Impl::kReference: return "reference";
     case Impl::kDouble: return "double";
     case Impl::kFloat: return "float";
+    case Impl::kReferenceFloat128: return "reference_float128";
+    case Impl::kReferenceMpDyn: return "reference_mpdyn";
   }
   return "?";
 }
@@ -39,27 +44,37 @@ const char* scenario_kind_name(ScenarioKind kind) {
 }
 
 std::vector<std::string> builtin_scenario_names() {
-  return {"paper1-continuous", "paper1-continuous-certified", "paper1-discrete",
-          "paper2-full-state", "paper2-observer", "paper2-open-loop"};
+  return {"paper1-continuous", "paper1-continuous-certified", "paper1-discrete",  "paper2-full-state",
+          "paper2-observer",   "paper2-open-loop",            "paper1-continuous-dq", "paper1-continuous-certified-dq",
+          "paper1-discrete-dq"};
 }
+
+/// Paper 2 Table 1 with f = 1e-3 N m s/rad (formulas.md item 9's proposed paper-1 machine).
+constexpr const char* kPaper1DqMotor =
+    R"({"Rs": "14", "Ls": "0.4", "M": "0.377", "Rr": "10.1", "Lr": "0.4128", "np": "2", "J": "0.01", "f": "0.001"})";
 
 ScenarioConfig builtin_scenario(const std::string& name) {
   ScenarioConfig c;
   c.name = name;
-  if (name == "paper1-continuous" || name == "paper1-continuous-certified") {
+  c.motor = parse_json_exact(kPaper1DqMotor);
+  const std::string dq_suffix = "-dq";
+  const bool dq = name.size() > dq_suffix.size() && name.compare(name.size() - dq_suffix.size(), dq_suffix.size(), dq_suffix) == 0;
+  const std::string base = dq ? name.substr(0, name.size() - dq_suffix.size()) : name;
+  if (dq && base.rfind("paper1-", 0) == 0) c.plant = "dq_pi";
+  if (base == "paper1-continuous" || base == "paper1-continuous-certified") {
     c.kind = ScenarioKind::kPaper1Continuous;
-    c.spec = parse_json_exact(name == "paper1-continuous" ? kPaper1ContinuousSpec : kPaper1ContinuousCertifiedSpec);
+    c.spec = parse_json_exact(base == "paper1-continuous" ? kPaper1ContinuousSpec : kPaper1ContinuousCertifiedSpec);
     c.duration = 3.0;
-  } else if (name == "paper1-discrete") {
+  } else if (base == "paper1-discrete") {
     c.kind = ScenarioKind::kPaper1Discrete;
     c.spec = parse_json_exact(kPaper1DiscreteSpec);
     c.duration = 3.0;
-  } else if (name == "paper2-full-state" || name == "paper2-observer") {
+  } else if (!dq && (name == "paper2-full-state" || name == "paper2-observer")) {
     c.kind = name == "paper2-full-state" ? ScenarioKind::kPaper2FullState : ScenarioKind::kPaper2Observer;
     c.spec = parse_json_exact(kPaper2BlockControlSpec);
     c.spec["mode"] = name == "paper2-full-state" ? "full_state" : "observer";
     c.duration = 4.0;
-  } else if (name == "paper2-open-loop") {
+  } else if (!dq && name == "paper2-open-loop") {
     c.kind = ScenarioKind::kPaper2OpenLoop;
     c.spec = parse_json_exact(kPaper2BlockControlSpec);
     c.duration = 1.0;
@@ -103,6 +118,21 @@ std::array<double, 2> read_pair(const Json& j, const std::string& field) {
   return {read_finite(j[0], field + "[0]"), read_finite(j[1], field + "[1]")};
 }
 
+unsigned long long read_seed(const Json& j, const std::string& field) {
+  if (j.is_number_unsigned()) return j.get<unsigned long long>();
+  if (j.is_number_integer()) throw InputError("out_of_range", field, "must be >= 0");
+  if (!j.is_string()) throw InputError("wrong_type", field, "expected a non-negative integer");
+  const auto& s = j.get_ref<const std::string&>();
+  if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos) {
+    throw InputError("invalid_value", field, "expected a non-negative decimal integer, got \"" + s + "\"");
+  }
+  try {
+    return std::stoull(s);
+  } catch (const std::exception&) {
+    throw InputError("out_of_range", field, "does not fit in 64 bits");
+  }
+}
+
 }  // namespace
 
 ScenarioConfig read_scenario(const Json& j) {
@@ -111,7 +141,8 @@ ScenarioConfig read_scenario(const Json& j) {
   reject_unknown_fields(j,
                         {"scenario", "kind", "base", "spec", "duration", "Ts", "evaluation", "x0", "position_step",
                          "omega_r_amplitude", "omega_r_frequency", "psi_r_final", "psi_r_tau", "load_amplitude",
-                         "load_period", "psi0", "open_loop_voltage", "open_loop_frequency"},
+                         "load_period", "psi0", "open_loop_voltage", "open_loop_frequency", "plant", "motor",
+                         "psi_r_ref", "current_loop_omega_c", "plant_dt", "load_torque", "load_noise_std", "seed"},
                         p);
   ScenarioConfig c;
   if (const Json* base = optional(j, "base", p)) {
@@ -167,6 +198,33 @@ ScenarioConfig read_scenario(const Json& j) {
   }
   if (const Json* v = optional(j, "open_loop_voltage", p)) c.open_loop_voltage = read_finite(*v, p + ".open_loop_voltage");
   if (const Json* v = optional(j, "open_loop_frequency", p)) c.open_loop_frequency = read_finite(*v, p + ".open_loop_frequency");
+  if (const Json* v = optional(j, "plant", p)) {
+    if (!v->is_string() || (v->get<std::string>() != "design_model" && v->get<std::string>() != "dq_pi")) {
+      throw InputError("invalid_value", p + ".plant", "expected \"design_model\" or \"dq_pi\"");
+    }
+    c.plant = v->get<std::string>();
+  }
+  if (const Json* v = optional(j, "motor", p)) {
+    (void)read_motor<double>(*v, p + ".motor");  // validates now, naming the field
+    c.motor = *v;
+  }
+  if (const Json* v = optional(j, "psi_r_ref", p)) c.psi_r_ref = read_positive(*v, p + ".psi_r_ref");
+  if (const Json* v = optional(j, "current_loop_omega_c", p)) {
+    c.current_loop_omega_c = read_positive(*v, p + ".current_loop_omega_c");
+  }
+  if (const Json* v = optional(j, "plant_dt", p)) c.plant_dt = read_positive(*v, p + ".plant_dt");
+  if (const Json* v = optional(j, "load_torque", p)) c.load_torque = read_finite(*v, p + ".load_torque");
+  if (const Json* v = optional(j, "load_noise_std", p)) {
+    c.load_noise_std = read_finite(*v, p + ".load_noise_std");
+    if (c.load_noise_std < 0.0) throw InputError("out_of_range", p + ".load_noise_std", "must be >= 0");
+  }
+  if (const Json* v = optional(j, "seed", p)) c.seed = read_seed(*v, p + ".seed");
+  if (c.plant == "dq_pi" && c.kind != ScenarioKind::kPaper1Continuous && c.kind != ScenarioKind::kPaper1Discrete) {
+    throw InputError("invalid_value", p + ".plant", "plant dq_pi is for the paper-1 kinds only");
+  }
+  if (c.plant == "dq_pi" && c.evaluation != "sampled") {
+    throw InputError("invalid_value", p + ".evaluation", "plant dq_pi needs evaluation \"sampled\"");
+  }
   if (c.duration > 1e4) throw InputError("out_of_range", p + ".duration", "at most 1e4 s");
   return c;
 }

@@ -3,6 +3,9 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <sstream>
+#include <random>
 
 #include "imsmc/oracle/deployment.hpp"
 #include "imsmc/oracle/scenarios.hpp"
@@ -12,6 +15,7 @@
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/events.hpp"
 #include "imsmc/reference/expm.hpp"
+#include "imsmc/reference/motor_paper1.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/observers.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
@@ -67,6 +71,140 @@ struct Paper1Sample {
   int sigma;
   int region;  // 0 inner, 1 outer, 2 outside
   bool in_sector;
+};
+
+/// The reference PR-sector laws at scalar R on a design computed at R from the spec: the double
+/// plant state is converted exactly to R, the outputs are rounded once to double. For R = double
+/// this is the plain reference controller.
+template <typename R>
+std::function<Paper1Sample(const Vec<double>&)> reference_paper1_controller(const Json& spec, bool continuous,
+                                                                            const std::string& field) {
+  auto sigma_prev = std::make_shared<int>(0);
+  auto to_r = [](const Vec<double>& x) {
+    Vec<R> xr(2);
+    xr << R(x(0)), R(x(1));
+    return xr;
+  };
+  if (continuous) {
+    auto d = std::make_shared<reference::ContinuousSectorDesign<R>>(
+        reference::design_continuous_sector(read_continuous_sector_spec<R>(spec, field)));
+    return [d, sigma_prev, to_r](const Vec<double>& x) {
+      const auto o = reference::pr_sector_continuous_step(*d, to_r(x), *sigma_prev);
+      *sigma_prev = o.sigma;
+      return Paper1Sample{static_cast<double>(o.u), static_cast<double>(o.s), static_cast<double>(o.delta),
+                          o.sigma, static_cast<int>(o.region), o.region != reference::SectorRegion::kOutside};
+    };
+  }
+  auto d = std::make_shared<reference::DiscreteSectorDesign<R>>(
+      reference::design_discrete_sector(read_discrete_sector_spec<R>(spec, field)));
+  return [d, sigma_prev, to_r](const Vec<double>& x) {
+    const auto o = reference::pr_sector_discrete_step(*d, to_r(x), *sigma_prev);
+    *sigma_prev = o.sigma;
+    return Paper1Sample{static_cast<double>(o.u), static_cast<double>(o.s), static_cast<double>(o.delta), o.sigma,
+                        o.in_sector ? 0 : 2, o.in_sector};
+  };
+}
+
+/// The paper-1 drive of plant "dq_pi" (scenarios.hpp): model (1) + PI current loops, RK4.
+class Paper1DqPlant {
+ public:
+  using Drive = reference::DriveState1<double>;
+
+  Paper1DqPlant(const ScenarioConfig& c, double Ts)
+      : motor_(read_motor<double>(c.motor, "scenario.motor")),
+        psi_ref_(c.psi_r_ref),
+        gains_(reference::paper1_current_loop_gains(motor_, c.current_loop_omega_c)),
+        TL_(c.load_torque) {
+    const double n = std::round(Ts / c.plant_dt);
+    if (!(n >= 1.0) || n > 1e6) throw InputError("out_of_range", "scenario.plant_dt", "Ts / plant_dt must be in [1, 1e6]");
+    substeps_ = static_cast<std::size_t>(n);
+    h_ = Ts / n;
+    // Pre-magnetised steady state for i_qs* = 0 (formulas.md item 9). The d loop is then at rest:
+    // with the feed-forward, di_ds/dt = -gamma' i_ds + wc e_d + gamma' wc xi_d, zero for e_d = 0 and
+    // xi_d = i_ds*/wc.
+    const double ids = psi_ref_ / motor_.M;
+    x_.motor = {psi_ref_, 0.0, ids, 0.0, c.x0[1], c.x0[0] + c.position_step};
+    x_.xi_d = ids / gains_.omega_c;
+    x_.xi_q = 0.0;
+  }
+
+  const Drive& state() const { return x_; }
+  const reference::MotorParams<double>& motor() const { return motor_; }
+  const reference::CurrentLoopGains<double>& gains() const { return gains_; }
+  double h() const { return h_; }
+  std::size_t substeps() const { return substeps_; }
+  double max_flux_deviation() const { return max_flux_dev_; }  ///< max over all RK4 nodes of |psi - psi_r*| [Wb]
+  double max_abs_psi_qr() const { return max_psi_qr_; }
+  double min_psi_dr() const { return min_psi_dr_; }
+  double max_psi_dr() const { return max_psi_dr_; }
+
+  reference::FocReferences<double> refs(double i_qs_ref) const {
+    return reference::foc_references_from_current(motor_, psi_ref_, i_qs_ref);
+  }
+  reference::VoltageDq<double> voltage(double i_qs_ref) const {
+    return reference::paper1_current_loop_voltage(motor_, gains_, x_, refs(i_qs_ref));
+  }
+  double torque() const { return reference::paper1_torque(motor_, x_.motor); }
+
+  /// Advances one controller period with i_qs* = u held (classical RK4, substeps of h).
+  void advance(double u) {
+    const auto r = refs(u);
+    auto f = [&](const Drive& x) { return reference::paper1_drive_rhs(motor_, gains_, x, r, TL_); };
+    for (std::size_t j = 0; j < substeps_; ++j) {
+      const Drive k1 = f(x_);
+      const Drive k2 = f(axpy(x_, 0.5 * h_, k1));
+      const Drive k3 = f(axpy(x_, 0.5 * h_, k2));
+      const Drive k4 = f(axpy(x_, h_, k3));
+      x_ = combine(x_, h_ / 6.0, k1, k2, k3, k4);
+      track();
+    }
+    if (!std::isfinite(x_.motor.omega_m) || !std::isfinite(x_.motor.i_qs) || !std::isfinite(x_.motor.psi_dr)) {
+      throw NumericalError("paper 1 dq plant state not finite");
+    }
+  }
+
+ private:
+  static Drive axpy(const Drive& x, double a, const Drive& d) {
+    Drive y;
+    y.motor = {x.motor.psi_dr + a * d.motor.psi_dr, x.motor.psi_qr + a * d.motor.psi_qr, x.motor.i_ds + a * d.motor.i_ds,
+               x.motor.i_qs + a * d.motor.i_qs,     x.motor.omega_m + a * d.motor.omega_m,
+               x.motor.theta_m + a * d.motor.theta_m};
+    y.xi_d = x.xi_d + a * d.xi_d;
+    y.xi_q = x.xi_q + a * d.xi_q;
+    return y;
+  }
+  static double rk4(double x, double a, double k1, double k2, double k3, double k4) {
+    return x + a * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  static Drive combine(const Drive& x, double a, const Drive& k1, const Drive& k2, const Drive& k3, const Drive& k4) {
+    Drive y;
+    y.motor.psi_dr = rk4(x.motor.psi_dr, a, k1.motor.psi_dr, k2.motor.psi_dr, k3.motor.psi_dr, k4.motor.psi_dr);
+    y.motor.psi_qr = rk4(x.motor.psi_qr, a, k1.motor.psi_qr, k2.motor.psi_qr, k3.motor.psi_qr, k4.motor.psi_qr);
+    y.motor.i_ds = rk4(x.motor.i_ds, a, k1.motor.i_ds, k2.motor.i_ds, k3.motor.i_ds, k4.motor.i_ds);
+    y.motor.i_qs = rk4(x.motor.i_qs, a, k1.motor.i_qs, k2.motor.i_qs, k3.motor.i_qs, k4.motor.i_qs);
+    y.motor.omega_m = rk4(x.motor.omega_m, a, k1.motor.omega_m, k2.motor.omega_m, k3.motor.omega_m, k4.motor.omega_m);
+    y.motor.theta_m = rk4(x.motor.theta_m, a, k1.motor.theta_m, k2.motor.theta_m, k3.motor.theta_m, k4.motor.theta_m);
+    y.xi_d = rk4(x.xi_d, a, k1.xi_d, k2.xi_d, k3.xi_d, k4.xi_d);
+    y.xi_q = rk4(x.xi_q, a, k1.xi_q, k2.xi_q, k3.xi_q, k4.xi_q);
+    return y;
+  }
+  void track() {
+    const double dev = std::hypot(x_.motor.psi_dr - psi_ref_, x_.motor.psi_qr);
+    max_flux_dev_ = std::max(max_flux_dev_, dev);
+    max_psi_qr_ = std::max(max_psi_qr_, std::abs(x_.motor.psi_qr));
+    min_psi_dr_ = std::min(min_psi_dr_, x_.motor.psi_dr);
+    max_psi_dr_ = std::max(max_psi_dr_, x_.motor.psi_dr);
+  }
+
+  reference::MotorParams<double> motor_;
+  double psi_ref_;
+  reference::CurrentLoopGains<double> gains_;
+  double TL_;
+  std::size_t substeps_ = 1;
+  double h_ = 0.0;
+  Drive x_{};
+  double max_flux_dev_ = 0.0, max_psi_qr_ = 0.0;
+  double min_psi_dr_ = std::numeric_limits<double>::infinity(), max_psi_dr_ = -std::numeric_limits<double>::infinity();
 };
 
 Json paper1_metrics(const ScenarioTrace& tr, double step, double duration) {
@@ -160,28 +298,17 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
 
   // Production cores (only for impl double/float).
   std::vector<GainsRecord> records;
-  if (impl != Impl::kReference) {
+  if (impl == Impl::kDouble || impl == Impl::kFloat) {
     reference::ScopedDigits scoped(digits);
     records = deployment_records(c.spec, "");
   }
   std::function<Paper1Sample(const Vec<double>&)> controller;
-  int sigma_prev = 0;
-  auto region_index = [](auto r) { return static_cast<int>(r); };
   if (impl == Impl::kReference) {
-    if (continuous) {
-      controller = [&](const Vec<double>& x) {
-        const auto o = reference::pr_sector_continuous_step(*cdesign, x, sigma_prev);
-        sigma_prev = o.sigma;
-        return Paper1Sample{o.u, o.s, o.delta, o.sigma, region_index(o.region),
-                            o.region != reference::SectorRegion::kOutside};
-      };
-    } else {
-      controller = [&](const Vec<double>& x) {
-        const auto o = reference::pr_sector_discrete_step(*ddesign, x, sigma_prev);
-        sigma_prev = o.sigma;
-        return Paper1Sample{o.u, o.s, o.delta, o.sigma, o.in_sector ? 0 : 2, o.in_sector};
-      };
-    }
+    controller = reference_paper1_controller<double>(c.spec, continuous, sp);
+  } else if (impl == Impl::kReferenceFloat128) {
+    controller = reference_paper1_controller<reference::Float128>(c.spec, continuous, sp);
+  } else if (impl == Impl::kReferenceMpDyn) {
+    controller = reference_paper1_controller<reference::MpDyn>(c.spec, continuous, sp);
   } else {
     auto make = [&]<typename F>(F) {
       if (continuous) {
@@ -253,20 +380,79 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
       events += h.events.size();
     }
   }
+  const bool dq = c.plant == "dq_pi";
+  if (dq && event_located) throw InputError("invalid_value", "scenario.evaluation", "plant dq_pi needs evaluation \"sampled\"");
+  std::optional<Paper1DqPlant> drive;
+  if (dq) {
+    drive.emplace(c, Ts);
+    for (const char* col : {"psi_dr [Wb]", "psi_qr [Wb]", "psi_norm [Wb]", "i_ds [A]", "i_qs [A]", "i_ds_ref [A]",
+                            "i_qs_ref [A]", "T_e [N m]", "omega_m [rad/s]", "v_ds [V]", "v_qs [V]"}) {
+      res.trace.columns.push_back(col);
+    }
+  }
+  double max_sample_current_error = 0.0, max_torque_error = 0.0;
   for (std::size_t k = 0; k < (event_located ? 0 : n_samples); ++k) {
     const double t = static_cast<double>(k) * Ts;
+    if (dq) x << drive->state().motor.theta_m - c.position_step, drive->state().motor.omega_m;
     const Paper1Sample o = controller(x);
     const double L = (x.transpose() * P * x)(0, 0);
     res.trace.rows.push_back({t, x(0) + c.position_step, x(0), x(1), o.u, o.s, o.delta, double(o.sigma),
                               double(o.region), o.in_sector ? 1.0 : 0.0, L});
-    x = z.Phi * x + z.Gamma * o.u;
+    if (dq) {
+      // The dq columns at t_k: the state before the new reference acts, and the PI voltages for
+      // the new reference u_k (the loop's output at t_k+).
+      const auto& m = drive->state().motor;
+      const auto refs = drive->refs(o.u);
+      const auto v = drive->voltage(o.u);
+      const double Te = drive->torque();
+      auto& row = res.trace.rows.back();
+      for (double value : {m.psi_dr, m.psi_qr, std::hypot(m.psi_dr, m.psi_qr), m.i_ds, m.i_qs, refs.i_ds, refs.i_qs, Te,
+                           m.omega_m, v.v_ds, v.v_qs}) {
+        row.push_back(value);
+      }
+      if (k > 0) {
+        max_sample_current_error = std::max(max_sample_current_error, std::abs(m.i_qs - res.trace.rows[k - 1][4]));
+        const double Kt = reference::paper1_torque_constant(drive->motor(), c.psi_r_ref);
+        max_torque_error = std::max(max_torque_error, std::abs(Te - Kt * res.trace.rows[k - 1][4]));
+      }
+      drive->advance(o.u);
+    } else {
+      x = z.Phi * x + z.Gamma * o.u;
+    }
     if (!std::isfinite(x(0)) || !std::isfinite(x(1))) throw NumericalError("paper 1 plant state not finite");
   }
   Json s;
   s["scenario"] = c.name;
   s["kind"] = scenario_kind_name(c.kind);
   s["impl"] = impl_name(impl);
-  s["plant"] = event_located ? "design model (6), exact flow" : "design model (6), exact ZOH flow over each controller period";
+  s["plant_model"] = c.plant;
+  if (dq) {
+    std::ostringstream dt;
+    dt.precision(17);
+    dt << drive->h();
+    s["plant"] = "dq_pi: 5th-order dq model (1) with friction and synchronous-frame PI current loops (formulas.md item 1 "
+                 "(b)), indirect field orientation, classical RK4 in double, dt = " + dt.str() + " s";
+    const auto& mo = drive->motor();
+    const double Kt = reference::paper1_torque_constant(mo, c.psi_r_ref);
+    s["plant_details"] = {{"model", "dq_pi"},
+                          {"scalar", "double"},
+                          {"integrator", "RK4"},
+                          {"dt_s", drive->h()},
+                          {"substeps_per_sample", drive->substeps()},
+                          {"psi_r_ref_Wb", c.psi_r_ref},
+                          {"omega_c_rad_s", drive->gains().omega_c},
+                          {"Kp_V_per_A", drive->gains().Kp},
+                          {"Ki_V_per_A_s", drive->gains().Ki},
+                          {"Kt_Nm_per_A", Kt},
+                          {"motor_b_Kt_over_J", Kt / mo.J},
+                          {"design_b", B(1, 0)},
+                          {"motor_f_over_J", mo.f / mo.J},
+                          {"design_minus_A22", -A(1, 1)},
+                          {"load_torque_Nm", c.load_torque},
+                          {"motor", c.motor}};
+  } else {
+    s["plant"] = event_located ? "design model (6), exact flow" : "design model (6), exact ZOH flow over each controller period";
+  }
   s["controller_period_s"] = Ts;
   s["duration_s"] = c.duration;
   if (continuous) {
@@ -288,6 +474,15 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
   }
   s["design"] = design_json;
   s["metrics"] = paper1_metrics(res.trace, c.position_step, c.duration);
+  if (dq) {
+    Json& m = s["metrics"];
+    m["max_flux_deviation_Wb"] = drive->max_flux_deviation();  // max |psi - psi_r*| over every RK4 node
+    m["min_psi_dr_Wb"] = drive->min_psi_dr();
+    m["max_psi_dr_Wb"] = drive->max_psi_dr();
+    m["max_abs_psi_qr_Wb"] = drive->max_abs_psi_qr();
+    m["max_abs_i_qs_error_at_samples_A"] = max_sample_current_error;  // |i_qs(t_k) - i_qs*_{k-1}|
+    m["max_abs_torque_error_at_samples_Nm"] = max_torque_error;       // |T_e(t_k) - Kt i_qs*_{k-1}|
+  }
   res.summary = s;
   res.sector_slopes = outer;
   res.inner_sector_slopes = inner;
@@ -306,6 +501,32 @@ struct Paper2Refs {
     const double phase = std::fmod(t, c.load_period);
     return phase < 0.5 * c.load_period ? -c.load_amplitude : c.load_amplitude;
   }
+};
+
+/// N(0, 1) draws, reproducible across platforms up to libm's log/sqrt/cos/sin: std::mt19937_64
+/// (its sequence is fixed by the C++ standard; std::normal_distribution is not), 53-bit uniforms
+/// u = (floor(w / 2^11) + 1/2) 2^-53 in (0, 1), and the Box-Muller pair
+/// sqrt(-2 ln u1) (cos 2 pi u2, sin 2 pi u2), used in that order.
+class StandardNormalSource {
+ public:
+  explicit StandardNormalSource(unsigned long long seed) : gen_(seed) {}
+  double next() {
+    if (have_spare_) {
+      have_spare_ = false;
+      return spare_;
+    }
+    const double u1 = uniform(), u2 = uniform();
+    const double radius = std::sqrt(-2.0 * std::log(u1)), angle = 2.0 * std::numbers::pi * u2;
+    spare_ = radius * std::sin(angle);
+    have_spare_ = true;
+    return radius * std::cos(angle);
+  }
+
+ private:
+  double uniform() { return (static_cast<double>(gen_() >> 11) + 0.5) * 0x1p-53; }
+  std::mt19937_64 gen_;
+  bool have_spare_ = false;
+  double spare_ = 0.0;
 };
 
 struct Paper2ControlOut {
@@ -363,7 +584,6 @@ ScenarioResult run_paper2_open_loop(const ScenarioConfig& c) {
 ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
   const bool observer = c.kind == ScenarioKind::kPaper2Observer;
   const auto spec = read_block_control_spec<double>(c.spec, "scenario.spec");
-  const auto constants = reference::paper2_constants(spec.motor, spec.T_s);
   const double T = spec.T_s;
   const std::size_t n = sample_count(c.duration, T, "scenario.duration");
   const Paper2Refs refs{c};
@@ -375,25 +595,53 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
   std::function<Paper2ControlOut(const reference::MotorState2<double>&, double, double)> control;
   std::function<void(const reference::MotorState2<double>&)> observe;
   std::vector<GainsRecord> records;
-  if (impl != Impl::kReference) {
+  if (impl == Impl::kDouble || impl == Impl::kFloat) {
     reference::ScopedDigits scoped(digits);
     records = deployment_records(c.spec, "");
   }
   auto psi_used = [&](const reference::MotorState2<double>& x) {
     return observer ? est.psi_hat : reference::AlphaBetaVec<double>(x.psi_alpha, x.psi_beta);
   };
+  // Reference laws at scalar R (double for kReference): the controller and observer keep their
+  // own estimates at R; `est` and `im_hat` (double) mirror them for the trace.
+  auto make_reference = [&]<typename R>(R) {
+    struct State {
+      reference::BlockControlSpec<R> spec;
+      reference::Paper2Constants<R> constants;
+      reference::FluxLoadEstimate<R> est;
+      R im_hat;
+    };
+    auto st = std::make_shared<State>();
+    st->spec = read_block_control_spec<R>(c.spec, "scenario.spec");
+    st->constants = reference::paper2_constants(st->spec.motor, st->spec.T_s);
+    st->est = {R(0), R(0), reference::AlphaBetaVec<R>(R(c.psi0[0]), R(c.psi0[1]))};
+    st->im_hat = R(0);
+    control = [&, st](const reference::MotorState2<double>& x, double t, double TL) {
+      const reference::AlphaBetaVec<R> psi =
+          observer ? st->est.psi_hat : reference::AlphaBetaVec<R>(R(x.psi_alpha), R(x.psi_beta));
+      reference::BlockControlInput<R> in{R(x.omega), psi, reference::AlphaBetaVec<R>(R(x.i_alpha), R(x.i_beta)),
+                                         observer ? st->est.TL_hat : R(TL), st->im_hat};
+      reference::BlockControlRefs<R> r{{R(refs.omega_r(t)), R(refs.omega_r(t + T)), R(refs.omega_r(t + 2 * T))},
+                                       {R(refs.psi_r(t)), R(refs.psi_r(t + T)), R(refs.psi_r(t + 2 * T))}};
+      const auto o = reference::block_control_step(st->spec, st->constants, in, r);
+      st->im_hat = o.Im_hat_next;
+      return Paper2ControlOut{static_cast<double>(o.u(0)), static_cast<double>(o.u(1)), static_cast<double>(o.S(0)),
+                              static_cast<double>(o.S(1)), static_cast<double>(o.Im_hat_next), o.saturated};
+    };
+    observe = [&, st](const reference::MotorState2<double>& x) {
+      st->est = reference::flux_load_observer_step(st->spec, st->constants, R(x.omega),
+                                                   reference::AlphaBetaVec<R>(R(x.i_alpha), R(x.i_beta)), st->est);
+      est.omega_hat = static_cast<double>(st->est.omega_hat);
+      est.TL_hat = static_cast<double>(st->est.TL_hat);
+      est.psi_hat = {static_cast<double>(st->est.psi_hat(0)), static_cast<double>(st->est.psi_hat(1))};
+    };
+  };
   if (impl == Impl::kReference) {
-    control = [&](const reference::MotorState2<double>& x, double t, double TL) {
-      reference::BlockControlInput<double> in{x.omega, psi_used(x), {x.i_alpha, x.i_beta}, observer ? est.TL_hat : TL,
-                                              im_hat};
-      reference::BlockControlRefs<double> r{{refs.omega_r(t), refs.omega_r(t + T), refs.omega_r(t + 2 * T)},
-                                            {refs.psi_r(t), refs.psi_r(t + T), refs.psi_r(t + 2 * T)}};
-      const auto o = reference::block_control_step(spec, constants, in, r);
-      return Paper2ControlOut{o.u(0), o.u(1), o.S(0), o.S(1), o.Im_hat_next, o.saturated};
-    };
-    observe = [&](const reference::MotorState2<double>& x) {
-      est = reference::flux_load_observer_step(spec, constants, x.omega, {x.i_alpha, x.i_beta}, est);
-    };
+    make_reference(double{});
+  } else if (impl == Impl::kReferenceFloat128) {
+    make_reference(reference::Float128{});
+  } else if (impl == Impl::kReferenceMpDyn) {
+    make_reference(reference::MpDyn{});
   } else {
     auto make = [&]<typename F>(F) {
       auto bc = std::make_shared<production::BlockControl<F>>(block_control_gains<F>(find_record(records, "block_control")));
@@ -454,11 +702,13 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
                        "psi_hat_alpha [Wb]",
                        "psi_hat_beta [Wb]"};
   reference::MotorState2<double> x{0.0, c.psi0[0], c.psi0[1], 0.0, 0.0, 0.0};
+  const bool noisy = c.load_noise_std > 0.0;
+  StandardNormalSource noise(c.seed);
   double max_ew = 0.0, max_ep = 0.0, max_u = 0.0, max_eTL = 0.0, max_epsi_est = 0.0, max_ew_all = 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * T;
-    const double TL = refs.load(t);
+    const double TL = refs.load(t) + (noisy ? c.load_noise_std * noise.next() : 0.0);
     const double Im = std::hypot(x.i_alpha, x.i_beta);
     const auto est_k = est;  // estimates at k, before the observer's update with sample k
     const Paper2ControlOut o = control(x, t, TL);
@@ -508,6 +758,12 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
   s["kind"] = scenario_kind_name(c.kind);
   s["impl"] = impl_name(impl);
   s["mode"] = observer ? "observer" : "full_state";
+  s["load"] = {{"square_wave_amplitude_Nm", c.load_amplitude},
+               {"period_s", c.load_period},
+               {"noise_std_Nm", c.load_noise_std},
+               {"noise", noisy ? "additive N(0, std^2), one draw per sample held over T; std::mt19937_64 + Box-Muller"
+                               : "off"},
+               {"seed", c.seed}};
   s["plant"] = "continuous voltage-fed alpha-beta model, exact Taylor flow in double over each T with u, T_L held";
   s["duration_s"] = c.duration;
   Json m;
@@ -532,6 +788,9 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
 }  // namespace
 
 ScenarioResult run_scenario(const ScenarioConfig& config, Impl impl, unsigned digits) {
+  // The MpDyn reference laws compute their design and every step at `digits`.
+  std::optional<reference::ScopedDigits> scoped;
+  if (impl == Impl::kReferenceMpDyn) scoped.emplace(digits);
   switch (config.kind) {
     case ScenarioKind::kPaper1Continuous:
     case ScenarioKind::kPaper1Discrete:

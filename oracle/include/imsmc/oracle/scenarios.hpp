@@ -4,15 +4,26 @@
 //
 // Plants are simulated in double (they are the "truth" against which a controller is judged;
 // their error is far below the controller's rounding and the tracking tolerances):
-// - paper 1: the design model (6) dx/dt = A x + B u, integrated EXACTLY over each controller
-//   sample with u held (ZOH Phi = e^{A Ts}, Gamma = int_0^Ts e^{A t} dt B): the sampled states are
-//   the exact continuous states, so "sampled" is the only approximation of the continuous law.
+// - paper 1, plant "design_model" (default): the design model (6) dx/dt = A x + B u, integrated
+//   EXACTLY over each controller sample with u held (ZOH Phi = e^{A Ts}, Gamma = int_0^Ts e^{A t}
+//   dt B): the sampled states are the exact continuous states, so "sampled" is the only
+//   approximation of the continuous law.
+// - paper 1, plant "dq_pi": the 5th-order dq model (1) with friction (formulas.md item 1) fed by
+//   the synchronous-frame PI current loops of item 1 (b) (reference::paper1_drive_rhs; Kp = sigma
+//   Ls wc, Ki = sigma Ls gamma' wc, cross-coupling and EMF feed-forward), indirect field
+//   orientation (frame speed np omega_m + slip of the references), the controller output u = i_qs*
+//   held over each Ts; classical RK4 in double with dt = plant_dt (item 9: 1e-5 s), pre-magnetised
+//   initial state (psi_dr = psi_r*, psi_qr = 0, i_ds = psi_r*/Lm, i_qs = 0, PI integrators at
+//   their steady state xi_d = i_ds*/wc, xi_q = 0).
 // - paper 2: the continuous voltage-fed alpha-beta model (formulas.md item 5) integrated over
 //   each sample T with u and T_L held (reference::paper2_continuous_flow, Taylor to working
 //   precision in double).
 // Controllers: `Impl::kReference` runs the reference laws at double on a reference design;
-// kDouble / kFloat run the production cores on deployment gains computed at MpDyn (the digits
-// passed in) and rounded once (oracle/deployment.hpp).
+// kReferenceFloat128 / kReferenceMpDyn run the same reference laws and designs at
+// reference::Float128 / MpDyn (the digits passed in), the double plant state converted exactly
+// and u rounded once to double for the plant; kDouble / kFloat run the production cores on
+// deployment gains computed at MpDyn (the digits passed in) and rounded once
+// (oracle/deployment.hpp).
 #ifndef IMSMC_ORACLE_SCENARIOS_HPP
 #define IMSMC_ORACLE_SCENARIOS_HPP
 
@@ -34,9 +45,10 @@ enum class ScenarioKind {
 };
 
 /// Controller implementation.
-enum class Impl { kReference, kDouble, kFloat };
+enum class Impl { kReference, kDouble, kFloat, kReferenceFloat128, kReferenceMpDyn };
 
-/// "reference" | "double" | "float"; @throws InputError("invalid_value", "impl", ...).
+/// "reference" | "double" | "float" | "reference_float128" | "reference_mpdyn";
+/// @throws InputError("invalid_value", "impl", ...).
 Impl parse_impl(const std::string& text);
 const char* impl_name(Impl impl);
 const char* scenario_kind_name(ScenarioKind kind);
@@ -55,6 +67,16 @@ struct ScenarioConfig {
   /// Continuous law only: "sampled" (sigma and u at t_k, ZOH; every impl) or "event_located"
   /// (law evaluated continuously with located switching events; --impl reference only).
   std::string evaluation = "sampled";
+  /// "design_model" (model (6), exact ZOH flow) or "dq_pi" (5th-order dq model with PI current
+  /// loops, RK4; see the file comment). "dq_pi" needs evaluation "sampled".
+  std::string plant = "design_model";
+  /// dq_pi only: motor as in a block_control spec {"Rs", "Ls", "M", "Rr", "Lr", "np", "J", "f"}
+  /// (default: paper 2 Table 1 with f = 1e-3 N m s/rad, formulas.md item 9).
+  Json motor;
+  double psi_r_ref = 1.0;                   ///< dq_pi: rotor flux reference psi_r* [Wb] (> 0)
+  double current_loop_omega_c = 3141.592653589793;  ///< dq_pi: PI bandwidth wc [rad/s] (2 pi 500)
+  double plant_dt = 1e-5;                   ///< dq_pi: RK4 step [s]; Ts/plant_dt is rounded to an integer
+  double load_torque = 0.0;                 ///< dq_pi: constant load T_L [N m]
   // Paper 2.
   double omega_r_amplitude = 70.0;   ///< omega_r(t) = A sin(w t) [rad/s]
   double omega_r_frequency = 3.0;    ///< w [rad/s]
@@ -65,15 +87,23 @@ struct ScenarioConfig {
   std::array<double, 2> psi0{0.001, 0.001};  ///< initial plant flux AND observer flux estimate [Wb]
   double open_loop_voltage = 100.0;    ///< open loop: u = U (cos 2 pi f t, sin 2 pi f t) [V]
   double open_loop_frequency = 5.0;    ///< f [Hz]
+  /// Paper 2 (closed loops): additive white noise on T_L, one N(0, std^2) draw per sample T held
+  /// over the sample (formulas.md item 8; 0 = off, the default) [N m] (>= 0).
+  double load_noise_std = 0.0;
+  /// Seed of the load noise: std::mt19937_64 (its output sequence is fixed by the C++ standard),
+  /// 53-bit uniforms in (0, 1), Box-Muller (see scenarios_run.cc).
+  unsigned long long seed = 1;
 };
 
-/// The binding names of architecture.md.
+/// The binding names of architecture.md, plus the dq-plant variants paper1-continuous-dq,
+/// paper1-continuous-certified-dq and paper1-discrete-dq (plant "dq_pi").
 std::vector<std::string> builtin_scenario_names();
 /// @throws InputError("unknown_scenario", "scenario", ...) for an unknown name.
 ScenarioConfig builtin_scenario(const std::string& name);
 /// A scenario file: {"scenario": NAME-OR-LABEL, "kind": "paper1-continuous" | "paper1-discrete" |
 /// "paper2-full-state" | "paper2-observer" | "paper2-open-loop", "base": BUILTIN (optional; its
-/// values are the defaults), "spec": {...}, and any field of ScenarioConfig by its name}.
+/// values are the defaults), "spec": {...}, and any field of ScenarioConfig by its name}
+/// ("seed": a non-negative integer, as a JSON integer or a decimal string).
 /// Numbers may be JSON numbers or decimal strings. @throws InputError naming the field
 /// (e.g. "scenario.duration").
 ScenarioConfig read_scenario(const Json& j);
