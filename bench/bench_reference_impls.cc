@@ -1,0 +1,225 @@
+// Per-step benchmarks of the high-precision reference laws, the slow end of issue 6's speed
+// ratios (production_double vs reference_mp50 >= 1000x):
+//   step/<core>/reference_float128   reference function at reference::Float128 (binary128)
+//   step/<core>/reference_mp50       reference function at reference::Mp50 (50 decimal digits)
+// cores: pr_sector_discrete, pr_sector_continuous, block_control, flux_load_observer,
+// motor_discrete (same names and shape as bench_production.cc).
+//
+// Shape, as in bench_production.cc: 1024 inputs prepared outside the timed loop and cycled,
+// DoNotOptimize on every output. The inputs are the production benchmarks' inputs: the same
+// generator (mt19937_64 seeded 20261212, the same uniform ranges in the same draw order),
+// each double converted exactly to the reference scalar. The designs are the paper
+// configurations the production benchmarks' gains come from (oracle/paper_specs.hpp), designed
+// once by the reference at that scalar outside the timed loop; per-design constants the API
+// takes as arguments (Paper2Constants) are also computed once, those it computes itself
+// (paper2_discrete_step's exp) are part of its step.
+//
+// Not reported here: allocs_per_step. The counting malloc/operator new of bench_production.cc
+// keeps its counter in an anonymous namespace with no accessor, and a second counting
+// allocator in this file would clash with it (one program-wide malloc); see the report of the
+// helper session that added this file for the proposed shared-counter patch.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/block_control.hpp"
+#include "imsmc/reference/motor_paper2.hpp"
+#include "imsmc/reference/observers.hpp"
+#include "imsmc/reference/pr_sector_laws.hpp"
+#include "imsmc/reference/scalar.hpp"
+#include "imsmc/reference/sector_design.hpp"
+
+namespace {
+
+namespace ref = imsmc::reference;
+namespace oracle = imsmc::oracle;
+
+constexpr std::size_t kInputs = 1024;  // power of two: index with a mask (as bench_production.cc)
+
+/// The production benchmarks' input generator (bench_production.cc `Rng`), reproduced so the
+/// reference runs on the same samples.
+struct Rng {
+  std::mt19937_64 gen{20261212};
+  double operator()(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
+};
+
+template <typename T>
+ref::Vec<T> vec2(double a, double b) {
+  ref::Vec<T> v(2);
+  v << T(a), T(b);
+  return v;
+}
+
+/// Sector-law states: x = (U(-4, 4), U(-hi1, hi1)) drawn in that order, as in DiscreteProd /
+/// ContinuousProd (hi1 = 40 discrete, 12 continuous).
+template <typename T>
+std::vector<ref::Vec<T>> sector_inputs(double hi1) {
+  Rng r;
+  std::vector<ref::Vec<T>> v;
+  v.reserve(kInputs);
+  for (std::size_t k = 0; k < kInputs; ++k) {
+    const double x0 = r(-4, 4);
+    const double x1 = r(-hi1, hi1);
+    v.push_back(vec2<T>(x0, x1));
+  }
+  return v;
+}
+
+/// bench_production.cc motor_samples(): the draws of one sample in brace (left-to-right) order.
+struct MotorSample {
+  double omega, pa, pb, ia, ib, theta, ua, ub, TL;
+};
+std::vector<MotorSample> motor_samples() {
+  Rng r;
+  std::vector<MotorSample> v(kInputs);
+  for (auto& s : v) {
+    s = {r(-150, 150), r(-0.6, 0.6), r(-0.6, 0.6), r(-6, 6), r(-6, 6), r(-3, 3), r(-300, 300), r(-300, 300), r(-1.1, 1.1)};
+    if (s.pa * s.pa + s.pb * s.pb < 0.01) s.pa = 0.3;  // keep W(Psi) regular for block control
+  }
+  return v;
+}
+
+template <typename T>
+ref::BlockControlSpec<T> paper2_spec(ref::BlockControlMode mode) {
+  ref::BlockControlSpec<T> spec =
+      oracle::read_block_control_spec<T>(oracle::parse_json_exact(oracle::kPaper2BlockControlSpec));
+  spec.mode = mode;
+  return spec;
+}
+
+// ---- adapters: one per (core, scalar); each has Input, inputs(), step(const Input&) ---------
+/// Printed discrete law (no hysteresis; DiscreteProd uses hysteresis = false), paper 1 sec. 5.
+template <typename T>
+struct DiscreteRef {
+  using Input = ref::Vec<T>;
+  ref::DiscreteSectorDesign<T> design = ref::design_discrete_sector(
+      oracle::read_discrete_sector_spec<T>(oracle::parse_json_exact(oracle::kPaper1DiscreteSpec)));
+  static std::vector<Input> inputs() { return sector_inputs<T>(40); }
+  auto step(const Input& x) { return ref::pr_sector_discrete_step(design, x); }
+};
+
+/// Continuous law with Q = diag(1, 0.1) (the S, Delta of ContinuousProd), K = 45, alpha = 0.28.
+/// The sigma state is carried from step to step, as the production core carries it.
+template <typename T>
+struct ContinuousRef {
+  using Input = ref::Vec<T>;
+  ref::ContinuousSectorDesign<T> design = ref::design_continuous_sector(oracle::read_continuous_sector_spec<T>(
+      oracle::parse_json_exact(oracle::kPaper1ContinuousCertifiedSpec)));
+  int sigma = 0;
+  static std::vector<Input> inputs() { return sector_inputs<T>(12); }
+  auto step(const Input& x) {
+    auto out = ref::pr_sector_continuous_step(design, x, sigma);
+    sigma = out.sigma;
+    return out;
+  }
+};
+
+/// Full-state block control (BlockProd: kFullState, k1 = k2 = 0.9, u0 = 330, g = 1.9), with
+/// the current-magnitude observer state Im_hat carried from step to step as the core does.
+template <typename T>
+struct BlockRef {
+  struct Input {
+    ref::BlockControlInput<T> in;
+    ref::BlockControlRefs<T> refs;
+  };
+  ref::BlockControlSpec<T> spec = paper2_spec<T>(ref::BlockControlMode::kFullState);
+  ref::Paper2Constants<T> constants = ref::paper2_constants(spec.motor, spec.T_s);
+  T Im_hat = T(0);
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) {
+      Input i;
+      i.in.omega = T(s.omega);
+      i.in.psi << T(s.pa), T(s.pb);
+      i.in.i << T(s.ia), T(s.ib);
+      i.in.TL = T(s.TL);
+      i.in.Im_hat = T(0);
+      // BlockProd<double> forms w + 0.1, w + 0.2 in double; the same values here.
+      i.refs.omega_r = {T(s.omega), T(s.omega + 0.1), T(s.omega + 0.2)};
+      i.refs.psi_r = {T(0.2), T(0.2), T(0.2)};
+      v.push_back(i);
+    }
+    return v;
+  }
+  auto step(Input& in) {
+    in.in.Im_hat = Im_hat;
+    auto out = ref::block_control_step(spec, constants, in.in, in.refs);
+    Im_hat = out.Im_hat_next;
+    return out;
+  }
+};
+
+/// Flux/load observer (15), l1 = 0.5, l2 = -0.5 (ObserverProd).
+template <typename T>
+struct ObserverRef {
+  struct Input {
+    ref::FluxLoadEstimate<T> e;
+    T omega;
+    ref::AlphaBetaVec<T> i;
+  };
+  ref::BlockControlSpec<T> spec = paper2_spec<T>(ref::BlockControlMode::kObserver);
+  ref::Paper2Constants<T> constants = ref::paper2_constants(spec.motor, spec.T_s);
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) {
+      Input i;
+      i.e.omega_hat = T(s.omega + 1);
+      i.e.TL_hat = T(s.TL);
+      i.e.psi_hat << T(s.pa), T(s.pb);
+      i.omega = T(s.omega);
+      i.i << T(s.ia), T(s.ib);
+      v.push_back(i);
+    }
+    return v;
+  }
+  auto step(const Input& in) { return ref::flux_load_observer_step(spec, constants, in.omega, in.i, in.e); }
+};
+
+/// Discrete motor model, paper 2 eq. (4) corrected (MotorProd), Ts = 0.001 s.
+template <typename T>
+struct MotorRef {
+  struct Input {
+    ref::MotorState2<T> x;
+    ref::Voltage2<T> u;
+    T TL;
+  };
+  ref::MotorParams<T> motor = paper2_spec<T>(ref::BlockControlMode::kFullState).motor;
+  T Ts = paper2_spec<T>(ref::BlockControlMode::kFullState).T_s;
+  static std::vector<Input> inputs() {
+    std::vector<Input> v;
+    for (const auto& s : motor_samples()) {
+      v.push_back({{T(s.omega), T(s.pa), T(s.pb), T(s.ia), T(s.ib), T(s.theta)}, {T(s.ua), T(s.ub)}, T(s.TL)});
+    }
+    return v;
+  }
+  auto step(const Input& in) { return ref::paper2_discrete_step(motor, Ts, in.x, in.u, in.TL); }
+};
+
+template <typename Adapter>
+void bm_reference_step(benchmark::State& state) {
+  Adapter a;
+  auto inputs = Adapter::inputs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto out = a.step(inputs[k]);
+    benchmark::DoNotOptimize(out);
+    k = (k + 1) & (kInputs - 1);
+  }
+}
+
+}  // namespace
+
+#define IMSMC_REF_BENCH(core, Adapter)                                                           \
+  BENCHMARK(bm_reference_step<Adapter<ref::Float128>>)->Name("step/" core "/reference_float128"); \
+  BENCHMARK(bm_reference_step<Adapter<ref::Mp50>>)->Name("step/" core "/reference_mp50")
+IMSMC_REF_BENCH("pr_sector_discrete", DiscreteRef);
+IMSMC_REF_BENCH("pr_sector_continuous", ContinuousRef);
+IMSMC_REF_BENCH("block_control", BlockRef);
+IMSMC_REF_BENCH("flux_load_observer", ObserverRef);
+IMSMC_REF_BENCH("motor_discrete", MotorRef);
+#undef IMSMC_REF_BENCH
