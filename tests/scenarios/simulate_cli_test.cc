@@ -100,6 +100,43 @@ TEST(SimulateCli, ScenarioFileOverridesTheBuiltInFields) {
   EXPECT_EQ(summary.at("impl"), "float");
 }
 
+TEST(SimulateCli, DqScenarioWritesTheDqColumnsAndTheFluxFigures) {
+  const std::string dir = make_temp_dir("sim-dq");
+  const std::string out = dir + "/out";
+  const auto r = run_imsmc({"simulate", "paper1-continuous-dq", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string trace = read_text(out + "/trace.csv");
+  EXPECT_EQ(line_count(trace), 301u);
+  const std::string header = trace.substr(0, trace.find('\n'));
+  for (const char* col : {"psi_dr [Wb]", "psi_qr [Wb]", "i_ds [A]", "i_qs [A]", "T_e [N m]", "omega_m [rad/s]"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary.at("plant_model"), "dq_pi");
+  EXPECT_EQ(summary.at("plant_details").at("scalar"), "double");
+  EXPECT_EQ(summary.at("plant_details").at("substeps_per_sample"), 1000);  // Ts / dt = 0.01 / 1e-5
+  const auto& plots = summary.at("plots");
+  if (plots.at("written").get<bool>()) {
+    EXPECT_TRUE(fs::exists(out + "/fig2g_psi_dr.png"));
+    EXPECT_TRUE(fs::exists(out + "/fig2h_psi_qr.png"));
+  }
+}
+
+TEST(SimulateCli, NoisyLoadIsReproducibleFromTheSeedInTheScenarioFile) {
+  const std::string dir = make_temp_dir("sim-noise");
+  write_text(dir + "/a.json", R"({"base": "paper2-full-state", "duration": "0.1", "load_noise_std": "0.05", "seed": 99})");
+  ::setenv("IMSMC_GNUPLOT", "", 1);
+  const auto r1 = run_imsmc({"simulate", dir + "/a.json", "--out", dir + "/out1"});
+  const auto r2 = run_imsmc({"simulate", dir + "/a.json", "--out", dir + "/out2"});
+  ::unsetenv("IMSMC_GNUPLOT");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(read_text(dir + "/out1/trace.csv"), read_text(dir + "/out2/trace.csv"));
+  const auto summary = nlohmann::json::parse(read_text(dir + "/out1/summary.json"));
+  EXPECT_EQ(summary.at("load").at("seed"), 99);
+  EXPECT_EQ(summary.at("load").at("noise_std_Nm"), 0.05);
+}
+
 TEST(SimulateCli, AFailedRunKeepsAnExistingOutputDirectoryUntouched) {
   const std::string dir = make_temp_dir("sim-keep");
   fs::create_directories(dir + "/out");
