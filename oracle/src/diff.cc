@@ -33,6 +33,8 @@ void absorb(CoreSummary& s, std::uint64_t index, const SampleVerdict& v) {
       }
       break;
   }
+  for (const auto& [name, n] : v.counts) s.counts[name] += n;
+  for (const auto& [name, m] : v.maxima) s.maxima[name] = std::max(s.maxima[name], m);
   if (v.verdict != Verdict::kBoundary) s.max_error_ratio = std::max(s.max_error_ratio, v.max_error_ratio);
   if (v.verdict != Verdict::kBoundary &&
       (v.max_error_ulps > s.max_error_ulps ||
@@ -49,6 +51,8 @@ void absorb_summary(CoreSummary& into, const CoreSummary& from) {
   into.boundary += from.boundary;
   into.mismatch += from.mismatch;
   into.max_error_ratio = std::max(into.max_error_ratio, from.max_error_ratio);
+  for (const auto& [name, n] : from.counts) into.counts[name] += n;
+  for (const auto& [name, m] : from.maxima) into.maxima[name] = std::max(into.maxima[name], m);
   if (from.first_mismatch_index < into.first_mismatch_index) {
     into.first_mismatch_index = from.first_mismatch_index;
     into.first_mismatch = from.first_mismatch;
@@ -63,6 +67,81 @@ void absorb_summary(CoreSummary& into, const CoreSummary& from) {
 }
 
 }  // namespace
+
+std::uint64_t cases_for(std::uint64_t cases, std::uint64_t samples_per_case) {
+  if (samples_per_case <= 1) return cases;
+  return cases / samples_per_case + (cases % samples_per_case != 0 ? 1 : 0);
+}
+
+TrajectoryJudge::TrajectoryJudge(Json initial_state) : initial_state_(std::move(initial_state)) {}
+
+void TrajectoryJudge::sample(std::uint64_t k, const SampleVerdict& v) {
+  ++samples_;
+  switch (v.verdict) {
+    case Verdict::kMatch: ++match_; break;
+    case Verdict::kBoundary: ++boundary_; break;
+    case Verdict::kMismatch:
+      if (mismatch_++ == 0) first_mismatch_k_ = k, first_mismatch_detail_ = v.detail;
+      break;
+  }
+  if (v.verdict != Verdict::kBoundary) {
+    max_ratio_ = std::max(max_ratio_, v.max_error_ratio);
+    if (v.max_error_ulps > max_ulps_ || !worst_detail_) {  // the first judged sample, then the worst
+      max_ulps_ = std::max(max_ulps_, v.max_error_ulps);
+      worst_k_ = k;
+      worst_detail_ = v.detail;
+    }
+  }
+}
+
+void TrajectoryJudge::separation(std::uint64_t k, double relative_distance, bool decisions_differ) {
+  if (decisions_differ && divergences_++ == 0) first_divergence_k_ = k;
+  double& phase_max = divergences_ == 0 ? max_before_divergence_ : max_after_divergence_;
+  phase_max = std::max(phase_max, relative_distance);
+  if (relative_distance > max_separation_ || k == 0) max_separation_ = relative_distance, max_separation_k_ = k;
+  final_separation_ = relative_distance;
+}
+
+SampleVerdict TrajectoryJudge::verdict() const {
+  SampleVerdict v;
+  v.verdict = mismatch_ > 0 ? Verdict::kMismatch : (boundary_ > 0 ? Verdict::kBoundary : Verdict::kMatch);
+  v.max_error_ulps = max_ulps_;
+  v.max_error_ratio = max_ratio_;
+  v.counts = {{"samples", samples_},           {"samples_match", match_},
+              {"samples_boundary", boundary_}, {"samples_mismatch", mismatch_},
+              {"decision_divergences", divergences_}};
+  v.maxima = {{"free_run_max_separation", max_separation_},
+              {"free_run_max_separation_same_decisions", max_before_divergence_}};
+  v.detail = [*this] {
+    Json sep{{"max_relative", max_separation_},
+             {"at_k", max_separation_k_},
+             {"final_relative", final_separation_},
+             {"max_relative_while_decisions_agree", max_before_divergence_},
+             {"decision_divergences", divergences_}};
+    const std::string carried = "while the two loops take the same decisions the separation is the production's "
+                                "rounding (measured state, coefficients, arithmetic) carried by the loop";
+    if (divergences_ == 0) {
+      sep["why"] = carried + "; they agreed at every step";
+    } else {
+      sep["first_divergence_k"] = first_divergence_k_;
+      sep["max_relative_after_divergence"] = max_after_divergence_;
+      sep["why"] = carried + " (up to step " + std::to_string(first_divergence_k_) +
+                   "); there the rounding drift put a decision margin between the two states, the loops took "
+                   "different branches, and a different branch changes u by a finite amount, after which the "
+                   "separation is that of two stable trajectories from nearby states";
+    }
+    Json j{{"initial_state", initial_state_},
+           {"samples", samples_},
+           {"samples_match", match_},
+           {"samples_boundary", boundary_},
+           {"samples_mismatch", mismatch_},
+           {"free_run_separation", sep}};
+    if (worst_detail_) j["worst_sample"] = Json{{"k", worst_k_}, {"sample", worst_detail_()}};
+    if (first_mismatch_detail_) j["first_mismatch_sample"] = Json{{"k", first_mismatch_k_}, {"sample", first_mismatch_detail_()}};
+    return j;
+  };
+  return v;
+}
 
 const char* verdict_name(Verdict v) {
   switch (v) {
@@ -127,6 +206,10 @@ Json CampaignSummary::to_json() const {
     if (r.worst_index != UINT64_MAX) j["worst_case"] = r.worst_index;
     if (r.mismatch > 0) j["first_mismatch"] = r.first_mismatch;
     if (r.first_mismatch_index != UINT64_MAX) j["first_mismatch_case"] = r.first_mismatch_index;
+    j["cases_run"] = r.cases_run;
+    if (r.samples_per_case != 1) j["samples_per_case"] = r.samples_per_case;
+    if (!r.counts.empty()) j["counts"] = r.counts;
+    if (!r.maxima.empty()) j["maxima"] = r.maxima;
     out["results"].push_back(std::move(j));
   }
   return out;
@@ -152,6 +235,10 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& fie
       c.worst_index = r.value("worst_case", UINT64_MAX);
       c.first_mismatch = r.value("first_mismatch", Json(nullptr));
       c.first_mismatch_index = r.value("first_mismatch_case", UINT64_MAX);
+      c.cases_run = r.at("cases_run").get<std::uint64_t>();
+      c.samples_per_case = r.value("samples_per_case", std::uint64_t{1});
+      c.counts = r.value("counts", std::map<std::string, std::uint64_t>{});
+      c.maxima = r.value("maxima", std::map<std::string, double>{});
       s.results.push_back(std::move(c));
     }
   } catch (const InputError&) {
@@ -182,11 +269,16 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
   summary.cases = cases;
   summary.seed = seed;
   summary.shards = {shard};
-  // Case indices of this shard: shard.index, shard.index + count, ...
-  const std::uint64_t mine = cases > shard.index ? (cases - shard.index + shard.count - 1) / shard.count : 0;
-  const std::uint64_t total = mine * selected.size();
+  // Case indices of this shard: shard.index, shard.index + count, ... below the binding's cases.
+  auto mine_of = [&](const CoreBinding* b) {
+    const std::uint64_t n = cases_for(cases, b->samples_per_case());
+    return n > shard.index ? (n - shard.index + shard.count - 1) / shard.count : 0;
+  };
+  std::uint64_t total = 0;
+  for (const CoreBinding* b : selected) total += mine_of(b);
   std::atomic<std::uint64_t> done{0};
   for (const CoreBinding* b : selected) {
+    const std::uint64_t mine = mine_of(b);
     std::vector<CoreSummary> partial(threads);
     std::vector<std::thread> workers;
     std::mutex error_mutex;
@@ -212,6 +304,8 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
     s.core = b->core();
     s.scalar = b->scalar();
     for (const CoreSummary& p : partial) absorb_summary(s, p);
+    s.cases_run = mine;
+    s.samples_per_case = b->samples_per_case();
     summary.results.push_back(std::move(s));
   }
   if (progress) progress(total, total);
@@ -248,10 +342,12 @@ CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts) {
         CoreSummary fresh;
         fresh.core = r.core;
         fresh.scalar = r.scalar;
+        fresh.samples_per_case = r.samples_per_case;
         merged.results.push_back(fresh);
         it = merged.results.end() - 1;
       }
       absorb_summary(*it, r);
+      it->cases_run += r.cases_run;
     }
   }
   std::sort(merged.shards.begin(), merged.shards.end(),

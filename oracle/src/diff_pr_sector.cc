@@ -23,6 +23,7 @@
 #include "imsmc/oracle/diff.hpp"
 #include "imsmc/oracle/paper_specs.hpp"
 #include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/reference/expm.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
 
@@ -147,7 +148,17 @@ class DiscreteSectorBinding final : public CoreBinding {
     CaseRng rng(seed, core(), index);
     const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, 1.0);
     production::PrSectorDiscrete<F, kN> law(gains_);
-    const auto out = law.step(x);
+    return judge(x, law.step(x));
+  }
+
+  using Law = production::PrSectorDiscrete<F, kN>;
+  const production::PrSectorDiscreteGains<F, kN>& gains() const { return gains_; }
+  const reference::Mat<Ref>& Phi() const { return design_.Phi; }
+  const reference::Mat<Ref>& Gamma() const { return design_.Gamma; }
+  const reference::DiscreteSectorDesign<Ref>& design() const { return design_; }
+
+  /// The one-step verdict of the production's output `out` at its exact input x.
+  SampleVerdict judge(const std::array<F, kN>& x, const typename Law::Output& out) const {
     reference::Vec<Ref> xr(2);
     xr << Ref(x[0]), Ref(x[1]);
     const auto ref = reference::pr_sector_discrete_step(design_, xr);
@@ -236,7 +247,16 @@ class ContinuousSectorBinding final : public CoreBinding {
     const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, edge_scale);
     production::PrSectorContinuous<F, kN> law(gains_);
     law.set_sigma(sigma_prev == 1);
-    const auto out = law.step(x);
+    return judge(x, sigma_prev, law.step(x));
+  }
+
+  using Law = production::PrSectorContinuous<F, kN>;
+  const production::PrSectorContinuousGains<F, kN>& gains() const { return gains_; }
+  const reference::ContinuousSectorDesign<Ref>& design() const { return design_; }
+
+  /// The one-step verdict of the production's output `out` at its exact input x, with the sigma
+  /// the production held before the step.
+  SampleVerdict judge(const std::array<F, kN>& x, int sigma_prev, const typename Law::Output& out) const {
     reference::Vec<Ref> xr(2);
     xr << Ref(x[0]), Ref(x[1]);
     const auto ref = reference::pr_sector_continuous_step(design_, xr, sigma_prev);
@@ -291,6 +311,81 @@ class ContinuousSectorBinding final : public CoreBinding {
   std::vector<double> edges_;
 };
 
+// Closed-loop trajectory comparison (core "closed_loop/<law>"): the design model (6) sampled
+// with ZOH, x_{k+1} = Phi x_k + Gamma u_k, propagated at Float128 (the plant is the truth, and
+// its rounding, ~2^-113 relative per step, is far below anything judged here).
+//   production loop: the controller reads the plant state rounded to F, its u (an exact F
+//     value) drives the plant; at every step the one-step binding judges the production's
+//     output at the production's exact input and held sigma (the reference evaluated at each
+//     production state, with the one-step tolerances and boundary classification);
+//   reference loop: the reference law at the exact plant state, from the same initial state.
+// Both start from sigma(0^-) = 0. The case verdict folds the per-sample verdicts; the
+// separation of the two free-running loops is reported with the step where their discrete
+// decisions first differed (TrajectoryJudge).
+constexpr std::uint64_t kClosedLoopSteps = 300;  // 3 s at Ts = 0.01 s, paper 1's horizon
+
+template <typename F, typename OneStep>
+class ClosedLoopSectorBinding final : public CoreBinding {
+ public:
+  static constexpr bool kContinuous = std::is_same_v<OneStep, ContinuousSectorBinding<F>>;
+
+  explicit ClosedLoopSectorBinding(int perturb = 0) : one_step_(perturb) {
+    if constexpr (kContinuous) {
+      // The continuous law is sampled at the scenario's Ts = 0.01 s with ZOH (docs/scenarios.md).
+      const auto& d = one_step_.design();
+      const auto z = reference::zoh<Ref>(d.spec.A, d.spec.B, Ref("0.01"));
+      Phi_ = z.Phi;
+      Gamma_ = z.Gamma;
+    } else {
+      Phi_ = one_step_.Phi();
+      Gamma_ = one_step_.Gamma();
+    }
+  }
+  std::string core() const override { return "closed_loop/" + one_step_.core(); }
+  std::string scalar() const override { return one_step_.scalar(); }
+  std::uint64_t samples_per_case() const override { return kClosedLoopSteps; }
+
+  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
+    CaseRng rng(seed, core(), index);
+    // Initial position error in [-pi, pi] rad (paper 1's step is 3.14 rad), speed in [-1, 1] rad/s.
+    reference::Vec<Ref> x_prod(2), x_ref(2);
+    x_prod << Ref(rng.uniform(-std::numbers::pi, std::numbers::pi)), Ref(rng.uniform(-1.0, 1.0));
+    x_ref = x_prod;
+    const double scale = std::max(std::fabs(static_cast<double>(x_prod(0))), std::fabs(static_cast<double>(x_prod(1))));
+    TrajectoryJudge judge(hex_state(std::array<double, kN>{static_cast<double>(x_prod(0)), static_cast<double>(x_prod(1))}));
+    typename OneStep::Law law(one_step_.gains());
+    int sigma_ref = 0;
+    for (std::uint64_t k = 0; k < kClosedLoopSteps; ++k) {
+      const std::array<F, kN> x{static_cast<F>(x_prod(0)), static_cast<F>(x_prod(1))};
+      bool prod_on = false, ref_on = false;
+      F u_prod = 0;
+      Ref u_ref = 0;
+      if constexpr (kContinuous) {
+        const int sigma_prev = law.sigma() ? 1 : 0;
+        const auto out = law.step(x);
+        judge.sample(k, one_step_.judge(x, sigma_prev, out));
+        const auto r = reference::pr_sector_continuous_step(one_step_.design(), x_ref, sigma_ref);
+        sigma_ref = r.sigma;
+        prod_on = out.sigma, ref_on = r.sigma == 1, u_prod = out.u, u_ref = r.u;
+      } else {
+        const auto out = law.step(x);
+        judge.sample(k, one_step_.judge(x, out));
+        const auto r = reference::pr_sector_discrete_step(one_step_.design(), x_ref);
+        prod_on = out.active, ref_on = r.sigma == 1, u_prod = out.u, u_ref = r.u;
+      }
+      const Ref gap = std::max(abs(x_prod(0) - x_ref(0)), abs(x_prod(1) - x_ref(1)));
+      judge.separation(k, static_cast<double>(gap) / scale, prod_on != ref_on);
+      x_prod = Phi_ * x_prod + Gamma_ * Ref(u_prod);
+      x_ref = Phi_ * x_ref + Gamma_ * u_ref;
+    }
+    return judge.verdict();
+  }
+
+ private:
+  OneStep one_step_;
+  reference::Mat<Ref> Phi_, Gamma_;
+};
+
 }  // namespace
 
 std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single, int perturb) {
@@ -308,6 +403,19 @@ void add_pr_sector_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings)
   bindings.push_back(std::make_unique<DiscreteSectorBinding<double>>());
   bindings.push_back(std::make_unique<ContinuousSectorBinding<float>>());
   bindings.push_back(std::make_unique<ContinuousSectorBinding<double>>());
+  bindings.push_back(std::make_unique<ClosedLoopSectorBinding<float, DiscreteSectorBinding<float>>>());
+  bindings.push_back(std::make_unique<ClosedLoopSectorBinding<double, DiscreteSectorBinding<double>>>());
+  bindings.push_back(std::make_unique<ClosedLoopSectorBinding<float, ContinuousSectorBinding<float>>>());
+  bindings.push_back(std::make_unique<ClosedLoopSectorBinding<double, ContinuousSectorBinding<double>>>());
+}
+
+std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool single, int perturb) {
+  if (discrete) {
+    if (single) return std::make_unique<ClosedLoopSectorBinding<float, DiscreteSectorBinding<float>>>(perturb);
+    return std::make_unique<ClosedLoopSectorBinding<double, DiscreteSectorBinding<double>>>(perturb);
+  }
+  if (single) return std::make_unique<ClosedLoopSectorBinding<float, ContinuousSectorBinding<float>>>(perturb);
+  return std::make_unique<ClosedLoopSectorBinding<double, ContinuousSectorBinding<double>>>(perturb);
 }
 
 }  // namespace imsmc::oracle

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ struct SampleVerdict {
   /// Inputs (hex floats), outputs, tolerances, margins. Built only for the samples a summary
   /// keeps (the worst and the first mismatch): hex and decimal rendering is exact and slow.
   std::function<Json()> detail;
+  /// Named figures a summary accumulates order-independently: `counts` are summed (e.g. the
+  /// samples of a closed-loop trajectory), `maxima` are maximised (e.g. how far a free-running
+  /// production trajectory separates from the reference's).
+  std::map<std::string, std::uint64_t> counts;
+  std::map<std::string, double> maxima;
 };
 
 /// One core at one scalar, e.g. ("pr_sector_discrete", "double").
@@ -45,6 +51,43 @@ class CoreBinding {
   virtual std::string scalar() const = 0;
   /// Generates case `index` from `seed` and judges it. Must be deterministic and thread-safe.
   virtual SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const = 0;
+  /// One-step comparisons a case makes (a closed-loop trajectory of K steps makes K). A campaign
+  /// of N cases runs ceil(N / samples_per_case()) cases of this binding, so that every binding
+  /// costs about the same and the cost stays linear in N.
+  virtual std::uint64_t samples_per_case() const { return 1; }
+};
+
+/// Cases a campaign of `cases` runs for a binding with `samples_per_case` samples per case.
+std::uint64_t cases_for(std::uint64_t cases, std::uint64_t samples_per_case);
+
+/// Folds the one-step verdicts along a closed-loop trajectory (production in the loop, the
+/// reference evaluated at each production state) and the separation of the free-running
+/// production and reference trajectories into one case verdict: mismatch if any sample
+/// mismatches, else boundary if any sample is a boundary sample, else match. Counts
+/// `samples`, `samples_match`, `samples_boundary`, `samples_mismatch`, `decision_divergences`;
+/// maxima `free_run_max_separation` (the largest |x_production - x_reference|_inf relative to
+/// the initial |x|_inf over the horizon) and `free_run_max_separation_same_decisions` (the same
+/// before the loops' decisions first differ: the part that is rounding carried by the loop).
+class TrajectoryJudge {
+ public:
+  /// `initial_state`: the case's initial state (hex floats), for the detail.
+  explicit TrajectoryJudge(Json initial_state);
+  /// The one-step verdict of the production's output at step k.
+  void sample(std::uint64_t k, const SampleVerdict& v);
+  /// Free-running trajectories at step k: their relative distance, and whether the two loops took
+  /// different discrete decisions (sector, sigma, saturation) at this step.
+  void separation(std::uint64_t k, double relative_distance, bool decisions_differ);
+  SampleVerdict verdict() const;
+
+ private:
+  Json initial_state_;
+  std::uint64_t samples_ = 0, match_ = 0, boundary_ = 0, mismatch_ = 0;
+  double max_ulps_ = 0, max_ratio_ = 0;
+  std::uint64_t worst_k_ = 0, first_mismatch_k_ = UINT64_MAX;
+  std::function<Json()> worst_detail_, first_mismatch_detail_;
+  double max_separation_ = 0, final_separation_ = 0;
+  double max_before_divergence_ = 0, max_after_divergence_ = 0;
+  std::uint64_t max_separation_k_ = 0, divergences_ = 0, first_divergence_k_ = UINT64_MAX;
 };
 
 /// Fills max_error_ulps / max_error_ratio of a verdict from its output checks.
@@ -61,6 +104,13 @@ void take_worst(SampleVerdict& v, const Checks& checks) {
 /// to show that the oracle detects it.
 std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single_precision, int gain_perturbation_ulps = 0);
 std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single_precision, int gain_perturbation_ulps = 0);
+
+/// Closed-loop trajectory bindings of the PR-sector laws ("closed_loop/pr_sector_discrete",
+/// "closed_loop/pr_sector_continuous"; diff_pr_sector.cc): production in the loop on the design
+/// model, the reference judging each production step, and the free-running separation.
+/// `gain_perturbation_ulps` as for the one-step bindings.
+std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool single_precision,
+                                                            int gain_perturbation_ulps = 0);
 
 /// Every binding, in a fixed order (registered in oracle/src/diff_bindings.cc).
 std::vector<std::unique_ptr<CoreBinding>> make_bindings();
@@ -82,6 +132,10 @@ struct CoreSummary {
   Json worst_input = nullptr;
   std::uint64_t first_mismatch_index = UINT64_MAX;
   Json first_mismatch = nullptr;
+  std::uint64_t cases_run = 0;         ///< cases of this binding (cases_for of the campaign)
+  std::uint64_t samples_per_case = 1;
+  std::map<std::string, std::uint64_t> counts;  ///< summed SampleVerdict::counts
+  std::map<std::string, double> maxima;         ///< maximised SampleVerdict::maxima
 };
 
 struct CampaignSummary {
