@@ -117,6 +117,41 @@ TEST_P(DqScenario, FluxErrorWithinTheGronwallBoundOfTheCurrentLoopLag) {
   EXPECT_LT(r.summary.at("metrics").at("max_flux_deviation_Wb").get<double>(), 0.01);
 }
 
+// The mechanics of the dq plant against the design model (6) driven by the SAME held u_k (closed
+// form ZOH of formulas.md item 4 with a_f = f/J, b = Kt/J of the machine). With e_q, eps as
+// above, T_e - Kt i_qs* = np (Lm/Lr) [(psi_dr - psi_r*) i_qs + psi_r* (i_qs - i_qs*) - psi_qr i_ds],
+// so |T_e - Kt i_qs*| <= np (Lm/Lr) [psi_r* |e_q| + |eps| (U + i_ds*)] with U = max |u| (a
+// first-order lag of a piecewise-constant reference stays within the references' hull). Friction
+// only damps the speed difference, so
+//   |dx2(t_k)| <= (1/J) int_0^{t_k} |T_e - Kt u| dt
+//              <= np Lm/(Lr J) sum_{j<k} |Delta_j| [psi_r*/wc + G Tr (U + i_ds*)],
+// using int |e_q| <= sum |Delta_j|/wc and int |eps| <= G Tr sum |Delta_j| (G the Gronwall gain), and
+// |dx1(t_k)| <= t_k max_{i<=k} |dx2(t_i)|-bound (the bound is non-decreasing in k). Allowance 1e-9
+// for the RK4 and rounding errors of the mechanical states (see the flux test).
+TEST_P(DqScenario, MechanicsMatchTheDesignModelWithinTheTorqueErrorBound) {
+  const ScenarioResult r = run_scenario(builtin_scenario(GetParam()), Impl::kReference, 34);
+  const auto u = r.trace.values("u [A]");
+  const auto x1 = r.trace.values("x1 [rad]");
+  const auto x2 = r.trace.values("x2 [rad/s]");
+  constexpr double kNp = 2.0, kJ = 0.01, kF = 1e-3, kPsiRef = 1.0;
+  const double Kt = kNp * kLm * kPsiRef / kLr, b = Kt / kJ, af = kF / kJ;
+  const double e1 = std::exp(-af * kTs);
+  const double phi12 = (1.0 - e1) / af, g1 = b * (kTs - phi12) / af, g2 = b * phi12;
+  const double U = std::abs(*std::max_element(u.begin(), u.end(), [](double a, double c) { return std::abs(a) < std::abs(c); }));
+  const double G = kLm / (kTr * (kOmegaC - 1.0 / kTr));
+  const double per_amp = kNp * kLm / (kLr * kJ) * (kPsiRef / kOmegaC + G * kTr * (U + kPsiRef / kLm));
+  double m1 = x1[0], m2 = x2[0], tv = 0.0;
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    const double n1 = m1 + phi12 * m2 + g1 * u[k - 1], n2 = e1 * m2 + g2 * u[k - 1];
+    m1 = n1;
+    m2 = n2;
+    tv += std::abs(u[k - 1] - (k == 1 ? 0.0 : u[k - 2]));
+    const double bound2 = per_amp * tv, bound1 = kTs * static_cast<double>(k) * bound2;
+    EXPECT_LE(std::abs(x2[k] - m2), bound2 + 1e-9) << "sample " << k;
+    EXPECT_LE(std::abs(x1[k] - m1), bound1 + 1e-9) << "sample " << k;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, DqScenario,
                          ::testing::Values("paper1-continuous-dq", "paper1-continuous-certified-dq",
                                            "paper1-discrete-dq"));
