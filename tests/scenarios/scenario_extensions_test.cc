@@ -152,6 +152,31 @@ TEST_P(DqScenario, MechanicsMatchTheDesignModelWithinTheTorqueErrorBound) {
   }
 }
 
+// The plant integrator converges at RK4's order 4: the differences of the sampled speed between
+// runs with h, h/2 and h/4 (h = 1e-4 s, short horizon of 5 samples, the same controller decisions)
+// shrink by 2^4 = 16. At wc h = 0.31 the next error term is up to ~wc h relative, so the ratio lies
+// within 16 / 1.5 .. 16 x 1.5; a wrong RK4 weight would give order <= 3 (ratio <= 8). The speed
+// differences are >= 1e-12 rad/s here, far above rounding (~1e-15). The Richardson estimate of the
+// error at the default dt = 1e-5 s is d(h, h/2) (16/15) (1e-5/h)^4: below 1e-12 rad/s.
+TEST_P(DqScenario, PlantIntegratorConvergesAtOrderFour) {
+  std::vector<std::vector<double>> x2;
+  for (double h : {1e-4, 5e-5, 2.5e-5}) {
+    ScenarioConfig c = builtin_scenario(GetParam());
+    c.duration = 0.05;
+    c.plant_dt = h;
+    x2.push_back(run_scenario(c, Impl::kReference, 34).trace.values("x2 [rad/s]"));
+  }
+  double d01 = 0.0, d12 = 0.0;
+  for (std::size_t k = 0; k < x2[0].size(); ++k) {
+    d01 = std::max(d01, std::abs(x2[0][k] - x2[1][k]));
+    d12 = std::max(d12, std::abs(x2[1][k] - x2[2][k]));
+  }
+  ASSERT_GT(d12, 1e-13);
+  EXPECT_GT(d01 / d12, 16.0 / 1.5);
+  EXPECT_LT(d01 / d12, 16.0 * 1.5);
+  EXPECT_LT(d01 * 16.0 / 15.0 * std::pow(1e-5 / 1e-4, 4), 1e-12);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, DqScenario,
                          ::testing::Values("paper1-continuous-dq", "paper1-continuous-certified-dq",
                                            "paper1-discrete-dq"));
