@@ -24,6 +24,7 @@
 #define IMSMC_BENCH_HAVE_TSC 1
 #endif
 
+#include "alloc_counter.hpp"
 #include "baseline_eigen_dynamic.hpp"
 #include "imsmc/production.hpp"
 
@@ -38,6 +39,11 @@ inline void count_allocation() {
   if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
+
+namespace imsmc::bench {
+long allocations_counted() noexcept { return g_allocs.load(); }
+void count_allocations(bool on) noexcept { g_count = on; }
+}  // namespace imsmc::bench
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -270,16 +276,13 @@ void bm_step(benchmark::State& state) {
   Adapter a;
   const auto inputs = Adapter::inputs();
   std::size_t k = 0;
-  const long before = g_allocs.load();
-  g_count = true;
+  imsmc::bench::AllocationScope allocations;
   for (auto _ : state) {
     auto out = a.step(inputs[k]);
     benchmark::DoNotOptimize(out);
     k = (k + 1) & (kInputs - 1);
   }
-  g_count = false;
-  state.counters["allocs_per_step"] =
-      benchmark::Counter(static_cast<double>(g_allocs.load() - before) / static_cast<double>(state.iterations()));
+  state.counters["allocs_per_step"] = allocations.per_step(static_cast<long long>(state.iterations()));
 }
 
 // ---- latency/<core>/<impl>: 10^6 consecutive closed-loop steps -------------------------------

@@ -14,11 +14,12 @@
 // takes as arguments (Paper2Constants) are also computed once, those it computes itself
 // (paper2_discrete_step's exp) are part of its step.
 //
-// Not reported here: allocs_per_step. The counting malloc/operator new of bench_production.cc
-// keeps its counter in an anonymous namespace with no accessor, and a second counting
-// allocator in this file would clash with it (one program-wide malloc); see the report of the
-// helper session that added this file for the proposed shared-counter patch.
+// allocs_per_step is counted with the program's one counting allocator (alloc_counter.hpp):
+// the reference at Mp50 and Float128 is not allocation-free where it uses dynamic Eigen
+// temporaries (the PR-sector laws), which is one reason the production exists.
 #include <benchmark/benchmark.h>
+
+#include "alloc_counter.hpp"
 
 #include <cstddef>
 #include <random>
@@ -205,11 +206,13 @@ void bm_reference_step(benchmark::State& state) {
   Adapter a;
   auto inputs = Adapter::inputs();
   std::size_t k = 0;
+  imsmc::bench::AllocationScope allocations;
   for (auto _ : state) {
     auto out = a.step(inputs[k]);
     benchmark::DoNotOptimize(out);
     k = (k + 1) & (kInputs - 1);
   }
+  state.counters["allocs_per_step"] = allocations.per_step(static_cast<long long>(state.iterations()));
 }
 
 }  // namespace
