@@ -13,6 +13,28 @@ target_include_directories(imsmc_reference PUBLIC
 target_link_libraries(imsmc_reference PUBLIC Eigen3::Eigen Boost::headers PkgConfig::MPFR
                       PkgConfig::GMP quadmath)
 target_compile_features(imsmc_reference PUBLIC cxx_std_20)
+
+# clang does not search gcc's private include directory, where Debian ships quadmath.h (the
+# float128 scalar needs it). Adding that whole directory would shadow clang's own intrinsics
+# headers, so only the two quadmath headers are copied into the build tree.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  include(CheckIncludeFileCXX)
+  check_include_file_cxx(quadmath.h IMSMC_CLANG_FINDS_QUADMATH_H)
+  if(NOT IMSMC_CLANG_FINDS_QUADMATH_H)
+    file(GLOB _gcc_quadmath_h /usr/lib/gcc/*/*/include/quadmath.h)
+    list(SORT _gcc_quadmath_h COMPARE NATURAL ORDER DESCENDING)
+    list(GET _gcc_quadmath_h 0 _quadmath_h)
+    if(NOT _quadmath_h)
+      message(FATAL_ERROR "quadmath.h not found (install gcc's libquadmath headers: package libgcc-12-dev)")
+    endif()
+    get_filename_component(_quadmath_dir "${_quadmath_h}" DIRECTORY)
+    file(COPY "${_quadmath_dir}/quadmath.h" "${_quadmath_dir}/quadmath_weak.h"
+         DESTINATION "${CMAKE_BINARY_DIR}/quadmath-include")
+    target_include_directories(imsmc_reference SYSTEM PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/quadmath-include>)
+    message(STATUS "clang: quadmath.h taken from ${_quadmath_dir}")
+  endif()
+endif()
 imsmc_project_warnings(imsmc_reference)
 install(TARGETS imsmc_reference EXPORT imsmcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

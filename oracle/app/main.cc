@@ -54,8 +54,10 @@ int main(int argc, char** argv) {
   auto* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
   simulate_cmd->add_option("SCENARIO", simulate.scenario, "Scenario name or JSON file")->required();
   simulate_cmd->add_option("--out", simulate.out_dir, "Output directory")->capture_default_str();
-  simulate_cmd->add_option("--impl", simulate.impl, "Controller implementation")
-      ->check(CLI::IsMember({"reference", "double", "float"}))
+  simulate_cmd->add_option("--impl", simulate.impl,
+                            "Controller: reference (double), reference_float128, reference_mpdyn (--digits), "
+                            "or the production cores double / float")
+      ->check(CLI::IsMember({"reference", "reference_float128", "reference_mpdyn", "double", "float"}))
       ->capture_default_str();
   add_digits_option(simulate_cmd, simulate.digits);
 

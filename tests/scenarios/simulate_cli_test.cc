@@ -29,6 +29,25 @@ TEST(SimulateCli, UnknownScenarioIsInvalidInputNamingTheField) {
   EXPECT_FALSE(fs::exists(dir + "/out"));
 }
 
+// The high-precision reference controllers are reachable from the command line, and a
+// float128 run agrees with the double reference run to within the double's rounding carried
+// by the loop (the trajectories are the same sampled law; 1e-9 rad is ~1e6 ulps of 3.14 rad:
+// generous against rounding, tiny against any logic difference such as a missed switch,
+// which moves x1 by ~1e-2 rad).
+TEST(SimulateCli, ReferenceFloat128ImplIsSelectable) {
+  const std::string dir = make_temp_dir("sim-f128");
+  for (const char* impl : {"reference_float128", "reference"}) {
+    const auto r = run_imsmc({"simulate", "paper1-discrete", "--out", dir + "/" + impl, "--impl", impl});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    EXPECT_EQ(nlohmann::json::parse(read_text(dir + "/" + impl + "/summary.json")).at("impl"), impl);
+  }
+  const auto a = nlohmann::json::parse(read_text(dir + "/reference_float128/summary.json")).at("metrics");
+  const auto b = nlohmann::json::parse(read_text(dir + "/reference/summary.json")).at("metrics");
+  EXPECT_EQ(a.at("active_samples"), b.at("active_samples"));
+  EXPECT_NEAR(a.at("final_abs_x1_rad").get<double>(), b.at("final_abs_x1_rad").get<double>(), 1e-9);
+  fs::remove_all(dir);
+}
+
 TEST(SimulateCli, DiscreteScenarioWritesTraceSummaryAndPlots) {
   const std::string dir = make_temp_dir("sim-discrete");
   const std::string out = dir + "/out";
