@@ -25,6 +25,7 @@
 #endif
 
 #include "alloc_counter.hpp"
+#include "bench_inputs.hpp"
 #include "baseline_eigen_dynamic.hpp"
 #include "imsmc/production.hpp"
 
@@ -84,7 +85,9 @@ namespace {
 namespace prod = imsmc::production;
 namespace base = imsmc::bench::baseline;
 
-constexpr std::size_t kInputs = 1024;  // power of two: index with a mask
+using imsmc::bench::kInputs;
+using imsmc::bench::motor_samples;
+using imsmc::bench::sector_states;
 
 // ---- paper defaults (formulas.md items 2, 4, 5; 45-digit values of reference-vectors.jsonl) --
 const prod::Matrix<double, 2> kPhi{{{1.0, 0.00999500166625008331944642832344025}, {0.0, 0.999000499833374991668055357167656}}};
@@ -113,20 +116,14 @@ Eigen::VectorXd vec2(double a, double b) {
   return e;
 }
 
-struct Rng {
-  std::mt19937_64 gen{20261212};
-  double operator()(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
-};
-
 // ---- adapters: one per (core, impl); each has Input, inputs(), step(const Input&) -----------
 template <typename T>
 struct DiscreteProd {
   using Input = prod::Vector<T, 2>;
   prod::PrSectorDiscrete<T, 2> core{prod::PrSectorDiscreteGains<T, 2>::from_design(kPhi, kGamma, kSd, kDeltaD, 0.012).gains};
   static std::vector<Input> inputs() {
-    Rng r;
-    std::vector<Input> v(kInputs);
-    for (auto& x : v) x = {T(r(-4, 4)), T(r(-40, 40))};
+    std::vector<Input> v;
+    for (const auto& x : sector_states(40)) v.push_back({T(x[0]), T(x[1])});
     return v;
   }
   auto step(const Input& x) { return core.step(x); }
@@ -135,9 +132,8 @@ struct DiscreteBase {
   using Input = Eigen::VectorXd;
   base::PrSectorDiscrete core{to_eigen(kPhi), to_eigen(kDeltaD), to_eigen(kGamma), to_eigen(kSd).transpose(), 0.012};
   static std::vector<Input> inputs() {
-    Rng r;
-    std::vector<Input> v(kInputs);
-    for (auto& x : v) x = vec2(r(-4, 4), r(-40, 40));
+    std::vector<Input> v;
+    for (const auto& x : sector_states(40)) v.push_back(vec2(x[0], x[1]));
     return v;
   }
   double step(const Input& x) { return core.step(x); }
@@ -148,9 +144,8 @@ struct ContinuousProd {
   using Input = prod::Vector<T, 2>;
   prod::PrSectorContinuous<T, 2> core{prod::PrSectorContinuousGains<T, 2>::from_design(kA, kB, kSc, kDeltaC, 45.0, 0.28).gains};
   static std::vector<Input> inputs() {
-    Rng r;
-    std::vector<Input> v(kInputs);
-    for (auto& x : v) x = {T(r(-4, 4)), T(r(-12, 12))};
+    std::vector<Input> v;
+    for (const auto& x : sector_states(12)) v.push_back({T(x[0]), T(x[1])});
     return v;
   }
   auto step(const Input& x) { return core.step(x); }
@@ -159,26 +154,12 @@ struct ContinuousBase {
   using Input = Eigen::VectorXd;
   base::PrSectorContinuous core{to_eigen(kA), to_eigen(kDeltaC), to_eigen(kB), to_eigen(kSc).transpose(), 45.0, 0.28};
   static std::vector<Input> inputs() {
-    Rng r;
-    std::vector<Input> v(kInputs);
-    for (auto& x : v) x = vec2(r(-4, 4), r(-12, 12));
+    std::vector<Input> v;
+    for (const auto& x : sector_states(12)) v.push_back(vec2(x[0], x[1]));
     return v;
   }
   double step(const Input& x) { return core.step(x); }
 };
-
-struct MotorSample {
-  double omega, pa, pb, ia, ib, theta, ua, ub, TL;
-};
-std::vector<MotorSample> motor_samples() {
-  Rng r;
-  std::vector<MotorSample> v(kInputs);
-  for (auto& s : v) {
-    s = {r(-150, 150), r(-0.6, 0.6), r(-0.6, 0.6), r(-6, 6), r(-6, 6), r(-3, 3), r(-300, 300), r(-300, 300), r(-1.1, 1.1)};
-    if (s.pa * s.pa + s.pb * s.pb < 0.01) s.pa = 0.3;  // keep W(Psi) regular for block control
-  }
-  return v;
-}
 
 template <typename T>
 struct BlockProd {

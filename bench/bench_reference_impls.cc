@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include "alloc_counter.hpp"
+#include "bench_inputs.hpp"
 
 #include <cstddef>
 #include <random>
@@ -40,14 +41,8 @@ namespace {
 namespace ref = imsmc::reference;
 namespace oracle = imsmc::oracle;
 
-constexpr std::size_t kInputs = 1024;  // power of two: index with a mask (as bench_production.cc)
-
-/// The production benchmarks' input generator (bench_production.cc `Rng`), reproduced so the
-/// reference runs on the same samples.
-struct Rng {
-  std::mt19937_64 gen{20261212};
-  double operator()(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
-};
+using imsmc::bench::kInputs;
+using imsmc::bench::motor_samples;
 
 template <typename T>
 ref::Vec<T> vec2(double a, double b) {
@@ -56,32 +51,11 @@ ref::Vec<T> vec2(double a, double b) {
   return v;
 }
 
-/// Sector-law states: x = (U(-4, 4), U(-hi1, hi1)) drawn in that order, as in DiscreteProd /
-/// ContinuousProd (hi1 = 40 discrete, 12 continuous).
+/// The production benchmarks' sector-law states (bench_inputs.hpp), exactly in T.
 template <typename T>
-std::vector<ref::Vec<T>> sector_inputs(double hi1) {
-  Rng r;
+std::vector<ref::Vec<T>> sector_inputs(double hi2) {
   std::vector<ref::Vec<T>> v;
-  v.reserve(kInputs);
-  for (std::size_t k = 0; k < kInputs; ++k) {
-    const double x0 = r(-4, 4);
-    const double x1 = r(-hi1, hi1);
-    v.push_back(vec2<T>(x0, x1));
-  }
-  return v;
-}
-
-/// bench_production.cc motor_samples(): the draws of one sample in brace (left-to-right) order.
-struct MotorSample {
-  double omega, pa, pb, ia, ib, theta, ua, ub, TL;
-};
-std::vector<MotorSample> motor_samples() {
-  Rng r;
-  std::vector<MotorSample> v(kInputs);
-  for (auto& s : v) {
-    s = {r(-150, 150), r(-0.6, 0.6), r(-0.6, 0.6), r(-6, 6), r(-6, 6), r(-3, 3), r(-300, 300), r(-300, 300), r(-1.1, 1.1)};
-    if (s.pa * s.pa + s.pb * s.pb < 0.01) s.pa = 0.3;  // keep W(Psi) regular for block control
-  }
+  for (const auto& x : imsmc::bench::sector_states(hi2)) v.push_back(vec2<T>(x[0], x[1]));
   return v;
 }
 

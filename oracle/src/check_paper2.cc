@@ -114,7 +114,7 @@ void check_block_control(const Json& spec_json, const std::string& path, Paper2T
     const std::vector<OutputCheck> checks = {external_check<F>("u_alpha", ua, y[0], e[0]),
                                              external_check<F>("u_beta", ub, y[1], e[1])};
     const bool ok = checks[0].ok && checks[1].ok;
-    const Verdict v = !ok ? Verdict::kMismatch : (near ? Verdict::kBoundary : Verdict::kMatch);
+    const Verdict v = classify(ok, near, /*same_branch=*/true);  // the branch is judged through u
     record<F>(tally, t, row, checks, v, "",
               Json{{"mode", observer ? "observer" : "full_state"},
                    {"decision", DecisionMargin{"saturated: ||u_eq|| - u0", r.margin_saturation, sens}.to_json()},

@@ -120,16 +120,9 @@ Tally check_sector(const Json& spec, Law law, const Trace& t) {
     // tolerance of 0, a zero u cannot tell the branches apart and is accepted.
     const bool indistinguishable = !continuous && abs(u_active) <= tol_u;
     const bool same_branch = ext_active == ref_active || indistinguishable;
-    Verdict v = Verdict::kMatch;
-    std::string field = "u";
-    if (!taken.ok) {
-      v = Verdict::kMismatch;
-    } else if (near) {
-      v = Verdict::kBoundary;
-    } else if (!same_branch) {
-      v = Verdict::kMismatch;
-      field = continuous ? "sigma" : "u";
-    }
+    const Verdict v = classify(taken.ok, near, same_branch);
+    // A wrong branch with an in-tolerance u is reported on sigma (the continuous trace has it).
+    const std::string field = taken.ok && continuous ? "sigma" : "u";
     tally.add(v, taken.error_ulps, [&] {
       Json xs = Json::array();
       for (F xi : xf) xs.push_back(reference::to_hex(xi));

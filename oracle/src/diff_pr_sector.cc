@@ -186,14 +186,7 @@ class DiscreteSectorBinding final : public CoreBinding {
     bool ok = out.status == production::Status::kOk;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
-    const bool same_branch = prod_active == ref_active;
-    if (!ok) {
-      v.verdict = Verdict::kMismatch;
-    } else if (decision.near_boundary()) {
-      v.verdict = Verdict::kBoundary;
-    } else {
-      v.verdict = same_branch ? Verdict::kMatch : Verdict::kMismatch;
-    }
+    v.verdict = classify(ok, decision.near_boundary(), prod_active == ref_active);
     v.detail = [x, checks, decision, prod_active, ref_active, status = out.status] {
       Json outputs = Json::object();
       for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
@@ -286,7 +279,7 @@ class ContinuousSectorBinding final : public CoreBinding {
     const bool same = prod_sigma == (ref.sigma == 1) &&
                       static_cast<int>(out.region) == static_cast<int>(ref.region);
     const bool near = outer.near_boundary() || inner.near_boundary();
-    v.verdict = !ok ? Verdict::kMismatch : (near ? Verdict::kBoundary : (same ? Verdict::kMatch : Verdict::kMismatch));
+    v.verdict = classify(ok, near, same);
     v.detail = [x, checks, outer, inner, sigma_prev, prod_sigma, ref_sigma = ref.sigma,
                 ref_region = reference::sector_region_name(ref.region), status = out.status] {
       Json outputs = Json::object();

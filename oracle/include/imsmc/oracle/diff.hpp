@@ -28,6 +28,16 @@ namespace imsmc::oracle {
 enum class Verdict { kMatch, kBoundary, kMismatch };
 const char* verdict_name(Verdict v);
 
+/// The rule of every comparison (campaigns and trace checks): an output outside its tolerance
+/// is a mismatch; otherwise a decision whose margin is within its rounding sensitivity makes
+/// the sample a boundary sample (either branch accepted, the output judged against the branch
+/// the production took); otherwise the production must have taken the reference's branch.
+constexpr Verdict classify(bool outputs_within_tolerance, bool decision_near_boundary, bool same_branch) {
+  if (!outputs_within_tolerance) return Verdict::kMismatch;
+  if (decision_near_boundary) return Verdict::kBoundary;
+  return same_branch ? Verdict::kMatch : Verdict::kMismatch;
+}
+
 /// The judgement of one sample.
 struct SampleVerdict {
   Verdict verdict = Verdict::kMatch;
