@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   design_cmd->add_option("--scalar", design.scalar, "Scalar of the emitted gains")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
+  design_cmd->add_option("--header-namespace", design.header_namespace,
+                         "C++ namespace of the emitted header (give each header its own to include several)")
+      ->capture_default_str();
 
   EvalOptions eval;
   auto* eval_cmd = app.add_subcommand("eval", "Evaluation service: JSON Lines requests on stdin");

@@ -1,4 +1,5 @@
-// `imsmc design SPEC.json [--digits N] [--emit-gains F.json] [--emit-header F.hpp] [--scalar S]`.
+// `imsmc design SPEC.json [--digits N] [--emit-gains F.json] [--emit-header F.hpp] [--scalar S]
+//  [--header-namespace NS]`.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -23,7 +24,7 @@ int run_design(const DesignOptions& options) {
     const auto records = deployment_records(spec, "");
     // Both texts are formed before either file is written, so a failure leaves neither.
     const std::string gains = gains_json(records, options.scalar, spec_sha256).dump(2) + "\n";
-    const std::string header = gains_header(records, options.scalar, spec_sha256);
+    const std::string header = gains_header(records, options.scalar, spec_sha256, options.header_namespace);
     if (!options.emit_gains.empty()) write_file_atomic(options.emit_gains, gains);
     if (!options.emit_header.empty()) write_file_atomic(options.emit_header, header);
   }

@@ -12,6 +12,7 @@
 // DIR/manifest.json       SHA-256 of every file, tool and library versions, seeds
 // The bundle is built in a staging directory and renamed into place: a failed run leaves
 // nothing. Same inputs give the same bytes, except manifest.json's "created" timestamp.
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -171,7 +172,11 @@ int run_evidence(const EvidenceOptions& options) {
     const auto records = deployment_records(spec, "");
     for (const char* scalar : {"float", "double"}) {
       put(std::string("gains/") + c.name + "." + scalar + ".json", gains_json(records, scalar, spec_hash).dump(2) + "\n");
-      put(std::string("gains/") + c.name + "." + scalar + ".hpp", gains_header(records, scalar, spec_hash));
+      // One namespace per header (imsmc_generated::paper1_discrete_float, ...), so a firmware
+      // build can include any of them together.
+      std::string ns = std::string("imsmc_generated::") + c.name + "_" + scalar;
+      std::replace(ns.begin(), ns.end(), '-', '_');
+      put(std::string("gains/") + c.name + "." + scalar + ".hpp", gains_header(records, scalar, spec_hash, ns));
     }
     std::string key;
     if (record.contains("K_min")) {

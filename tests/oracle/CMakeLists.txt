@@ -19,6 +19,19 @@ foreach(spec paper1-discrete paper1-continuous-certified paper2-block-control)
     list(APPEND _generated_headers ${hdr})
   endforeach()
 endforeach()
+# Two headers of one spec in one translation unit, each in its own namespace.
+foreach(pair "double;gains_a" "float;gains_b::inner")
+  list(GET pair 0 scalar)
+  list(GET pair 1 ns)
+  set(hdr ${_gen}/paper1_discrete_${scalar}_namespaced_gains.hpp)
+  add_custom_command(OUTPUT ${hdr}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}
+    COMMAND $<TARGET_FILE:imsmc> design ${PROJECT_SOURCE_DIR}/oracle/specs/paper1-discrete.json
+            --scalar ${scalar} --emit-header ${hdr} --header-namespace ${ns} > ${_gen}/namespaced_${scalar}_design.json
+    DEPENDS imsmc ${PROJECT_SOURCE_DIR}/oracle/specs/paper1-discrete.json
+    COMMENT "imsmc design paper1-discrete --scalar ${scalar} --header-namespace ${ns}")
+  list(APPEND _generated_headers ${hdr})
+endforeach()
 add_custom_target(generated_gains DEPENDS ${_generated_headers})
 imsmc_add_test(NAME deployment_tests SOURCES deployment_test.cc LABELS unit)
 add_dependencies(deployment_tests generated_gains)
@@ -32,3 +45,4 @@ imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differe
 imsmc_add_test(NAME diff_closed_loop_tests SOURCES diff_closed_loop_test.cc LABELS differential)
 imsmc_add_test(NAME prove_tests SOURCES prove_test.cc LABELS proof)
 imsmc_add_test(NAME check_paper2_tests SOURCES check_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME diff_closed_loop_paper2_tests SOURCES diff_closed_loop_paper2_test.cc LABELS differential)

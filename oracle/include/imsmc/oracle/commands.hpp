@@ -21,6 +21,7 @@ struct DesignOptions {
   std::string emit_gains;   ///< --emit-gains FILE.json (empty: none)
   std::string emit_header;  ///< --emit-header FILE.hpp (empty: none)
   std::string scalar = "double";  ///< --scalar float|double for the emitted gains
+  std::string header_namespace = "imsmc_generated";  ///< --header-namespace NS of the emitted header
 };
 int run_design(const DesignOptions& options);
 

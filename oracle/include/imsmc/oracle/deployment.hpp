@@ -43,9 +43,13 @@ Json gains_json(const std::vector<GainsRecord>& records, const std::string& scal
                 const std::string& spec_sha256);
 
 /// A C++17 header with one constexpr factory per core, hex-float literals, the spec's hash and
-/// the tool version in a comment.
+/// the tool version in a comment, everything in namespace `ns` (a C++ nested-namespace name such
+/// as "firmware::gains"); the include guard names the namespace, the scalar and the spec hash,
+/// so headers of different namespaces can share a translation unit.
+/// @throws InputError("invalid_value", "--header-namespace", ...) for a name that is not an
+///         identifier sequence separated by "::" (or a reserved one: leading "__" or "_[A-Z]").
 std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
-                         const std::string& spec_sha256);
+                         const std::string& spec_sha256, const std::string& ns = "imsmc_generated");
 
 /// Rounded production Gains from a record (each value rounded once to F).
 template <typename F, std::size_t N>
