@@ -17,6 +17,7 @@
 // The observer and the motor have no decisions: match or mismatch.
 #include "imsmc/oracle/diff_paper2.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -142,8 +143,17 @@ class BlockControlBinding final : public CoreBinding {
     production::BlockControlGains<F> g = gains_;
     g.mode = observer ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
     production::BlockControl<F> law(g, im_hat);
-    const auto out = law.step(in);
+    return judge(in, im_hat, observer, law.step(in));
+  }
 
+  const production::BlockControlGains<F>& gains() const { return gains_; }
+  const reference::BlockControlSpec<Ref>& spec() const { return spec_; }
+  const reference::Paper2Constants<Ref>& constants() const { return constants_; }
+
+  /// The one-step verdict of the production's output `out` at its exact inputs `in` with the
+  /// current-magnitude observer state `im_hat` it held before the step, in the given mode.
+  SampleVerdict judge(const production::BlockControlInput<F>& in, F im_hat, bool observer,
+                      const production::BlockControlOutput<F>& out) const {
     const budget::BlockControlPoint point = to_point(in, im_hat);
     const auto ref = reference_step(point, observer);
     const auto ev = budget::block_control_budget<F>(coef_, observer, point);
@@ -268,7 +278,15 @@ class FluxLoadObserverBinding final : public CoreBinding {
     const production::FluxLoadEstimate<F> est{static_cast<F>(static_cast<double>(omega) + rng.uniform(-10, 10)),
                                               static_cast<F>(rng.uniform(-1.5, 1.5)), static_cast<F>(pa),
                                               static_cast<F>(pb)};
-    const auto next = production::FluxLoadObserver<F>::advance(gains_, est, omega, i_a, i_b);
+    return judge(omega, i_a, i_b, est, production::FluxLoadObserver<F>::advance(gains_, est, omega, i_a, i_b));
+  }
+
+  const production::FluxLoadObserverGains<F>& gains() const { return gains_; }
+
+  /// The one-step verdict of the production's next estimates `next` at its exact inputs
+  /// (measurements omega, i and the estimates `est` before the step).
+  SampleVerdict judge(F omega, F i_a, F i_b, const production::FluxLoadEstimate<F>& est,
+                      const production::FluxLoadEstimate<F>& next) const {
     reference::AlphaBetaVec<Ref> i;
     i << Ref(i_a), Ref(i_b);
     reference::FluxLoadEstimate<Ref> e{Ref(est.omega_hat), Ref(est.TL_hat), {}};
@@ -363,6 +381,164 @@ class MotorDiscreteBinding final : public CoreBinding {
   reference::BlockControlSpec<Ref> spec_;
 };
 
+// ---------------------------------------------------------------------------------------------
+// Closed-loop trajectory comparison of the block control (issue 7 item 3): core
+// "closed_loop/block_control" (full-state mode: the controller reads the plant's Psi and T_L) and
+// "closed_loop/block_control_observer" (observer mode: production BlockControl on the production
+// FluxLoadObserver's estimates psi_hat_k, TL_hat_k, taken before the observer's own update).
+//   plant: the paper-2 discrete model (reference::paper2_discrete_step, formulas.md item 5) at
+//     Float128, driven by the production's u (exact F values) and the load of item 8; its
+//     rounding (~2^-113 relative per step) is far below anything judged here;
+//   production loop: the controller (and observer) read the plant state rounded to F, and the
+//     references omega_r = 70 sin(3t) rad/s, psi_r = 0.2 (1 - e^{-t/0.01}) Wb^2 at t_k, t_{k+1},
+//     t_{k+2} rounded to F; at every step the one-step judgements above judge the production's
+//     outputs at the production's exact inputs (the block control, and in observer mode also the
+//     observer: the sample is the worse of the two);
+//   reference loop: reference::block_control_step (and reference::flux_load_observer_step) at
+//     Float128 on its own plant from the same initial state, with the exact references.
+// Decisions that can differ: saturation ||u_eq|| > u0. Separation: max over omega, Psi, i of
+// |x_production - x_reference| / scale with scales 100 rad/s, 0.5 Wb, 5 A (the scenario's orders
+// of magnitude: |omega_r| <= 70, |Psi| -> 0.45, |i| a few A), so one number compares all
+// components; theta is not fed back and is left out.
+// Initial states: around item 8's start (omega = 0, Psi = (0.001, 0.001) Wb, i = 0, theta = 0,
+// Im_hat = 0, observer omega_hat = TL_hat = 0, psi_hat = (0.001, 0.001) Wb): omega in [-5, 5]
+// rad/s, |Psi| log-uniform in [0.001 sqrt 2, 0.1 sqrt 2] Wb at any angle, |i| <= 1 A. The horizon
+// [0, 0.5 s] lies in the square wave's first half-period, T_L = -1.1 N m: item 8's
+// "Sensitivity" paragraph finds the full-state loop free of the permanent-saturation trap there
+// with tau_psi = 0.01 s from Psi(0) = (0.001, 0.001) Wb and from (0.1, 0.1) Wb (the trap needs
+// T_L = +1.1 N m from t = 0, or a slower flux reference); `trajectories_saturated_at_end` counts
+// any trajectory still saturated at the last step, so a trap would show, not hide.
+constexpr std::uint64_t kPaper2ClosedLoopSteps = 500;  // 0.5 s at T = 1 ms
+
+Ref speed_reference(const Ref& t) { return 70 * sin(3 * t); }
+Ref flux_reference(const Ref& t) { return Ref("0.2") * (1 - exp(-t / Ref("0.01"))); }
+Ref load_torque(const Ref& t) { return t - 2 * floor(t / 2) < 1 ? Ref("-1.1") : Ref("1.1"); }
+
+// The observer-mode sample: the worse of the block control's and the observer's verdicts.
+SampleVerdict worse_of(const SampleVerdict& control, const SampleVerdict& observer) {
+  auto rank = [](Verdict x) { return x == Verdict::kMismatch ? 2 : (x == Verdict::kBoundary ? 1 : 0); };
+  SampleVerdict v;
+  v.verdict = rank(control.verdict) >= rank(observer.verdict) ? control.verdict : observer.verdict;
+  v.max_error_ulps = std::max(control.max_error_ulps, observer.max_error_ulps);
+  v.max_error_ratio = std::max(control.max_error_ratio, observer.max_error_ratio);
+  v.detail = [c = control.detail, o = observer.detail] {
+    return Json{{"block_control", c()}, {"flux_load_observer", o()}};
+  };
+  return v;
+}
+
+template <typename F>
+class ClosedLoopBlockControlBinding final : public CoreBinding {
+ public:
+  ClosedLoopBlockControlBinding(bool observer_mode, int perturb, Paper2Perturbation which)
+      : observer_(observer_mode), control_(perturb, which), estimator_(0, Paper2Perturbation::kNone) {
+    spec_ = control_.spec();
+    spec_.mode = observer_ ? reference::BlockControlMode::kObserver : reference::BlockControlMode::kFullState;
+    gains_ = control_.gains();
+    gains_.mode = observer_ ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
+  }
+  std::string core() const override {
+    return observer_ ? "closed_loop/block_control_observer" : "closed_loop/block_control";
+  }
+  std::string scalar() const override { return scalar_name<F>(); }
+  std::uint64_t samples_per_case() const override { return kPaper2ClosedLoopSteps; }
+
+  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
+    CaseRng rng(seed, core(), index);
+    const double rho = 0.001 * std::sqrt(2.0) * std::pow(100.0, rng.uniform(0, 1));
+    const double th = rng.uniform(0, 2 * std::numbers::pi);
+    const double im = rng.uniform(0, 1), ph = rng.uniform(0, 2 * std::numbers::pi);
+    const std::array<F, 5> x0{static_cast<F>(rng.uniform(-5, 5)), static_cast<F>(rho * std::cos(th)),
+                              static_cast<F>(rho * std::sin(th)), static_cast<F>(im * std::cos(ph)),
+                              static_cast<F>(im * std::sin(ph))};
+    reference::MotorState2<Ref> x_prod{Ref(x0[0]), Ref(x0[1]), Ref(x0[2]), Ref(x0[3]), Ref(x0[4]), Ref(0)};
+    reference::MotorState2<Ref> x_ref = x_prod;
+    TrajectoryJudge judge(hex_list<F>({x0[0], x0[1], x0[2], x0[3], x0[4]}));
+
+    production::BlockControl<F> law(gains_);                   // Im_hat(0) = 0 (item 8)
+    production::FluxLoadObserver<F> observer(estimator_.gains());  // item 8's initial estimates
+    const auto& e0 = production::FluxLoadObserver<F>::kPaperInitial;
+    reference::FluxLoadEstimate<Ref> est_ref{Ref(e0.omega_hat), Ref(e0.TL_hat), {}};
+    est_ref.psi_hat << Ref(e0.psi_hat_alpha), Ref(e0.psi_hat_beta);
+    Ref im_hat_ref = 0;
+    const reference::Paper2Constants<Ref>& constants = control_.constants();
+    const Ref T = spec_.T_s;
+    std::uint64_t sat_prod = 0, sat_ref = 0;
+    bool ref_saturated_last = false;
+    for (std::uint64_t k = 0; k < kPaper2ClosedLoopSteps; ++k) {
+      std::array<Ref, 3> wr, pr;
+      for (std::uint64_t j = 0; j < 3; ++j) {
+        const Ref t = Ref(k + j) * T;
+        wr[j] = speed_reference(t);
+        pr[j] = flux_reference(t);
+      }
+      const Ref TL = load_torque(Ref(k) * T);
+
+      // Production loop.
+      const F w = static_cast<F>(x_prod.omega), ia = static_cast<F>(x_prod.i_alpha), ib = static_cast<F>(x_prod.i_beta);
+      const production::FluxLoadEstimate<F> est = observer.estimate();
+      production::BlockControlInput<F> in{};
+      in.omega = w, in.i_alpha = ia, in.i_beta = ib;
+      if (observer_) {
+        in.psi_alpha = est.psi_hat_alpha, in.psi_beta = est.psi_hat_beta, in.TL = est.TL_hat;
+      } else {
+        in.psi_alpha = static_cast<F>(x_prod.psi_alpha), in.psi_beta = static_cast<F>(x_prod.psi_beta);
+        in.TL = static_cast<F>(TL);
+      }
+      for (std::size_t j = 0; j < 3; ++j) in.omega_r[j] = static_cast<F>(wr[j]), in.psi_r[j] = static_cast<F>(pr[j]);
+      const F im_hat = law.im_hat();
+      const auto out = law.step(in);
+      SampleVerdict v = control_.judge(in, im_hat, observer_, out);
+      if (observer_) v = worse_of(v, estimator_.judge(w, ia, ib, est, observer.step(w, ia, ib).next));
+      judge.sample(k, v);
+
+      // Reference loop.
+      reference::BlockControlInput<Ref> rin;
+      rin.omega = x_ref.omega;
+      rin.i << x_ref.i_alpha, x_ref.i_beta;
+      if (observer_) {
+        rin.psi = est_ref.psi_hat;
+        rin.TL = est_ref.TL_hat;
+      } else {
+        rin.psi << x_ref.psi_alpha, x_ref.psi_beta;
+        rin.TL = TL;
+      }
+      rin.Im_hat = im_hat_ref;
+      const auto r = reference::block_control_step(spec_, constants, rin, reference::BlockControlRefs<Ref>{wr, pr});
+      im_hat_ref = r.Im_hat_next;
+      if (observer_) est_ref = reference::flux_load_observer_step(spec_, constants, x_ref.omega, rin.i, est_ref);
+
+      const Ref gap = std::max({abs(x_prod.omega - x_ref.omega) / 100, abs(x_prod.psi_alpha - x_ref.psi_alpha) / Ref("0.5"),
+                                abs(x_prod.psi_beta - x_ref.psi_beta) / Ref("0.5"),
+                                abs(x_prod.i_alpha - x_ref.i_alpha) / 5, abs(x_prod.i_beta - x_ref.i_beta) / 5});
+      judge.separation(k, static_cast<double>(gap), out.saturated != r.saturated);
+      sat_prod += out.saturated ? 1 : 0;
+      sat_ref += r.saturated ? 1 : 0;
+      ref_saturated_last = r.saturated;
+
+      x_prod = reference::paper2_discrete_step(spec_.motor, T, x_prod, reference::Voltage2<Ref>{Ref(out.u[0]), Ref(out.u[1])}, TL);
+      x_ref = reference::paper2_discrete_step(spec_.motor, T, x_ref, reference::Voltage2<Ref>{r.u(0), r.u(1)}, TL);
+    }
+    SampleVerdict v = judge.verdict();
+    v.counts["steps_saturated_production"] = sat_prod;
+    v.counts["steps_saturated_reference"] = sat_ref;
+    v.counts["trajectories_saturated_at_end"] = ref_saturated_last ? 1 : 0;
+    // Tracking at the horizon's end (t = 0.5 s), reference loop: shows the loop has converged.
+    const Ref t_end = Ref(kPaper2ClosedLoopSteps) * T;
+    v.maxima["final_abs_speed_error_rad_s"] = static_cast<double>(abs(x_ref.omega - speed_reference(t_end)));
+    v.maxima["final_abs_flux_error_wb2"] = static_cast<double>(
+        abs(x_ref.psi_alpha * x_ref.psi_alpha + x_ref.psi_beta * x_ref.psi_beta - flux_reference(t_end)));
+    return v;
+  }
+
+ private:
+  bool observer_;
+  BlockControlBinding<F> control_;
+  FluxLoadObserverBinding<F> estimator_;
+  reference::BlockControlSpec<Ref> spec_;
+  production::BlockControlGains<F> gains_{};
+};
+
 }  // namespace
 
 budget::Paper2Coefficients paper2_coefficients(const Json& spec) {
@@ -390,10 +566,19 @@ std::unique_ptr<CoreBinding> make_motor_discrete_binding(bool single, int pertur
   return std::make_unique<MotorDiscreteBinding<double>>(perturb, which);
 }
 
+std::unique_ptr<CoreBinding> make_closed_loop_block_control_binding(bool observer_mode, bool single, int perturb,
+                                                                    Paper2Perturbation which) {
+  if (single) return std::make_unique<ClosedLoopBlockControlBinding<float>>(observer_mode, perturb, which);
+  return std::make_unique<ClosedLoopBlockControlBinding<double>>(observer_mode, perturb, which);
+}
+
 void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings) {
   for (bool single : {true, false}) bindings.push_back(make_block_control_binding(single));
   for (bool single : {true, false}) bindings.push_back(make_flux_load_observer_binding(single));
   for (bool single : {true, false}) bindings.push_back(make_motor_discrete_binding(single));
+  for (bool observer : {false, true}) {
+    for (bool single : {true, false}) bindings.push_back(make_closed_loop_block_control_binding(observer, single));
+  }
 }
 
 }  // namespace imsmc::oracle

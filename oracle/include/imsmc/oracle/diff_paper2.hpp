@@ -24,8 +24,20 @@ std::unique_ptr<CoreBinding> make_flux_load_observer_binding(bool single_precisi
 std::unique_ptr<CoreBinding> make_motor_discrete_binding(bool single_precision, int perturb_ulps = 0,
                                                          Paper2Perturbation which = Paper2Perturbation::kC1);
 
-/// Appends the six paper-2 bindings (block_control, flux_load_observer, motor_discrete; float
-/// then double each) to the registry.
+/// Closed-loop trajectory binding of the block control (core "closed_loop/block_control" in
+/// full-state mode, "closed_loop/block_control_observer" in observer mode, with the production
+/// FluxLoadObserver in the loop): the production on the paper-2 discrete plant (Float128) under
+/// formulas.md item 8's references and load, every step judged by the one-step judgement at the
+/// production's exact inputs, and the separation from a free-running Float128 reference loop.
+/// samples_per_case() = 500 steps (0.5 s at T = 1 ms). `perturb_ulps`/`which` move a block
+/// control coefficient as for make_block_control_binding (the observer is left exact).
+std::unique_ptr<CoreBinding> make_closed_loop_block_control_binding(bool observer_mode, bool single_precision,
+                                                                    int perturb_ulps = 0,
+                                                                    Paper2Perturbation which = Paper2Perturbation::kInvC1);
+
+/// Appends the ten paper-2 bindings (block_control, flux_load_observer, motor_discrete,
+/// closed_loop/block_control, closed_loop/block_control_observer; float then double each) to the
+/// registry.
 void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);
 
 /// Exact (Float128) paper-2 coefficients of the built-in reference design kPaper2BlockControlSpec

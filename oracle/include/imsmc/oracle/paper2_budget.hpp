@@ -1,115 +1,143 @@
 // Running-error evaluators of the paper-2 production cores (block control, flux/load observer,
-// discrete motor), evaluated at the oracle's Float128 with the reference's exact coefficients.
+// discrete motor): the ONE statement of their error budgets, used by the oracle (bounds computed
+// in Float128 with the reference's exact coefficients: diff_paper2.cc, check_paper2.cc) and by
+// the production's own tests (bounds computed in long double: tests/production/paper2_budget.hpp
+// adapts the signatures).
 //
 // Each evaluator repeats the core's operation sequence (production/include/imsmc/production/
-// {block_control,flux_load_observer,motor_discrete}.hpp) on Er<F> values: `v` is the value of
-// that sequence in exact coefficients and Float128 arithmetic, `e` a first-order-plus-product
-// bound on |the sequence evaluated in F (coefficients rounded once to F) - exact|. These are the
-// rules written next to the production's arithmetic (u = unit roundoff of F):
+// {block_control,flux_load_observer,motor_discrete}.hpp) on Er<F, W> values: `v` is the value of
+// that sequence in exact coefficients and W arithmetic, `e` a first-order-plus-product bound on
+// |the sequence evaluated in F (coefficients rounded once to F) - exact|. These are the rules
+// written next to the production's arithmetic (u = unit roundoff of F = eps_F / 2):
 //   a +- b : E(a) + E(b) + u|a +- b|        a * b : |a|E(b) + |b|E(a) + E(a)E(b) + u|ab|
 //   1/a    : E(a)/(|a|(|a| - E(a))) + u/|a|  sqrt a: sqrt(a) - sqrt(a - E(a)) + u sqrt(a)
 //   cos, sin (production internal::sincos, <= 2u relative): E(angle) + 2u|.|
-//   coefficient: rounded once to F, (u + 2^-110)|c| (the 2^-110 covers the exact rational's
-//   conversion to Float128); input: an exact F value, E = 0.
-// The same rules as tests/production/paper2_budget.hpp (which evaluates them in long double for
-// the production's own tests); this copy is independent of the test tree so the oracle library
-// can use it. Requires E(a) < |a| for 1/a (guaranteed away from the kFluxTooSmall threshold).
+//   coefficient: rounded once to F, (u + 4 eps_W)|c| (the 4 eps_W covers the coefficient's own
+//   error in W: the exact rational's conversion to Float128 = 2^-110, or long double's
+//   transcription of the builder's formulas = 4 eps_LD = 2^-61);
+//   input: an exact F value, E = 0 (or, `inputs_rounded`, a decimal rounded once to F, treated
+//   as a coefficient).
+// W is the working scalar the bounds are computed in (reference::Float128 by default, long double in the
+// production tests). Requires E(a) < |a| for 1/a (guaranteed away from the kFluxTooSmall
+// threshold).
 #ifndef IMSMC_ORACLE_PAPER2_BUDGET_HPP
 #define IMSMC_ORACLE_PAPER2_BUDGET_HPP
 
 #include <array>
+#include <cmath>
 #include <limits>
 
-#include "imsmc/oracle/compare.hpp"
+#include "imsmc/reference/scalar.hpp"
 
 namespace imsmc::oracle::budget {
 
-/// A value of the exact operation sequence with a bound on the F-evaluation's error.
-template <typename F>
+/// A value of the exact operation sequence (in W) with a bound on the F-evaluation's error.
+template <typename F, typename W = reference::Float128>
 struct Er {
-  Ref v;
-  Ref e = 0;
-  static Ref u() { return Ref(unit_roundoff_of<F>()); }
+  W v;
+  W e = 0;
+  /// Unit roundoff of F, eps_F / 2 (2^-24 float, 2^-53 double).
+  static W u() { return W(std::numeric_limits<F>::epsilon()) / 2; }
   /// An exact input value (E = 0).
-  static Er in(const Ref& x) { return Er{x, Ref(0)}; }
-  /// A coefficient rounded once to F from its exact value x.
-  static Er coef(const Ref& x) { return Er{x, (u() + ldexp(Ref(1), -110)) * abs(x)}; }
+  static Er in(const W& x) { return Er{x, W(0)}; }
+  /// A coefficient (or a decimal input) rounded once to F from its value x in W.
+  static Er coef(const W& x) {
+    using std::abs;
+    return Er{x, (u() + 4 * std::numeric_limits<W>::epsilon()) * abs(x)};
+  }
 };
-template <typename F>
-Er<F> operator+(const Er<F>& a, const Er<F>& b) {
-  const Ref v = a.v + b.v;
-  return {v, a.e + b.e + Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> operator+(const Er<F, W>& a, const Er<F, W>& b) {
+  using std::abs;
+  const W v = a.v + b.v;
+  return {v, a.e + b.e + Er<F, W>::u() * abs(v)};
 }
-template <typename F>
-Er<F> operator-(const Er<F>& a, const Er<F>& b) {
-  const Ref v = a.v - b.v;
-  return {v, a.e + b.e + Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> operator-(const Er<F, W>& a, const Er<F, W>& b) {
+  using std::abs;
+  const W v = a.v - b.v;
+  return {v, a.e + b.e + Er<F, W>::u() * abs(v)};
 }
-template <typename F>
-Er<F> operator*(const Er<F>& a, const Er<F>& b) {
-  const Ref v = a.v * b.v;
-  return {v, abs(a.v) * b.e + abs(b.v) * a.e + a.e * b.e + Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> operator*(const Er<F, W>& a, const Er<F, W>& b) {
+  using std::abs;
+  const W v = a.v * b.v;
+  return {v, abs(a.v) * b.e + abs(b.v) * a.e + a.e * b.e + Er<F, W>::u() * abs(v)};
 }
-template <typename F>
-Er<F> reciprocal(const Er<F>& a) {
-  const Ref v = Ref(1) / a.v;
-  return {v, a.e / (abs(a.v) * (abs(a.v) - a.e)) + Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> reciprocal(const Er<F, W>& a) {
+  using std::abs;
+  const W v = W(1) / a.v;
+  return {v, a.e / (abs(a.v) * (abs(a.v) - a.e)) + Er<F, W>::u() * abs(v)};
 }
-template <typename F>
-Er<F> er_sqrt(const Er<F>& a) {
-  const Ref v = sqrt(a.v);
-  const Ref lo_arg = a.v - a.e;
-  const Ref lo = lo_arg > 0 ? Ref(sqrt(lo_arg)) : Ref(0);
-  return {v, (v - lo) + Er<F>::u() * v};
+template <typename F, typename W>
+Er<F, W> er_sqrt(const Er<F, W>& a) {
+  using std::sqrt;
+  const W v = sqrt(a.v);
+  const W lo_arg = a.v - a.e;
+  const W lo = lo_arg > 0 ? W(sqrt(lo_arg)) : W(0);
+  return {v, (v - lo) + Er<F, W>::u() * v};
 }
-template <typename F>
-Er<F> er_cos(const Er<F>& a) {
-  const Ref v = cos(a.v);
-  return {v, a.e + 2 * Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> er_cos(const Er<F, W>& a) {
+  using std::abs;
+  using std::cos;
+  const W v = cos(a.v);
+  return {v, a.e + 2 * Er<F, W>::u() * abs(v)};
 }
-template <typename F>
-Er<F> er_sin(const Er<F>& a) {
-  const Ref v = sin(a.v);
-  return {v, a.e + 2 * Er<F>::u() * abs(v)};
+template <typename F, typename W>
+Er<F, W> er_sin(const Er<F, W>& a) {
+  using std::abs;
+  using std::sin;
+  const W v = sin(a.v);
+  return {v, a.e + 2 * Er<F, W>::u() * abs(v)};
 }
 
-/// Exact (Float128) values of the paper-2 deployment coefficients, named as the production
-/// Gains members (the union of BlockControlGains, FluxLoadObserverGains, MotorDiscreteGains).
-struct Paper2Coefficients {
-  Ref T_s, a, a2, c1, inv_c1, inv_c2, T_over_J, c_theta, c_load_theta, np, npT, m_i, m2, phi_ii,
+/// Values (in W) of the paper-2 deployment coefficients, named as the production Gains members
+/// (the union of BlockControlGains, FluxLoadObserverGains, MotorDiscreteGains).
+template <typename W>
+struct BasicPaper2Coefficients {
+  W T_s, a, a2, c1, inv_c1, inv_c2, T_over_J, c_theta, c_load_theta, np, npT, m_i, m2, phi_ii,
       phi_ipsi, phi_wpsi, sigma_over_T, T_over_sigma, k1, k2, u0, u0_sq, g, l1, l2;
 };
+/// The oracle's exact (Float128) coefficients.
+using Paper2Coefficients = BasicPaper2Coefficients<reference::Float128>;
 
 /// Budget of BlockControl::step: outputs and intermediates the oracle judges.
-template <typename F>
+template <typename F, typename W = reference::Float128>
 struct BlockControlBudget {
-  std::array<Er<F>, 2> u_eq, S, u_sat;  ///< u_sat: the saturated branch u0 u_eq/||u_eq||
-  Er<F> im_hat_next, psi, psi1;
-  Er<F> ueq_norm;  ///< ||u_eq|| evaluated as the production does (sqrt of n2)
+  std::array<Er<F, W>, 2> u_eq, S, u_sat;  ///< u_sat: the saturated branch u0 u_eq/||u_eq||
+  Er<F, W> im_hat_next, psi, psi1;
+  Er<F, W> n2;        ///< ||u_eq||^2 as the production evaluates it (the saturation test n2 > u0^2)
+  Er<F, W> ueq_norm;  ///< ||u_eq|| evaluated as the production does (sqrt of n2)
 };
 
-/// Inputs of one block-control sample (exact F values, as Float128).
-struct BlockControlPoint {
-  Ref omega, i_alpha, i_beta, psi_alpha, psi_beta, TL, im_hat;
-  std::array<Ref, 3> omega_r, psi_r;
+/// Inputs of one block-control sample (F values, or decimals, held in W).
+template <typename W>
+struct BasicBlockControlPoint {
+  W omega, i_alpha, i_beta, psi_alpha, psi_beta, TL, im_hat;
+  std::array<W, 3> omega_r, psi_r;
 };
+using BlockControlPoint = BasicBlockControlPoint<reference::Float128>;
 
 /// Evaluator of production BlockControl<F>::step (same operation order, both modes).
-template <typename F>
-BlockControlBudget<F> block_control_budget(const Paper2Coefficients& k, bool observer_mode,
-                                           const BlockControlPoint& x) {
-  using E = Er<F>;
-  const E w = E::in(x.omega), ia = E::in(x.i_alpha), ib = E::in(x.i_beta), pa = E::in(x.psi_alpha),
-          pb = E::in(x.psi_beta), TL = E::in(x.TL), imh = E::in(x.im_hat);
-  const std::array<E, 3> wr{E::in(x.omega_r[0]), E::in(x.omega_r[1]), E::in(x.omega_r[2])};
-  const std::array<E, 3> pr{E::in(x.psi_r[0]), E::in(x.psi_r[1]), E::in(x.psi_r[2])};
+/// `inputs_rounded`: the inputs are decimals rounded once to F (else exact F values).
+template <typename F, typename W>
+BlockControlBudget<F, W> block_control_budget(const BasicPaper2Coefficients<W>& k, bool observer_mode,
+                                              const BasicBlockControlPoint<W>& x, bool inputs_rounded = false) {
+  using E = Er<F, W>;
+  auto in = [&](const W& v) { return inputs_rounded ? E::coef(v) : E::in(v); };
+  const E w = in(x.omega), ia = in(x.i_alpha), ib = in(x.i_beta), pa = in(x.psi_alpha), pb = in(x.psi_beta),
+          TL = in(x.TL), imh = in(x.im_hat);
+  const std::array<E, 3> wr{in(x.omega_r[0]), in(x.omega_r[1]), in(x.omega_r[2])};
+  const std::array<E, 3> pr{in(x.psi_r[0]), in(x.psi_r[1]), in(x.psi_r[2])};
   const E a = E::coef(k.a), a2 = E::coef(k.a2), c1 = E::coef(k.c1), inv_c1 = E::coef(k.inv_c1),
           inv_c2 = E::coef(k.inv_c2), TJ = E::coef(k.T_over_J), cth = E::coef(k.c_theta),
           cL = E::coef(k.c_load_theta), np = E::coef(k.np), npT = E::coef(k.npT), mi = E::coef(k.m_i),
           m2 = E::coef(k.m2), phi_ii = E::coef(k.phi_ii), phi_ipsi = E::coef(k.phi_ipsi),
           phi_wpsi = E::coef(k.phi_wpsi), sOT = E::coef(k.sigma_over_T), K1 = E::coef(k.k1),
           K2 = E::coef(k.k2), G = E::coef(k.g), Ts = E::coef(k.T_s), U0 = E::coef(k.u0);
-  BlockControlBudget<F> b{};
+  BlockControlBudget<F, W> b{};
   const E i2 = ia * ia + ib * ib;
   b.im_hat_next = imh + G * (er_sqrt(i2) - imh);
   const E tau = ib * pa - ia * pb;
@@ -136,21 +164,22 @@ BlockControlBudget<F> block_control_budget(const Paper2Coefficients& k, bool obs
   const E phi_b = phi_ii * ib + phi_ipsi * pb - w_psi * pa;
   b.u_eq = {sOT * (x2d1_a - phi_a), sOT * (x2d1_b - phi_b)};
   b.S = {x2d_a - ia, x2d_b - ib};
-  const E n2 = b.u_eq[0] * b.u_eq[0] + b.u_eq[1] * b.u_eq[1];
-  b.ueq_norm = er_sqrt(n2);
+  b.n2 = b.u_eq[0] * b.u_eq[0] + b.u_eq[1] * b.u_eq[1];
+  b.ueq_norm = er_sqrt(b.n2);
   const E scale = U0 * reciprocal(b.ueq_norm);
   b.u_sat = {b.u_eq[0] * scale, b.u_eq[1] * scale};
   return b;
 }
 
 /// Evaluator of production FluxLoadObserver<F>::advance: omega_hat, TL_hat, psi_hat_a, psi_hat_b.
-template <typename F>
-std::array<Er<F>, 4> observer_budget(const Paper2Coefficients& k, const Ref& omega, const Ref& i_alpha,
-                                     const Ref& i_beta, const Ref& omega_hat, const Ref& TL_hat,
-                                     const Ref& psi_hat_alpha, const Ref& psi_hat_beta) {
-  using E = Er<F>;
-  const E w = E::in(omega), ia = E::in(i_alpha), ib = E::in(i_beta), wh = E::in(omega_hat),
-          tlh = E::in(TL_hat), pha = E::in(psi_hat_alpha), phb = E::in(psi_hat_beta);
+template <typename F, typename W>
+std::array<Er<F, W>, 4> observer_budget(const BasicPaper2Coefficients<W>& k, const W& omega, const W& i_alpha,
+                                        const W& i_beta, const W& omega_hat, const W& TL_hat,
+                                        const W& psi_hat_alpha, const W& psi_hat_beta, bool inputs_rounded = false) {
+  using E = Er<F, W>;
+  auto in = [&](const W& v) { return inputs_rounded ? E::coef(v) : E::in(v); };
+  const E w = in(omega), ia = in(i_alpha), ib = in(i_beta), wh = in(omega_hat), tlh = in(TL_hat),
+          pha = in(psi_hat_alpha), phb = in(psi_hat_beta);
   const E c1 = E::coef(k.c1), TJ = E::coef(k.T_over_J), l1 = E::coef(k.l1), l2 = E::coef(k.l2),
           a = E::coef(k.a), mi = E::coef(k.m_i), npT = E::coef(k.npT);
   const E d = w - wh;
@@ -164,13 +193,13 @@ std::array<Er<F>, 4> observer_budget(const Paper2Coefficients& k, const Ref& ome
 }
 
 /// Evaluator of production MotorDiscrete<F>::advance: omega, psi_a, psi_b, i_a, i_b, theta.
-template <typename F>
-std::array<Er<F>, 6> motor_budget(const Paper2Coefficients& k, const std::array<Ref, 6>& x, const Ref& u_alpha,
-                                  const Ref& u_beta, const Ref& load) {
-  using E = Er<F>;
-  const E w = E::in(x[0]), pa = E::in(x[1]), pb = E::in(x[2]), ia = E::in(x[3]), ib = E::in(x[4]),
-          th = E::in(x[5]);
-  const E ua = E::in(u_alpha), ub = E::in(u_beta), TL = E::in(load);
+template <typename F, typename W>
+std::array<Er<F, W>, 6> motor_budget(const BasicPaper2Coefficients<W>& k, const std::array<W, 6>& x,
+                                     const W& u_alpha, const W& u_beta, const W& load, bool inputs_rounded = false) {
+  using E = Er<F, W>;
+  auto in = [&](const W& v) { return inputs_rounded ? E::coef(v) : E::in(v); };
+  const E w = in(x[0]), pa = in(x[1]), pb = in(x[2]), ia = in(x[3]), ib = in(x[4]), th = in(x[5]);
+  const E ua = in(u_alpha), ub = in(u_beta), TL = in(load);
   const E a = E::coef(k.a), c1 = E::coef(k.c1), TJ = E::coef(k.T_over_J), cth = E::coef(k.c_theta),
           cL = E::coef(k.c_load_theta), np = E::coef(k.np), mi = E::coef(k.m_i), phi_ii = E::coef(k.phi_ii),
           phi_ipsi = E::coef(k.phi_ipsi), phi_wpsi = E::coef(k.phi_wpsi), TS = E::coef(k.T_over_sigma),
