@@ -87,6 +87,20 @@ const char* kErrata[] = {
     "P2: B1_bar order, missing squares in f1_bar, k_i > 0 must be 0 < k_i < 1, Jury region garbled (items 6-7).",
 };
 
+// Where this project's measurements disagree with formulas.md (the spec), with the evidence.
+const char* kSpecFindings[] = {
+    "formulas.md item 4 gives 5 active samples for the discrete pi-step; the exact sampled model gives 3 on "
+    "[0, 3 s] (k = 0, 101, 242), on the design model and on the dq plant alike; active samples recur about every "
+    "1.4 s, so 5 corresponds to a horizon of about 5.4 s (scenarios/paper1-discrete*, tests/scenarios).",
+    "formulas.md item 6 expects no saturation in the full-state paper-2 loop; the reference saturates for 2 "
+    "samples at start-up (||u_eq|| > u0 while the flux builds up from 0.001 Wb; scenarios/paper2-full-state).",
+    "formulas.md item 9 reports about 13 switches for paper 1's continuous law; the sampled hysteresis law gives "
+    "6 sigma transitions (3 active intervals) with the same settling time (1.54 s) and max |u| (0.773 A); the "
+    "count of 13 presumably uses another convention (e.g. sign changes of s).",
+    "Issue 8 states the S-lemma certificate as M + tau (S^T S - Delta) <= 0; for the cone (S x)^2 <= x^T Delta x "
+    "the valid certificate is M - tau (S^T S - Delta) <= 0, tau >= 0 (proofs/docs; the kernel checks this one).",
+};
+
 std::string fmt_double(double v) {
   std::ostringstream s;
   s.precision(4);
@@ -257,6 +271,8 @@ int run_evidence(const EvidenceOptions& options) {
      << designs.markdown() << "\nFull records: `designs/`. Deployment gains (rounded once from the reference): `gains/`.\n\n"
      << "## Errata of the papers (formulas.md)\n\n";
   for (const char* e : kErrata) md << "- " << e << "\n";
+  md << "\n## Findings against formulas.md (measured by this tool)\n\n";
+  for (const char* f : kSpecFindings) md << "- " << f << "\n";
   md << "\n## Certificates of the deployed gains (exact rational arithmetic)\n\n" << certificates.markdown()
      << "\nEach certificate (`certificates/`) carries its exact inputs and was re-checked by the kernel from "
         "the JSON alone (`imsmc prove --recheck FILE`). Paper 1's own continuous configuration is refuted on "
@@ -277,6 +293,8 @@ int run_evidence(const EvidenceOptions& options) {
        << "<h1>imsmc evidence bundle</h1>\n<p>Tool: imsmc " << tool_version() << ". Campaign seed " << options.seed
        << ", " << cases << " cases per core.</p>\n<h2>Designs</h2>\n" << designs.html() << "<h2>Errata</h2>\n<ul>\n";
   for (const char* e : kErrata) html << "<li>" << html_escape(e) << "</li>\n";
+  html << "</ul>\n<h2>Findings against formulas.md</h2>\n<ul>\n";
+  for (const char* f : kSpecFindings) html << "<li>" << html_escape(f) << "</li>\n";
   html << "</ul>\n<h2>Certificates</h2>\n" << certificates.html() << "<h2>Differential campaign</h2>\n"
        << table.html() << "<h2>Scenarios (reference controller)</h2>\n" << scenarios.html();
   for (const auto& [name, pngs] : figures) {
