@@ -179,13 +179,7 @@ class BlockControlBinding final : public CoreBinding {
     bool ok = out.status == production::Status::kOk || out.status == production::Status::kSaturated;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
-    if (!ok) {
-      v.verdict = Verdict::kMismatch;
-    } else if (decision.near_boundary()) {
-      v.verdict = Verdict::kBoundary;
-    } else {
-      v.verdict = prod_sat == ref_sat ? Verdict::kMatch : Verdict::kMismatch;
-    }
+    v.verdict = classify(ok, decision.near_boundary(), prod_sat == ref_sat);
     v.detail = [in, im_hat, observer, checks, decision, prod_sat, ref_sat, status = out.status] {
       return Json{{"mode", observer ? "observer" : "full_state"},
                   {"omega", reference::to_hex(in.omega)},
@@ -303,7 +297,7 @@ class FluxLoadObserverBinding final : public CoreBinding {
     bool ok = true;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
-    v.verdict = ok ? Verdict::kMatch : Verdict::kMismatch;
+    v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
     v.detail = [omega, i_a, i_b, est, checks] {
       return Json{{"omega", reference::to_hex(omega)},
                   {"i", hex_list<F>({i_a, i_b})},
@@ -365,7 +359,7 @@ class MotorDiscreteBinding final : public CoreBinding {
     bool ok = true;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
-    v.verdict = ok ? Verdict::kMatch : Verdict::kMismatch;
+    v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
     v.detail = [x, ua, ub, load, checks] {
       return Json{{"x", hex_list<F>({x.omega, x.psi_alpha, x.psi_beta, x.i_alpha, x.i_beta, x.theta})},
                   {"u", hex_list<F>({ua, ub})},
