@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# run_consumer.sh BUILD_DIR CONSUMER_SRC WORK_DIR CXX: install, then build and run the consumer.
+# run_consumer.sh BUILD_DIR CONSUMER_SRC WORK_DIR CXX [CXX_FLAGS [LINKER_FLAGS]]: install, then
+# build and run the consumer with the given compiler and flags.
 set -euo pipefail
-build_dir=$1 consumer_src=$2 work=$3 cxx=$4
+build_dir=$1 consumer_src=$2 work=$3 cxx=$4 cxx_flags=${5:-} linker_flags=${6:-}
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$consumer_src" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
-      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
+      -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_EXE_LINKER_FLAGS="$linker_flags" > "$work/configure.log"
 cmake --build "$work/build" -j2 > "$work/build.log"
 "$work/build/consumer"
