@@ -31,7 +31,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     file(COPY "${_quadmath_dir}/quadmath.h" "${_quadmath_dir}/quadmath_weak.h"
          DESTINATION "${CMAKE_BINARY_DIR}/quadmath-include")
     target_include_directories(imsmc_reference SYSTEM PUBLIC
-      $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/quadmath-include>)
+      $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/quadmath-include>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/imsmc/quadmath-include>)
+    # A clang consumer of the installed tree needs them as much as this build does.
+    install(FILES "${CMAKE_BINARY_DIR}/quadmath-include/quadmath.h" "${CMAKE_BINARY_DIR}/quadmath-include/quadmath_weak.h"
+            DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/imsmc/quadmath-include)
     message(STATUS "clang: quadmath.h taken from ${_quadmath_dir}")
   endif()
 endif()
