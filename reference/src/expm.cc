@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "imsmc/reference/errors.hpp"
+#include "matrix_norms.hpp"
 #include "imsmc/reference/specs.hpp"
 
 namespace imsmc::reference {
@@ -83,20 +84,6 @@ Mat<T> taylor_expm1(const Mat<T>& X, int m) {
   return p;
 }
 
-template <typename T>
-T norm1(const Mat<T>& X) {
-  T best(0);
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    T col(0);
-    for (Eigen::Index i = 0; i < X.rows(); ++i) {
-      using std::abs;
-      col += abs(X(i, j));
-    }
-    if (col > best) best = col;
-  }
-  return best;
-}
-
 }  // namespace
 
 template <typename T>
@@ -104,7 +91,7 @@ Mat<T> expm1(const Mat<T>& X) {
   check_square(X, "A");
   check_finite(X, "A");
   const Eigen::Index n = X.rows();
-  const T norm = norm1(X);
+  const T norm = internal::norm1(X);
   if (norm == 0) return Mat<T>::Zero(n, n);
   int exponent = 0;
   using std::frexp;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "imsmc/reference/errors.hpp"
+#include "matrix_norms.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/riccati.hpp"
 #include "imsmc/reference/specs.hpp"
@@ -23,20 +24,6 @@ namespace internal {
 inline constexpr int kMaxSignIterations = 100;
 inline constexpr int kMaxDoublingIterations = 100;
 inline constexpr int kMaxNewtonSteps = 12;
-
-template <typename T>
-T norm1(const Mat<T>& X) {
-  T best(0);
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    T col(0);
-    for (Eigen::Index i = 0; i < X.rows(); ++i) {
-      using std::abs;
-      col += abs(X(i, j));
-    }
-    if (col > best) best = col;
-  }
-  return best;
-}
 
 template <typename T>
 bool all_finite(const Mat<T>& X) {
