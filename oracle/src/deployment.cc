@@ -2,6 +2,9 @@
 #include "imsmc/oracle/deployment.hpp"
 
 #include <algorithm>
+#include <array>
+#include <type_traits>
+#include <utility>
 #include <cctype>
 #include <sstream>
 
@@ -297,64 +300,63 @@ production::PrSectorContinuousGains<F, N> continuous_sector_gains(const GainsRec
   return g;
 }
 
+// The scalar members of a Gains type, by the record field that feeds each: one table per type,
+// applied by assign_scalars (every listed field must be in the record; @throws InputError
+// naming a missing one).
+template <typename G>
+struct ScalarMember {
+  const char* name;
+  typename std::remove_reference_t<decltype(std::declval<G&>().T_over_J)> G::*member;
+};
+
+template <typename F, typename G, std::size_t K>
+void assign_scalars(G& g, const GainsRecord& r, const std::array<ScalarMember<G>, K>& members) {
+  for (const auto& m : members) g.*(m.member) = rounded<F>(r.field(m.name));
+}
+
 template <typename F>
 production::BlockControlGains<F> block_control_gains(const GainsRecord& r) {
-  production::BlockControlGains<F> g{};
-  g.T_s = rounded<F>(r.field("T_s"));
-  g.a = rounded<F>(r.field("a"));
-  g.a2 = rounded<F>(r.field("a2"));
-  g.c1 = rounded<F>(r.field("c1"));
-  g.inv_c1 = rounded<F>(r.field("inv_c1"));
-  g.inv_c2 = rounded<F>(r.field("inv_c2"));
-  g.T_over_J = rounded<F>(r.field("T_over_J"));
-  g.c_theta = rounded<F>(r.field("c_theta"));
-  g.c_load_theta = rounded<F>(r.field("c_load_theta"));
-  g.np = rounded<F>(r.field("np"));
-  g.npT = rounded<F>(r.field("npT"));
-  g.m_i = rounded<F>(r.field("m_i"));
-  g.m2 = rounded<F>(r.field("m2"));
-  g.phi_ii = rounded<F>(r.field("phi_ii"));
-  g.phi_ipsi = rounded<F>(r.field("phi_ipsi"));
-  g.phi_wpsi = rounded<F>(r.field("phi_wpsi"));
-  g.sigma_over_T = rounded<F>(r.field("sigma_over_T"));
-  g.k1 = rounded<F>(r.field("k1"));
-  g.k2 = rounded<F>(r.field("k2"));
-  g.u0 = rounded<F>(r.field("u0"));
-  g.u0_sq = rounded<F>(r.field("u0_sq"));
-  g.g = rounded<F>(r.field("g"));
-  g.psi2_min = rounded<F>(r.field("psi2_min"));
+  using G = production::BlockControlGains<F>;
+  static constexpr std::array<ScalarMember<G>, 23> kMembers{{
+      {"T_s", &G::T_s},          {"a", &G::a},               {"a2", &G::a2},
+      {"c1", &G::c1},            {"inv_c1", &G::inv_c1},     {"inv_c2", &G::inv_c2},
+      {"T_over_J", &G::T_over_J}, {"c_theta", &G::c_theta},  {"c_load_theta", &G::c_load_theta},
+      {"np", &G::np},            {"npT", &G::npT},           {"m_i", &G::m_i},
+      {"m2", &G::m2},            {"phi_ii", &G::phi_ii},     {"phi_ipsi", &G::phi_ipsi},
+      {"phi_wpsi", &G::phi_wpsi}, {"sigma_over_T", &G::sigma_over_T}, {"k1", &G::k1},
+      {"k2", &G::k2},            {"u0", &G::u0},             {"u0_sq", &G::u0_sq},
+      {"g", &G::g},              {"psi2_min", &G::psi2_min}}};
+  G g{};
+  assign_scalars<F>(g, r, kMembers);
   g.mode = r.mode == "kObserver" ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
   return g;
 }
 
 template <typename F>
 production::FluxLoadObserverGains<F> flux_load_observer_gains(const GainsRecord& r) {
-  production::FluxLoadObserverGains<F> g{};
-  g.c1 = rounded<F>(r.field("c1"));
-  g.T_over_J = rounded<F>(r.field("T_over_J"));
-  g.l1 = rounded<F>(r.field("l1"));
-  g.l2 = rounded<F>(r.field("l2"));
-  g.a = rounded<F>(r.field("a"));
-  g.m_i = rounded<F>(r.field("m_i"));
-  g.npT = rounded<F>(r.field("npT"));
+  using G = production::FluxLoadObserverGains<F>;
+  static constexpr std::array<ScalarMember<G>, 7> kMembers{{{"c1", &G::c1},
+                                                            {"T_over_J", &G::T_over_J},
+                                                            {"l1", &G::l1},
+                                                            {"l2", &G::l2},
+                                                            {"a", &G::a},
+                                                            {"m_i", &G::m_i},
+                                                            {"npT", &G::npT}}};
+  G g{};
+  assign_scalars<F>(g, r, kMembers);
   return g;
 }
 
 template <typename F>
 production::MotorDiscreteGains<F> motor_discrete_gains(const GainsRecord& r) {
-  production::MotorDiscreteGains<F> g{};
-  g.T_s = rounded<F>(r.field("T_s"));
-  g.c1 = rounded<F>(r.field("c1"));
-  g.T_over_J = rounded<F>(r.field("T_over_J"));
-  g.c_theta = rounded<F>(r.field("c_theta"));
-  g.c_load_theta = rounded<F>(r.field("c_load_theta"));
-  g.np = rounded<F>(r.field("np"));
-  g.a = rounded<F>(r.field("a"));
-  g.m_i = rounded<F>(r.field("m_i"));
-  g.phi_ii = rounded<F>(r.field("phi_ii"));
-  g.phi_ipsi = rounded<F>(r.field("phi_ipsi"));
-  g.phi_wpsi = rounded<F>(r.field("phi_wpsi"));
-  g.T_over_sigma = rounded<F>(r.field("T_over_sigma"));
+  using G = production::MotorDiscreteGains<F>;
+  static constexpr std::array<ScalarMember<G>, 12> kMembers{{
+      {"T_s", &G::T_s},          {"c1", &G::c1},         {"T_over_J", &G::T_over_J},
+      {"c_theta", &G::c_theta},  {"c_load_theta", &G::c_load_theta}, {"np", &G::np},
+      {"a", &G::a},              {"m_i", &G::m_i},       {"phi_ii", &G::phi_ii},
+      {"phi_ipsi", &G::phi_ipsi}, {"phi_wpsi", &G::phi_wpsi}, {"T_over_sigma", &G::T_over_sigma}}};
+  G g{};
+  assign_scalars<F>(g, r, kMembers);
   return g;
 }
 
