@@ -25,6 +25,7 @@
 #endif
 
 #include "alloc_counter.hpp"
+#include "step_bench.hpp"
 #include "bench_inputs.hpp"
 #include "baseline_eigen_dynamic.hpp"
 #include "imsmc/production.hpp"
@@ -252,19 +253,6 @@ struct MotorBase {
 };
 
 // ---- step/<core>/<impl> ----------------------------------------------------------------------
-template <typename Adapter>
-void bm_step(benchmark::State& state) {
-  Adapter a;
-  const auto inputs = Adapter::inputs();
-  std::size_t k = 0;
-  imsmc::bench::AllocationScope allocations;
-  for (auto _ : state) {
-    auto out = a.step(inputs[k]);
-    benchmark::DoNotOptimize(out);
-    k = (k + 1) & (kInputs - 1);
-  }
-  state.counters["allocs_per_step"] = allocations.per_step(static_cast<long long>(state.iterations()));
-}
 
 // ---- latency/<core>/<impl>: 10^6 consecutive closed-loop steps -------------------------------
 constexpr int kLatencySteps = 1000000;
@@ -447,7 +435,7 @@ void latency_paper2_base(benchmark::State& state, int which) {
 
 }  // namespace
 
-#define IMSMC_STEP_BENCH(core, impl, Adapter) BENCHMARK(bm_step<Adapter>)->Name("step/" core "/" impl)
+#define IMSMC_STEP_BENCH(core, impl, Adapter) BENCHMARK(imsmc::bench::bm_step<Adapter>)->Name("step/" core "/" impl)
 IMSMC_STEP_BENCH("pr_sector_discrete", "production_float", DiscreteProd<float>);
 IMSMC_STEP_BENCH("pr_sector_discrete", "production_double", DiscreteProd<double>);
 IMSMC_STEP_BENCH("pr_sector_discrete", "baseline_eigen_dynamic", DiscreteBase);

@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include "alloc_counter.hpp"
+#include "step_bench.hpp"
 #include "bench_inputs.hpp"
 
 #include <cstddef>
@@ -121,9 +122,19 @@ struct BlockRef {
     }
     return v;
   }
-  auto step(Input& in) {
-    in.in.Im_hat = Im_hat;
-    auto out = ref::block_control_step(spec, constants, in.in, in.refs);
+  // The prepared inputs stay untouched: each step copies its input into `work`, whose vectors
+  // already have their size (Eigen then reuses the storage: no allocation in the timed loop),
+  // and sets the carried Im_hat.
+  ref::BlockControlInput<T> work = [] {
+    ref::BlockControlInput<T> w;
+    w.psi.resize(2);
+    w.i.resize(2);
+    return w;
+  }();
+  auto step(const Input& in) {
+    work = in.in;
+    work.Im_hat = Im_hat;
+    auto out = ref::block_control_step(spec, constants, work, in.refs);
     Im_hat = out.Im_hat_next;
     return out;
   }
@@ -175,25 +186,12 @@ struct MotorRef {
   auto step(const Input& in) { return ref::paper2_discrete_step(motor, Ts, in.x, in.u, in.TL); }
 };
 
-template <typename Adapter>
-void bm_reference_step(benchmark::State& state) {
-  Adapter a;
-  auto inputs = Adapter::inputs();
-  std::size_t k = 0;
-  imsmc::bench::AllocationScope allocations;
-  for (auto _ : state) {
-    auto out = a.step(inputs[k]);
-    benchmark::DoNotOptimize(out);
-    k = (k + 1) & (kInputs - 1);
-  }
-  state.counters["allocs_per_step"] = allocations.per_step(static_cast<long long>(state.iterations()));
-}
 
 }  // namespace
 
 #define IMSMC_REF_BENCH(core, Adapter)                                                           \
-  BENCHMARK(bm_reference_step<Adapter<ref::Float128>>)->Name("step/" core "/reference_float128"); \
-  BENCHMARK(bm_reference_step<Adapter<ref::Mp50>>)->Name("step/" core "/reference_mp50")
+  BENCHMARK(imsmc::bench::bm_step<Adapter<ref::Float128>>)->Name("step/" core "/reference_float128"); \
+  BENCHMARK(imsmc::bench::bm_step<Adapter<ref::Mp50>>)->Name("step/" core "/reference_mp50")
 IMSMC_REF_BENCH("pr_sector_discrete", DiscreteRef);
 IMSMC_REF_BENCH("pr_sector_continuous", ContinuousRef);
 IMSMC_REF_BENCH("block_control", BlockRef);

@@ -10,16 +10,13 @@
 #include <cmath>
 #include <limits>
 
+#include "campaign_util.hpp"
 #include "imsmc/oracle/diff_paper2.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
-CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed, Shard shard = {}) {
-  std::vector<std::unique_ptr<CoreBinding>> list;
-  list.push_back(std::move(b));
-  return run_campaign(list, "all", cases, seed, shard, 2, {});
-}
+using test::campaign;
 
 template <typename F>
 double unit_roundoff() {
@@ -80,13 +77,8 @@ TEST_P(Paper2ClosedLoop, AWrongProductionIsCaughtInTheLoop) {
 
 TEST_P(Paper2ClosedLoop, ShardsMergeToTheUnshardedRun) {
   const auto [observer, single] = GetParam();
-  const Json whole = campaign(make_closed_loop_block_control_binding(observer, single), 1500, 8).to_json();
-  std::vector<CampaignSummary> parts;
-  for (std::uint64_t k = 0; k < 3; ++k) {
-    parts.push_back(CampaignSummary::from_json(
-        campaign(make_closed_loop_block_control_binding(observer, single), 1500, 8, Shard{k, 3}).to_json(), "p"));
-  }
-  EXPECT_EQ(merge_summaries(parts).to_json()["results"], whole["results"]);
+  test::expect_shards_merge_to_the_whole([&] { return make_closed_loop_block_control_binding(observer, single); },
+                                         1500, 8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Paper2ClosedLoop, ::testing::Combine(::testing::Bool(), ::testing::Bool()),

@@ -7,16 +7,13 @@
 
 #include <limits>
 
+#include "campaign_util.hpp"
 #include "imsmc/oracle/diff.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
-CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed, Shard shard = {}) {
-  std::vector<std::unique_ptr<CoreBinding>> list;
-  list.push_back(std::move(b));
-  return run_campaign(list, "all", cases, seed, shard, 2, {});
-}
+using test::campaign;
 
 class ClosedLoop : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
 
@@ -67,13 +64,7 @@ TEST_P(ClosedLoop, AWrongProductionIsCaughtInTheLoop) {
 
 TEST_P(ClosedLoop, ShardsMergeToTheUnshardedRun) {
   const auto [discrete, single] = GetParam();
-  const Json whole = campaign(make_closed_loop_sector_binding(discrete, single), 3000, 8).to_json();
-  std::vector<CampaignSummary> parts;
-  for (std::uint64_t k = 0; k < 3; ++k) {
-    parts.push_back(CampaignSummary::from_json(
-        campaign(make_closed_loop_sector_binding(discrete, single), 3000, 8, Shard{k, 3}).to_json(), "p"));
-  }
-  EXPECT_EQ(merge_summaries(parts).to_json()["results"], whole["results"]);
+  test::expect_shards_merge_to_the_whole([&] { return make_closed_loop_sector_binding(discrete, single); }, 3000, 8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, ClosedLoop, ::testing::Combine(::testing::Bool(), ::testing::Bool()),

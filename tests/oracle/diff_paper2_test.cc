@@ -6,16 +6,13 @@
 // expectations are properties, not pasted values.
 #include <gtest/gtest.h>
 
+#include "campaign_util.hpp"
 #include "imsmc/oracle/diff_paper2.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
-CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed) {
-  std::vector<std::unique_ptr<CoreBinding>> list;
-  list.push_back(std::move(b));
-  return run_campaign(list, "all", cases, seed, Shard{0, 1}, 2, {});
-}
+using test::campaign;
 
 enum class Core { kBlockControl, kObserver, kMotor };
 

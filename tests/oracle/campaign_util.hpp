@@ -1,0 +1,37 @@
+// Helpers of the campaign tests: run one binding, and check that shards merge to the whole.
+#ifndef IMSMC_TESTS_ORACLE_CAMPAIGN_UTIL_HPP
+#define IMSMC_TESTS_ORACLE_CAMPAIGN_UTIL_HPP
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "imsmc/oracle/diff.hpp"
+
+namespace imsmc::oracle::test {
+
+/// A campaign of one binding on two threads.
+inline CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed,
+                                Shard shard = {}) {
+  std::vector<std::unique_ptr<CoreBinding>> list;
+  list.push_back(std::move(b));
+  return run_campaign(list, "all", cases, seed, shard, 2, {});
+}
+
+/// `shards` shard summaries, each round-tripped through JSON as jobs on other machines would
+/// hand them over, merge to exactly the unsharded summary.
+inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr<CoreBinding>()>& make,
+                                             std::uint64_t cases, std::uint64_t seed, std::uint64_t shards = 3) {
+  const Json whole = campaign(make(), cases, seed).to_json();
+  std::vector<CampaignSummary> parts;
+  for (std::uint64_t k = 0; k < shards; ++k) {
+    parts.push_back(CampaignSummary::from_json(campaign(make(), cases, seed, Shard{k, shards}).to_json(), "p"));
+  }
+  EXPECT_EQ(merge_summaries(parts).to_json()["results"], whole["results"]);
+}
+
+}  // namespace imsmc::oracle::test
+
+#endif  // IMSMC_TESTS_ORACLE_CAMPAIGN_UTIL_HPP
