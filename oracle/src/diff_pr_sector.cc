@@ -15,6 +15,7 @@
 // e_s + alpha e_d + gamma_2 alpha delta. A margin within its sensitivity makes the sample a
 // `boundary` sample: the production may take either branch; its output is then checked against
 // the reference output of the branch it took.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -344,7 +345,9 @@ class ClosedLoopSectorBinding final : public CoreBinding {
     reference::Vec<Ref> x_prod(2), x_ref(2);
     x_prod << Ref(rng.uniform(-std::numbers::pi, std::numbers::pi)), Ref(rng.uniform(-1.0, 1.0));
     x_ref = x_prod;
-    const double scale = std::max(std::fabs(static_cast<double>(x_prod(0))), std::fabs(static_cast<double>(x_prod(1))));
+    // Separation relative to the initial |x|_inf, floored at 1e-3 (rad, rad/s) so that a start
+    // next to the origin does not turn a rounding-level distance into a large ratio.
+    const double scale = std::max({std::fabs(static_cast<double>(x_prod(0))), std::fabs(static_cast<double>(x_prod(1))), 1e-3});
     TrajectoryJudge judge(hex_state(std::array<double, kN>{static_cast<double>(x_prod(0)), static_cast<double>(x_prod(1))}));
     typename OneStep::Law law(one_step_.gains());
     int sigma_ref = 0;

@@ -75,8 +75,9 @@ std::uint64_t cases_for(std::uint64_t cases, std::uint64_t samples_per_case);
 /// production and reference trajectories into one case verdict: mismatch if any sample
 /// mismatches, else boundary if any sample is a boundary sample, else match. Counts
 /// `samples`, `samples_match`, `samples_boundary`, `samples_mismatch`, `decision_divergences`;
-/// maxima `free_run_max_separation` (the largest |x_production - x_reference|_inf relative to
-/// the initial |x|_inf over the horizon) and `free_run_max_separation_same_decisions` (the same
+/// maxima `free_run_max_separation` (the largest distance between the two states over the
+/// horizon, in the state scale the binding states: paper 1 the initial |x|_inf floored at 1e-3,
+/// paper 2 per-component scales) and `free_run_max_separation_same_decisions` (the same
 /// before the loops' decisions first differ: the part that is rounding carried by the loop).
 class TrajectoryJudge {
  public:
