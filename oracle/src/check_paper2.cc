@@ -85,18 +85,11 @@ void check_block_control(const Json& spec_json, const std::string& path, Paper2T
     p.psi_r = {val("psi_r0"), val("psi_r1"), val("psi_r2")};
     (void)trace_value<F>(t, row, col("theta"));  // validated; the law does not use the angle
     const F ua = trace_value<F>(t, row, col("u_alpha")), ub = trace_value<F>(t, row, col("u_beta"));
-    reference::BlockControlInput<Ref> x;
-    x.omega = p.omega;
-    x.psi << p.psi_alpha, p.psi_beta;
-    x.i << p.i_alpha, p.i_beta;
-    x.TL = p.TL;
-    x.Im_hat = p.im_hat;
-    const reference::BlockControlRefs<Ref> refs{p.omega_r, p.psi_r};
     // |Psi_k| = 0 or a predicted |Psi_{k+1}| = 0 is where the law is undefined: the reference
     // throws InputError("singular_flux"); name the row.
     reference::BlockControlStep<Ref> r;
     try {
-      r = reference::block_control_step(spec, constants, x, refs);
+      r = reference_block_control_step(spec, constants, p);
     } catch (const InputError& e) {
       throw InputError("singular_flux", t.field(row, col("psi_alpha")), e.what());
     }

@@ -59,13 +59,6 @@ Paper2Coefficients coefficients_of(const std::vector<GainsRecord>& rec) {
 }
 
 template <typename F>
-F nudge(F x, int k) {
-  for (int i = 0; i < k; ++i) x = std::nextafter(x, std::numeric_limits<F>::infinity());
-  for (int i = 0; i > k; --i) x = std::nextafter(x, -std::numeric_limits<F>::infinity());
-  return x;
-}
-
-template <typename F>
 const char* scalar_name() {
   return std::is_same_v<F, float> ? "float" : "double";
 }
@@ -112,9 +105,9 @@ class BlockControlBinding final : public CoreBinding {
     const auto records = paper2_records();
     coef_ = coefficients_of(records);
     gains_ = block_control_gains<F>(records[0]);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kInvC1) gains_.inv_c1 = nudge(gains_.inv_c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge(gains_.a, perturb);
+    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
+    if (which == Paper2Perturbation::kInvC1) gains_.inv_c1 = nudge_ulps(gains_.inv_c1, perturb);
+    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
     spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
     constants_ = reference::paper2_constants(spec_.motor, spec_.T_s);
   }
@@ -210,14 +203,7 @@ class BlockControlBinding final : public CoreBinding {
   reference::BlockControlStep<Ref> reference_step(const budget::BlockControlPoint& p, bool observer) const {
     reference::BlockControlSpec<Ref> spec = spec_;
     spec.mode = observer ? reference::BlockControlMode::kObserver : reference::BlockControlMode::kFullState;
-    reference::BlockControlInput<Ref> x;
-    x.omega = p.omega;
-    x.psi << p.psi_alpha, p.psi_beta;
-    x.i << p.i_alpha, p.i_beta;
-    x.TL = p.TL;
-    x.Im_hat = p.im_hat;
-    reference::BlockControlRefs<Ref> r{p.omega_r, p.psi_r};
-    return reference::block_control_step(spec, constants_, x, r);
+    return reference_block_control_step(spec, constants_, p);
   }
 
   // u_eq is affine in omega_r[2] (it enters x2d_{k+1} linearly through vb0): u_eq(t) = A + t B
@@ -237,7 +223,7 @@ class BlockControlBinding final : public CoreBinding {
     const Ref t = abs(root_a) < abs(root_b) ? root_a : root_b;
     F wr2 = static_cast<F>(static_cast<double>(Ref(in.omega_r[2]) + t));
     const int off = static_cast<int>(rng.below(7)) - 3;
-    in.omega_r[2] = nudge(wr2, off);
+    in.omega_r[2] = nudge_ulps(wr2, off);
   }
 
   Paper2Coefficients coef_;
@@ -254,8 +240,8 @@ class FluxLoadObserverBinding final : public CoreBinding {
     const auto records = paper2_records();
     coef_ = coefficients_of(records);
     gains_ = flux_load_observer_gains<F>(records[1]);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge(gains_.a, perturb);
+    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
+    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
     spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
     constants_ = reference::paper2_constants(spec_.motor, spec_.T_s);
   }
@@ -324,8 +310,8 @@ class MotorDiscreteBinding final : public CoreBinding {
     const auto records = paper2_records();
     coef_ = coefficients_of(records);
     gains_ = motor_discrete_gains<F>(records[2]);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge(gains_.a, perturb);
+    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
+    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
     spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
   }
   std::string core() const override { return "motor_discrete"; }
@@ -534,6 +520,18 @@ class ClosedLoopBlockControlBinding final : public CoreBinding {
 };
 
 }  // namespace
+
+reference::BlockControlStep<Ref> reference_block_control_step(const reference::BlockControlSpec<Ref>& spec,
+                                                              const reference::Paper2Constants<Ref>& constants,
+                                                              const budget::BlockControlPoint& p) {
+  reference::BlockControlInput<Ref> x;
+  x.omega = p.omega;
+  x.psi << p.psi_alpha, p.psi_beta;
+  x.i << p.i_alpha, p.i_beta;
+  x.TL = p.TL;
+  x.Im_hat = p.im_hat;
+  return reference::block_control_step(spec, constants, x, reference::BlockControlRefs<Ref>{p.omega_r, p.psi_r});
+}
 
 budget::Paper2Coefficients paper2_coefficients(const Json& spec) {
   reference::ScopedDigits digits(50);

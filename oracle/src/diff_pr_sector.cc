@@ -114,24 +114,16 @@ SectorBounds<F> sector_bounds(const reference::RowVec<Ref>& S, const reference::
   return b;
 }
 
-// Moves x by k ulps (k may be negative); 0 leaves it.
-template <typename F>
-F nudge(F x, int k) {
-  for (int i = 0; i < k; ++i) x = std::nextafter(x, std::numeric_limits<F>::infinity());
-  for (int i = 0; i > k; --i) x = std::nextafter(x, -std::numeric_limits<F>::infinity());
-  return x;
-}
-
 template <typename F>
 class DiscreteSectorBinding final : public CoreBinding {
  public:
   explicit DiscreteSectorBinding(int perturb = 0) {
     gains_ = discrete_sector_gains<F, kN>(records_at_50_digits(kPaper1DiscreteSpec)[0]);
     for (std::size_t i = 0; i < kN; ++i) {
-      gains_.S_d[i] = nudge(gains_.S_d[i], perturb);
-      gains_.F[i] = nudge(gains_.F[i], perturb);
+      gains_.S_d[i] = nudge_ulps(gains_.S_d[i], perturb);
+      gains_.F[i] = nudge_ulps(gains_.F[i], perturb);
     }
-    gains_.kd_over_abs_sg = nudge(gains_.kd_over_abs_sg, perturb);
+    gains_.kd_over_abs_sg = nudge_ulps(gains_.kd_over_abs_sg, perturb);
     design_ = reference::design_discrete_sector(
         read_discrete_sector_spec<Ref>(parse_json_exact(kPaper1DiscreteSpec)));
     F_exact_ = design_.S * design_.Phi / design_.SGamma;
@@ -216,8 +208,8 @@ class ContinuousSectorBinding final : public CoreBinding {
   explicit ContinuousSectorBinding(int perturb = 0) {
     gains_ = continuous_sector_gains<F, kN>(records_at_50_digits(kPaper1ContinuousCertifiedSpec)[0]);
     for (std::size_t i = 0; i < kN; ++i) {
-      gains_.S[i] = nudge(gains_.S[i], perturb);
-      gains_.G[i] = nudge(gains_.G[i], perturb);
+      gains_.S[i] = nudge_ulps(gains_.S[i], perturb);
+      gains_.G[i] = nudge_ulps(gains_.G[i], perturb);
     }
     design_ = reference::design_continuous_sector(
         read_continuous_sector_spec<Ref>(parse_json_exact(kPaper1ContinuousCertifiedSpec)));

@@ -39,6 +39,15 @@ Ref ulp_of(const Ref& y) {
   return ldexp(Ref(1), e - p + 1);
 }
 
+/// x moved by k ulps of F (k < 0 moves down; 0 leaves it): the deliberately wrong productions of
+/// the campaign tests and the boundary probes.
+template <typename F>
+F nudge_ulps(F x, int k) {
+  for (int i = 0; i < k; ++i) x = std::nextafter(x, std::numeric_limits<F>::infinity());
+  for (int i = 0; i > k; --i) x = std::nextafter(x, -std::numeric_limits<F>::infinity());
+  return x;
+}
+
 /// Unit roundoff of F (2^-p).
 template <typename F>
 constexpr double unit_roundoff_of() {

@@ -7,8 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include "imsmc/oracle/compare.hpp"
 #include "imsmc/oracle/diff.hpp"
 #include "imsmc/oracle/paper2_budget.hpp"
+#include "imsmc/reference/block_control.hpp"
 
 namespace imsmc::oracle {
 
@@ -43,6 +45,13 @@ void add_paper2_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings);
 /// Exact (Float128) paper-2 coefficients of the built-in reference design kPaper2BlockControlSpec
 /// (deployment records at 50 digits).
 const budget::Paper2Coefficients& paper2_reference_coefficients();
+
+/// The reference block-control step (at the spec's mode) at the inputs of a budget point: the
+/// one conversion of campaign and trace-check inputs to the reference's types.
+/// @throws InputError("singular_flux", ...) where the law is undefined (|Psi| = 0).
+reference::BlockControlStep<Ref> reference_block_control_step(const reference::BlockControlSpec<Ref>& spec,
+                                                              const reference::Paper2Constants<Ref>& constants,
+                                                              const budget::BlockControlPoint& p);
 
 /// Exact (Float128) paper-2 coefficients of a block_control spec (deployment records at 50 digits).
 /// @throws InputError naming the invalid spec field.
