@@ -8,6 +8,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <limits>
 
@@ -169,6 +170,37 @@ void saturation_property() {
 RC_GTEST_PROP(BlockControlProp, VoltageWithinU0Double, ()) { saturation_property<double>(); }
 RC_GTEST_PROP(BlockControlProp, VoltageWithinU0Float, ()) { saturation_property<float>(); }
 
+/// The deferred finiteness test (block_control.hpp): any sample with a non-finite input, in any
+/// field and whatever the other inputs (tiny flux, huge demands, Im_hat), is reported as
+/// kNonFiniteInput with the safe output, and Im_hat does not move.
+template <typename T>
+void non_finite_input_property() {
+  BlockControl<T> core(paper_gains<T>(*rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver
+                                                                   : BlockControlMode::kFullState));
+  const T im_hat = T(*imsmc::test::gen_real(0, 50));
+  core.set_im_hat(im_hat);
+  const double flux = *rc::gen::element(1e-7, 1e-3, 1.0);  // includes |Psi|^2 below psi2_min
+  const double big = *rc::gen::element(10.0, 1e30);
+  BlockControlInput<T> in{T(*imsmc::test::gen_real(-200, 200)), T(*imsmc::test::gen_real(-big, big)),
+                          T(*imsmc::test::gen_real(-big, big)), T(*imsmc::test::gen_real(-flux, flux)),
+                          T(*imsmc::test::gen_real(-flux, flux)), T(*imsmc::test::gen_real(-5, 5)),
+                          {T(*imsmc::test::gen_real(-big, big)), T(*imsmc::test::gen_real(-big, big)),
+                           T(*imsmc::test::gen_real(-big, big))},
+                          {T(*imsmc::test::gen_real(0, 1)), T(*imsmc::test::gen_real(0, 1)),
+                           T(*imsmc::test::gen_real(0, 1))}};
+  T* slots[12] = {&in.omega, &in.i_alpha, &in.i_beta, &in.psi_alpha, &in.psi_beta, &in.TL,
+                  &in.omega_r[0], &in.omega_r[1], &in.omega_r[2], &in.psi_r[0], &in.psi_r[1], &in.psi_r[2]};
+  const int field = *rc::gen::inRange(0, 12);
+  *slots[field] = *rc::gen::element(std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity(),
+                                    -std::numeric_limits<T>::infinity());
+  const auto out = core.step(in);
+  RC_ASSERT(out.status == Status::kNonFiniteInput);
+  RC_ASSERT(out.u[0] == T(0) && out.u[1] == T(0) && out.u_eq[0] == T(0) && out.S[0] == T(0));
+  RC_ASSERT(out.Im_hat_next == im_hat && core.im_hat() == im_hat);
+}
+RC_GTEST_PROP(BlockControlProp, NonFiniteInputIsNamedDouble, ()) { non_finite_input_property<double>(); }
+RC_GTEST_PROP(BlockControlProp, NonFiniteInputIsNamedFloat, ()) { non_finite_input_property<float>(); }
+
 /// Im_hat error e_k = |i| - Im_hat_k obeys e_{k+1} = (1-g) e_k (item 6). With g = 1/2 or 3/2,
 /// |i| = 5 (i = (3, 4), sqrt(25) exact) and Im_hat_0 = 0, every value is a short dyadic
 /// fraction, so the floating-point sequence is exact: e_k = 5 (1-g)^k bit for bit.
@@ -280,15 +312,26 @@ void bad_inputs() {
     EXPECT_EQ(core.im_hat(), T(2)) << "state must not move on a fault";
   };
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
-  // Every one of the 12 scalar inputs, NaN and -Inf.
+  // Every one of the 12 scalar inputs, NaN and +-Inf. They are detected at the fault exits,
+  // after the arithmetic: the status must still name the input, and errno stays untouched.
   for (int field = 0; field < 12; ++field) {
-    for (const T bad : {nan, -inf}) {
+    for (const T bad : {nan, inf, -inf}) {
       BlockControlInput<T> in = good;
       T* slots[12] = {&in.omega, &in.i_alpha, &in.i_beta, &in.psi_alpha, &in.psi_beta, &in.TL,
                       &in.omega_r[0], &in.omega_r[1], &in.omega_r[2], &in.psi_r[0], &in.psi_r[1], &in.psi_r[2]};
       *slots[field] = bad;
+      errno = 0;
       expect_fault(in, Status::kNonFiniteInput);
+      EXPECT_EQ(errno, 0) << "field " << field;
     }
+  }
+  // A non-finite input is named even when it comes with another fault (here |Psi_k| = 0).
+  {
+    BlockControlInput<T> in = good;
+    in.psi_alpha = T(0);
+    in.psi_beta = T(0);
+    in.psi_r[2] = nan;
+    expect_fault(in, Status::kNonFiniteInput);
   }
   // |Psi_k|^2 below psi2_min = 1e-10: Psi = (5e-6, 5e-6) -> 5e-11.
   BlockControlInput<T> in = good;

@@ -64,11 +64,12 @@ class BlockControl {
 
   Output step(const Input& in) noexcept {
     if (gains_status_ != Status::kOk) return safe(gains_status_);
-    if (!internal::all_finite(in.omega, in.i_alpha, in.i_beta, in.psi_alpha, in.psi_beta, in.TL,
-                              in.omega_r[0], in.omega_r[1], in.omega_r[2], in.psi_r[0],
-                              in.psi_r[1], in.psi_r[2])) {
-      return safe(Status::kNonFiniteInput);
-    }
+    // Non-finite inputs are detected at the fault exits below, not up front: every input
+    // reaches a tested quantity (psi, psi psi1, or u_eq, x2d, Im_hat_{k+1}) through +, -, *
+    // and sqrt only, and these map a NaN or +-Inf operand to a NaN or +-Inf result whatever
+    // the other operand is (0 * Inf = NaN); so a finite, accepted sample had finite inputs,
+    // and fault() names a non-finite input before any fault it caused. The one transcendental
+    // on the way, internal::sincos, returns NaN for a non-finite angle without calling libm.
     const Gains& g = gains_;
     const T w = in.omega, ia = in.i_alpha, ib = in.i_beta, pa = in.psi_alpha, pb = in.psi_beta;
 
@@ -99,11 +100,11 @@ class BlockControl {
     //    E(psi) <= gamma_2 psi; E(psi1) <= gamma_2 psi1 + 2 (|qa| E(qa) + |qb| E(qb)).
     const T psi = pa * pa + pb * pb;
     const T psi1 = qa * qa + qb * qb;
-    if (!(psi >= g.psi2_min && psi1 >= g.psi2_min)) return safe(Status::kFluxTooSmall);
+    if (!(psi >= g.psi2_min && psi1 >= g.psi2_min)) return fault(in, Status::kFluxTooSmall);
     // 1/psi and 1/psi1 from ONE division: r = 1/(psi psi1), inv_psi = psi1 r, inv_psi1 = psi r.
     // Relative error gamma_3 each (the computed psi1 cancels exactly in psi1/(psi psi1)).
     const T prod = psi * psi1;
-    if (!(prod <= std::numeric_limits<T>::max())) return safe(Status::kOverflow);
+    if (!(prod <= std::numeric_limits<T>::max())) return fault(in, Status::kOverflow);
     const T r = T(1) / prod;
     const T inv_psi = psi1 * r, inv_psi1 = psi * r;
 
@@ -139,12 +140,13 @@ class BlockControl {
     // 16: saturation u = u0 u_eq/||u_eq||. n2 has relative error gamma_2; the scale
     // u0/sqrt(n2) relative gamma_3 + 1/2 gamma_2, so ||u|| <= u0 (1 + gamma_4) and the
     // direction of u is that of the computed u_eq up to u per component.
-    if (!internal::all_finite(ueq_a, ueq_b, x2d_a, x2d_b, imh_next)) return safe(Status::kOverflow);
+    if (!internal::all_finite(ueq_a, ueq_b, x2d_a, x2d_b, imh_next)) return fault(in, Status::kOverflow);
     const T n2 = ueq_a * ueq_a + ueq_b * ueq_b;
     Output out{{ueq_a, ueq_b}, {ueq_a, ueq_b}, {x2d_a - ia, x2d_b - ib}, imh_next, false, Status::kOk};
     if (n2 > g.u0_sq) {
       // n2 = +Inf (|u_eq| beyond sqrt(max)) falls back to the overflow-free hypot.
-      const T norm = (n2 <= std::numeric_limits<T>::max()) ? std::sqrt(n2) : std::hypot(ueq_a, ueq_b);
+      const T norm = IMSMC_PRODUCTION_LIKELY(n2 <= std::numeric_limits<T>::max()) ? std::sqrt(n2)
+                                                                                  : hypot_cold(ueq_a, ueq_b);
       const T scale = g.u0 / norm;
       out.u = {ueq_a * scale, ueq_b * scale};
       out.saturated = true;
@@ -162,7 +164,19 @@ class BlockControl {
   const Gains& gains() const noexcept { return gains_; }
 
  private:
-  Output safe(Status st) const noexcept {
+  // The fault paths are out of line and cold: the hot path keeps its registers.
+  [[gnu::noinline, gnu::cold]] static T hypot_cold(T a, T b) noexcept { return std::hypot(a, b); }
+
+  /// A fault found on the way; a non-finite input is reported as such, whatever it caused.
+  [[gnu::noinline, gnu::cold]] Output fault(const Input& in, Status st) const noexcept {
+    const bool inputs_finite =
+        internal::all_finite(in.omega, in.i_alpha, in.i_beta, in.psi_alpha, in.psi_beta, in.TL,
+                             in.omega_r[0], in.omega_r[1], in.omega_r[2], in.psi_r[0],
+                             in.psi_r[1], in.psi_r[2]);
+    return safe(inputs_finite ? st : Status::kNonFiniteInput);
+  }
+
+  [[gnu::noinline, gnu::cold]] Output safe(Status st) const noexcept {
     return Output{{T(0), T(0)}, {T(0), T(0)}, {T(0), T(0)}, im_hat_, false, st};
   }
 

@@ -43,14 +43,9 @@ class PrSectorContinuous {
   };
 
   explicit PrSectorContinuous(const Gains& gains) noexcept
-      : gains_(gains), gains_status_(gains.validate()) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < N; ++i) {
-      for (std::size_t j = i; j < N; ++j) {
-        packed_delta_[k++] = (i == j) ? gains_.Delta[i][i] : T(2) * gains_.Delta[i][j];
-      }
-    }
-  }
+      : gains_(gains),
+        gains_status_(gains.validate()),
+        packed_delta_(internal::pack_quadratic_form(gains_.Delta)) {}
 
   Output step(const State& x) noexcept {
     if (gains_status_ != Status::kOk) return safe(gains_status_);
@@ -66,18 +61,9 @@ class PrSectorContinuous {
     //          the exact-arithmetic form (SB)^{-1}(S A x + K s) differs from G x only by the
     //          rounding of G, i.e. one more u per term).
     //  Region decisions use s^, delta^ and can differ from exact ones only within these bounds.
-    T s = T(0), gx = T(0);
-    for (std::size_t i = 0; i < N; ++i) {
-      s += gains_.S[i] * x[i];
-      gx += gains_.G[i] * x[i];
-    }
-    T delta2 = T(0);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < N; ++i) {
-      T row = T(0);
-      for (std::size_t j = i; j < N; ++j) row += packed_delta_[k++] * x[j];
-      delta2 += x[i] * row;
-    }
+    const T s = internal::dot(gains_.S, x);
+    const T gx = internal::dot(gains_.G, x);
+    const T delta2 = internal::packed_quadratic<T, N>(packed_delta_, x);
     const T delta = std::sqrt(delta2 > T(0) ? delta2 : T(0));
     const T abs_s = std::fabs(s);
     SectorRegion region = SectorRegion::kOuter;

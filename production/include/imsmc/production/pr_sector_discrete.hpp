@@ -41,16 +41,9 @@ class PrSectorDiscrete {
   /// Takes the gains by value; if gains.validate() fails, every step returns that status
   /// with the safe output.
   explicit PrSectorDiscrete(const Gains& gains) noexcept
-      : gains_(gains), gains_status_(gains.validate()) {
-    // Packed quadratic form: delta^2 = sum_i x_i (Delta_ii x_i + sum_{j>i} 2 Delta_ij x_j).
-    // Doubling is exact (power of two), so the packed coefficients carry no extra rounding.
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < N; ++i) {
-      for (std::size_t j = i; j < N; ++j) {
-        packed_delta_[k++] = (i == j) ? gains_.Delta_d[i][i] : T(2) * gains_.Delta_d[i][j];
-      }
-    }
-  }
+      : gains_(gains),
+        gains_status_(gains.validate()),
+        packed_delta_(internal::pack_quadratic_form(gains_.Delta_d)) {}
 
   /// One controller sample at state x_k.
   Output step(const State& x) noexcept {
@@ -68,18 +61,9 @@ class PrSectorDiscrete {
     //          |u^ - u| <= gamma_{N+1} sum_i |F_i x_i| + kappa (|delta^ - delta| + 2u delta^).
     //  The branch |s| <= delta is taken on s^, delta^; it can differ from the exact decision
     //  only when ||s| - delta| is below the sum of the two bounds above.
-    T s = T(0), fx = T(0);
-    for (std::size_t i = 0; i < N; ++i) {
-      s += gains_.S_d[i] * x[i];
-      fx += gains_.F[i] * x[i];
-    }
-    T delta2 = T(0);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < N; ++i) {
-      T row = T(0);
-      for (std::size_t j = i; j < N; ++j) row += packed_delta_[k++] * x[j];
-      delta2 += x[i] * row;
-    }
+    const T s = internal::dot(gains_.S_d, x);
+    const T fx = internal::dot(gains_.F, x);
+    const T delta2 = internal::packed_quadratic<T, N>(packed_delta_, x);
     const T delta = std::sqrt(delta2 > T(0) ? delta2 : T(0));
     const T abs_s = std::fabs(s);
     const bool in_sector = abs_s <= delta;
