@@ -5,4 +5,23 @@ if(_bench_sources)
   # benchmark_main is a static archive: it supplies main() only if no bench source defines one.
   target_link_libraries(imsmc_bench PRIVATE imsmc_oracle benchmark::benchmark benchmark::benchmark_main)
   imsmc_project_warnings(imsmc_bench)
+  # GCC's basic-block (SLP) vectoriser packs the (alpha, beta) component pairs of the paper-2
+  # cores into SSE2 registers with more shuffles than it saves (block control: +10% time per
+  # step at -O3). Lane-wise vector arithmetic rounds exactly as the scalar code, so the timed
+  # cores compute bit for bit what the tests (built with the default flags) check.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(bench_production.cc PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+  endif()
+
+  # Smoke test of the binary and its speed-goal summary (no assertion on speed: the row must
+  # show the two production impls timed, the reference columns not run, and 0 allocations).
+  add_test(NAME bench.SpeedGoalSummary
+           COMMAND imsmc_bench "--benchmark_filter=^step/pr_sector_discrete/production_" --benchmark_min_time=0.01)
+  set_tests_properties(bench.SpeedGoalSummary PROPERTIES LABELS unit TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "pr_sector_discrete +[0-9.]+ +[0-9.]+ +- +- +0 +(met so far|MISSED)")
+  add_test(NAME bench.SpeedGoalSummaryAfterJson
+           COMMAND imsmc_bench "--benchmark_filter=^step/pr_sector_discrete/production_" --benchmark_min_time=0.01
+                   --benchmark_format=json)
+  set_tests_properties(bench.SpeedGoalSummaryAfterJson PROPERTIES LABELS unit TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\"benchmarks\": \\[.*pr_sector_discrete +[0-9.]+ +[0-9.]+ +- +- +0 ")
 endif()
