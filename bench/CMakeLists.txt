@@ -5,12 +5,11 @@ if(_bench_sources)
   # benchmark_main is a static archive: it supplies main() only if no bench source defines one.
   target_link_libraries(imsmc_bench PRIVATE imsmc_oracle benchmark::benchmark benchmark::benchmark_main)
   imsmc_project_warnings(imsmc_bench)
-  # GCC's basic-block (SLP) vectoriser packs the (alpha, beta) component pairs of the paper-2
-  # cores into SSE2 registers with more shuffles than it saves (block control: +10% time per
-  # step at -O3). Lane-wise vector arithmetic rounds exactly as the scalar code, so the timed
-  # cores compute bit for bit what the tests (built with the default flags) check.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    set_source_files_properties(bench_production.cc PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+  # The timed production cores get IMSMC_TIMED_PRODUCTION_OPTIONS (cmake/ImsmcHelpers.cmake:
+  # why, and the test that they compute bit for bit what the tests built with the default flags
+  # check).
+  if(IMSMC_TIMED_PRODUCTION_OPTIONS)
+    set_source_files_properties(bench_production.cc PROPERTIES COMPILE_OPTIONS "${IMSMC_TIMED_PRODUCTION_OPTIONS}")
   endif()
 
   # Smoke test of the binary and its speed-goal summary (no assertion on speed: the row must

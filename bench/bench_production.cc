@@ -6,8 +6,8 @@
 //                          timer_ns is the cost of an empty timed region, included in the
 //                          figures; max includes any preemption of the process).
 // cores: pr_sector_discrete, pr_sector_continuous, block_control, flux_load_observer,
-// motor_discrete; impls: production_float, production_double, baseline_eigen_dynamic.
-// (reference_float128 / reference_mp50 join when the reference laws exist.)
+// motor_discrete; impls: production_float, production_double, baseline_eigen_dynamic
+// (reference_float128 / reference_mp50 of the same cores: bench_reference_impls.cc).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,5 +1,15 @@
 # Small helpers shared by the layers: warning flags and test/benchmark registration.
 
+# The extra options of the benchmark's timed production translation unit (bench/CMakeLists.txt).
+# GCC's basic-block (SLP) vectoriser packs the (alpha, beta) component pairs of the paper-2
+# cores into SSE2 registers with more shuffles than it saves (block control: +10% time per step
+# at -O3). tests/production checks that these options change no output bit.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(IMSMC_TIMED_PRODUCTION_OPTIONS -fno-tree-slp-vectorize)
+else()
+  set(IMSMC_TIMED_PRODUCTION_OPTIONS "")
+endif()
+
 # Warnings as errors on project code only (third-party headers come in as SYSTEM).
 function(imsmc_project_warnings target)
   set(flags -Wall -Wextra -Wpedantic)

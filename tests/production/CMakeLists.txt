@@ -28,3 +28,23 @@ imsmc_add_test(NAME production_no_heap_tests
   SOURCES zero_allocation_test.cc
   LABELS unit)
 imsmc_add_test(NAME production_hysteresis_stateful_tests SOURCES hysteresis_stateful_test.cc LABELS property)
+
+# The benchmark's timed production TU is built with IMSMC_TIMED_PRODUCTION_OPTIONS. The twin
+# program is built three times: with the project's flags, with those options, and with
+# -ffast-math (a control that must change bits); the test compares the programs' output hashes.
+set(_twin_options_project_flags "")
+set(_twin_options_bench_flags ${IMSMC_TIMED_PRODUCTION_OPTIONS})
+set(_twin_options_fast_math -ffast-math)
+foreach(variant project_flags bench_flags fast_math)
+  add_executable(production_twin_${variant} vectoriser_twin.cc)
+  target_link_libraries(production_twin_${variant} PRIVATE imsmc_production)
+  target_compile_options(production_twin_${variant} PRIVATE ${_twin_options_${variant}})
+  imsmc_project_warnings(production_twin_${variant})
+endforeach()
+imsmc_add_test(NAME production_vectoriser_bitwise_tests SOURCES vectoriser_bitwise_test.cc LABELS unit)
+target_compile_definitions(production_vectoriser_bitwise_tests PRIVATE
+  IMSMC_TWIN_PROJECT_FLAGS="$<TARGET_FILE:production_twin_project_flags>"
+  IMSMC_TWIN_BENCH_FLAGS="$<TARGET_FILE:production_twin_bench_flags>"
+  IMSMC_TWIN_FAST_MATH="$<TARGET_FILE:production_twin_fast_math>")
+add_dependencies(production_vectoriser_bitwise_tests
+  production_twin_project_flags production_twin_bench_flags production_twin_fast_math)

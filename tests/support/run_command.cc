@@ -39,7 +39,7 @@ void write_text(const std::string& path, const std::string& text) {
 
 std::string read_text(const std::string& path) { return slurp(path); }
 
-CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input) {
+CommandResult run_program(const std::string& exe, const std::vector<std::string>& args, const std::string& input) {
   // Files instead of pipes: no deadlock on large outputs, no threads.
   const std::string dir = make_temp_dir("run");
   const std::string in_path = dir + "/stdin", out_path = dir + "/stdout", err_path = dir + "/stderr";
@@ -49,15 +49,15 @@ CommandResult run_imsmc(const std::vector<std::string>& args, const std::string&
   posix_spawn_file_actions_addopen(&actions, 0, in_path.c_str(), O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_storage{IMSMC_EXE};
+  std::vector<std::string> argv_storage{exe};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, IMSMC_EXE, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " IMSMC_EXE);
+  if (rc != 0) throw std::runtime_error("cannot start " + exe);
   int status = 0;
   waitpid(pid, &status, 0);
   CommandResult result;
@@ -66,6 +66,10 @@ CommandResult run_imsmc(const std::vector<std::string>& args, const std::string&
   result.err = slurp(err_path);
   std::filesystem::remove_all(dir);
   return result;
+}
+
+CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input) {
+  return run_program(IMSMC_EXE, args, input);
 }
 
 }  // namespace imsmc::test

@@ -1,4 +1,5 @@
-// Runs the built `imsmc` executable for CLI tests: arguments, stdin text, captured output.
+// Runs the built `imsmc` executable (or another test program) for CLI tests: arguments, stdin
+// text, captured output.
 #ifndef IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
 #define IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
 
@@ -12,6 +13,9 @@ struct CommandResult {
   std::string out;  ///< stdout
   std::string err;  ///< stderr
 };
+
+/// Runs the executable at path `exe` with `args` (no shell), feeding `input` on stdin.
+CommandResult run_program(const std::string& exe, const std::vector<std::string>& args, const std::string& input = {});
 
 /// Runs IMSMC_EXE with `args` (no shell), feeding `input` on stdin.
 CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input = {});
