@@ -42,8 +42,12 @@ TEST(VectoriserBitwise, BenchFlagsChangeNoOutputBit) {
 
 /// Control: the comparison sees a flag that does change results (reassociation, and in the
 /// block-control sweep, whose cores' finiteness tests -ffast-math voids). If this fails, the
-/// test above proves nothing.
+/// test above proves nothing. Unoptimised builds are skipped: there -ffast-math need not change
+/// any instruction (clang -O0 does not), and neither does the vectoriser flag.
 TEST(VectoriserBitwise, FastMathControlChangesBits) {
+#ifndef __OPTIMIZE__
+  GTEST_SKIP() << "unoptimised build: -ffast-math need not change the code";
+#endif
   const auto project = hash_lines(IMSMC_TWIN_PROJECT_FLAGS);
   const auto fast_math = hash_lines(IMSMC_TWIN_FAST_MATH);
   ASSERT_EQ(project.size(), fast_math.size());
