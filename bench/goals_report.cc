@@ -1,6 +1,7 @@
 // main() of imsmc_bench: runs the selected benchmarks with the reporter chosen by
-// --benchmark_format (console or json; csv takes the library's own path, without summary), then prints the speed-goal summary of the per-step
-// benchmarks (issue #6): for every core of step/<core>/<impl>, the production_double time and
+// --benchmark_format (console or json; csv takes the library's own path, without summary;
+// --benchmark_out gets the library's file reporter), then prints the speed-goal summary of the
+// per-step benchmarks (issue #6): for every core of step/<core>/<impl>, the production_double time and
 // the ratios the goals are stated in. The summary goes to stdout after a console report and to
 // stderr after a json report, so that a machine-readable stdout stays parseable.
 #include <benchmark/benchmark.h>
