@@ -40,10 +40,10 @@ TEST(VectoriserBitwise, BenchFlagsChangeNoOutputBit) {
   EXPECT_EQ(first_difference(project, bench), "") << "first block whose running hash differs (project vs bench flags)";
 }
 
-/// Control: the comparison sees a flag that does change results (reassociation, and in the
-/// block-control sweep, whose cores' finiteness tests -ffast-math voids). If this fails, the
-/// test above proves nothing. Unoptimised builds are skipped: there -ffast-math need not change
-/// any instruction (clang -O0 does not), and neither does the vectoriser flag.
+/// Control: a flag that does change results (-ffast-math: reassociation, finiteness tests
+/// folded away) must show up as a difference; if it did not, the test above would prove
+/// nothing. Unoptimised builds are skipped: there -ffast-math need not change any instruction
+/// (clang -O0 does not), and neither does the vectoriser flag.
 TEST(VectoriserBitwise, FastMathControlChangesBits) {
 #ifndef __OPTIMIZE__
   GTEST_SKIP() << "unoptimised build: -ffast-math need not change the code";
