@@ -27,6 +27,7 @@
 #include "alloc_counter.hpp"
 #include "step_bench.hpp"
 #include "bench_inputs.hpp"
+#include "production_inputs.hpp"
 #include "baseline_eigen_dynamic.hpp"
 #include "imsmc/production.hpp"
 
@@ -86,6 +87,7 @@ namespace {
 namespace prod = imsmc::production;
 namespace base = imsmc::bench::baseline;
 
+using imsmc::bench::block_control_inputs;
 using imsmc::bench::kInputs;
 using imsmc::bench::motor_samples;
 using imsmc::bench::sector_states;
@@ -167,14 +169,7 @@ struct BlockProd {
   using Input = prod::BlockControlInput<T>;
   prod::BlockControl<T> core{prod::BlockControlGains<T>::from_motor(kMotor, 0.001, 0.9, 0.9, 330.0, 1.9,
                                                                      prod::BlockControlMode::kFullState).gains};
-  static std::vector<Input> inputs() {
-    std::vector<Input> v;
-    for (const auto& s : motor_samples()) {
-      const T w = T(s.omega), p = T(0.2);
-      v.push_back({w, T(s.ia), T(s.ib), T(s.pa), T(s.pb), T(s.TL), {w, T(w + 0.1), T(w + 0.2)}, {p, p, p}});
-    }
-    return v;
-  }
+  static std::vector<Input> inputs() { return block_control_inputs<T>(); }
   auto step(const Input& in) { return core.step(in); }
 };
 struct BlockBase {

@@ -38,6 +38,7 @@ set(_twin_options_fast_math -ffast-math)
 foreach(variant project_flags bench_flags fast_math)
   add_executable(production_twin_${variant} vectoriser_twin.cc)
   target_link_libraries(production_twin_${variant} PRIVATE imsmc_production)
+  target_include_directories(production_twin_${variant} PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the timed samples
   target_compile_options(production_twin_${variant} PRIVATE ${_twin_options_${variant}})
   imsmc_project_warnings(production_twin_${variant})
 endforeach()

@@ -5,45 +5,39 @@
 // of samples; vectoriser_bitwise_test.cc compares the copies' outputs. Separate programs, not
 // one binary with two object files: inline functions (the cores' step()) are COMDAT and the
 // linker would keep one copy for both.
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <random>
+#include <vector>
 
 #include "all_cores_loop.hpp"
+#include "production_inputs.hpp"
 
 namespace imsmc::production::test {
 namespace {
 
 constexpr int kBlock = 1000;  // samples between two printed hashes
 
-/// Block control (full-state mode, as timed by the benchmark) on independent uniform draws of
-/// the benchmark's ranges: |omega| <= 150 rad/s, |psi| <= 0.6 Wb (|psi| >= 0.1), |i| <= 6 A,
-/// |T_L| <= 1.1 N m; both saturated and unsaturated samples occur.
+/// Block control (full-state mode) stepped as the benchmark's step/block_control/<impl> loop
+/// steps it: its gains, and its 1024 samples (bench/production_inputs.hpp) cycled. The
+/// samples include saturated and unsaturated ones.
 template <typename T>
 class BlockControlSweep {
  public:
   void run(int samples, BitHash& h) noexcept {
     for (int k = 0; k < samples; ++k) {
-      const double omega = draw(-150, 150), ia = draw(-6, 6), ib = draw(-6, 6), TL = draw(-1.1, 1.1);
-      double pa = draw(-0.6, 0.6);
-      const double pb = draw(-0.6, 0.6);
-      if (pa * pa + pb * pb < 0.01) pa = 0.3;
-      const T w = T(omega), p = T(0.2);
-      const auto out =
-          core_.step({w, T(ia), T(ib), T(pa), T(pb), T(TL), {w, T(w + T(0.1)), T(w + T(0.2))}, {p, p, p}});
+      const auto out = core_.step(inputs_[next_]);
+      next_ = (next_ + 1) % inputs_.size();
       h.add(out.u), h.add(out.u_eq), h.add(out.S), h.add(out.Im_hat_next), h.add(out.saturated), h.add(out.status);
     }
   }
 
  private:
-  /// U[lo, hi) from the top 53 bits of mt19937_64 (portable, unlike <random>'s distributions).
-  double draw(double lo, double hi) noexcept {
-    return lo + (hi - lo) * (static_cast<double>(gen_() >> 11) * 0x1p-53);
-  }
   BlockControl<T> core_{BlockControlGains<T>::from_motor({14, 0.4, 0.377, 10.1, 0.4128, 2, 0.01}, 0.001, 0.9, 0.9,
                                                          330.0, 1.9, BlockControlMode::kFullState)
                             .gains};
-  std::mt19937_64 gen_{20261217};
+  std::vector<BlockControlInput<T>> inputs_ = imsmc::bench::block_control_inputs<T>();
+  std::size_t next_ = 0;
 };
 
 /// Prints "<name> <samples so far> <hash>" after every kBlock samples.
