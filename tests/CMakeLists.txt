@@ -9,15 +9,18 @@ set(IMSMC_RC_PARAMS "seed=20261212" CACHE STRING "RC_PARAMS default for RapidChe
 add_library(test_support STATIC
   support/main.cc
   support/compare.cc
-  support/run_command.cc)
+  support/run_command.cc
+  support/test_data.cc)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_support PUBLIC imsmc_oracle GTest::gtest rapidcheck rapidcheck_gtest)
 target_compile_definitions(test_support PUBLIC
   IMSMC_EXE="$<TARGET_FILE:imsmc>"
   IMSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IMSMC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   IMSMC_DEFAULT_RC_PARAMS="${IMSMC_RC_PARAMS}")
 add_dependencies(test_support imsmc)
+# The data directory is known to one translation unit only (support/test_data.cc).
+set_source_files_properties(support/test_data.cc PROPERTIES
+  COMPILE_DEFINITIONS IMSMC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 imsmc_project_warnings(test_support)
 
 file(GLOB _test_areas CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -17,6 +17,7 @@
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/run_command.hpp"
+#include "support/test_data.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -55,12 +56,9 @@ MpDyn field_error(const Json& actual, const Json& expected) {
 
 TEST(DesignReferenceVectors, EveryDesignOpMatches) {
   reference::ScopedDigits digits(50);
-  std::ifstream in(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
-  ASSERT_TRUE(in.good()) << "cannot open the reference vectors";
-  std::string line;
   int checked = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
+  for (const test::DataLine& data : test::reference_vector_lines()) {
+    const std::string& line = data.text;
     const Json entry = parse_json_exact(line);
     const std::string op = entry.at("request").at("op").get<std::string>();
     if (op != "zoh" && op != "care" && op != "dare" && op != "design") continue;

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +16,7 @@
 #include "imsmc/reference/design_records.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "support/test_data.hpp"
 
 namespace imsmc::test::laws {
 
@@ -28,22 +29,15 @@ struct VectorLine {
   int line_number = 0;    ///< 1-based line in the file (for messages)
 };
 
-inline std::string vectors_path() { return std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl"; }
-
-/// Every vector whose request.op equals `op` (comment lines start with '#').
+/// Every vector whose request.op equals `op` (tests/support/test_data.hpp reads the file).
 inline std::vector<VectorLine> load_vectors(const std::string& op) {
-  std::ifstream in(vectors_path());
-  if (!in) ADD_FAILURE() << "cannot open " << vectors_path();
   std::vector<VectorLine> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    const Json j = oracle::parse_json_exact(line);
+  for (const DataLine& line : reference_vector_lines()) {
+    const Json j = oracle::parse_json_exact(line.text);
     if (j.at("request").at("op") != op) continue;
-    out.push_back({j.at("request"), j.at("expected"), j.at("tolerance").get<std::string>(), number});
+    out.push_back({j.at("request"), j.at("expected"), j.at("tolerance").get<std::string>(), line.number});
   }
+  if (out.empty()) throw std::runtime_error("no reference vector with op " + op);
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/compare.hpp"
+#include "support/test_data.hpp"
 
 namespace {
 
@@ -40,13 +41,9 @@ void expect_close(const Json& actual, const Json& expected, const MpDyn& tol,
 
 TEST(MotorReferenceVectors, AllMotorOpsMatchIndependentValues) {
   const imsmc::reference::ScopedDigits digits(50);  // the eval service's default precision
-  std::ifstream in(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
-  ASSERT_TRUE(in.good());
-  std::string line;
   int checked = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const Json entry = imsmc::oracle::parse_json_exact(line);
+  for (const imsmc::test::DataLine& line : imsmc::test::reference_vector_lines()) {
+    const Json entry = imsmc::oracle::parse_json_exact(line.text);
     const std::string op = entry.at("request").at("op").get<std::string>();
     if (op.rfind("motor.", 0) != 0) continue;
     const Json result = imsmc::oracle::evaluate_line(entry.at("request").dump());

@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "imsmc/production/gains.hpp"
+#include "support/test_data.hpp"
 
 namespace imsmc::production::test {
 
@@ -35,14 +37,12 @@ inline LD ld(const nlohmann::json& j) { return std::strtold(j.get<std::string>()
 /// Every record of /work/shared/data/reference-vectors.jsonl whose request.op equals `op`
 /// (independent 60-digit mpmath values; comment lines start with '#').
 inline std::vector<nlohmann::json> reference_vectors(const std::string& op) {
-  std::ifstream in(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
   std::vector<nlohmann::json> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    nlohmann::json j = nlohmann::json::parse(line);
+  for (const ::imsmc::test::DataLine& line : ::imsmc::test::reference_vector_lines()) {
+    nlohmann::json j = nlohmann::json::parse(line.text);
     if (j["request"]["op"] == op) out.push_back(std::move(j));
   }
+  if (out.empty()) throw std::runtime_error("no reference vector with op " + op);
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "imsmc/proofs/kernel.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "support/test_data.hpp"
 
 namespace imsmc::proofs {
 namespace {
@@ -163,13 +164,9 @@ Matrix matrix_from_json(const nlohmann::json& j) {
 
 // The design records of paper 1 in the reference vectors, keyed by law and Q(1,1).
 std::vector<SectorRecord> load_records(const std::string& law) {
-  std::ifstream file(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
-  EXPECT_TRUE(file.good());
   std::vector<SectorRecord> out;
-  std::string line;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto j = nlohmann::json::parse(line);
+  for (const imsmc::test::DataLine& line : imsmc::test::reference_vector_lines()) {
+    const auto j = nlohmann::json::parse(line.text);
     if (j["request"]["op"] != "design" || j["request"]["spec"]["law"] != law) continue;
     const auto& spec = j["request"]["spec"];
     const auto& e = j["expected"];
