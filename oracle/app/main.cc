@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace {
@@ -16,9 +19,36 @@ using namespace imsmc::oracle;
 
 int report_error(int exit_code, const std::string& code, const std::string& field,
                  const std::string& message) {
-  std::cout << error_object(code, field, message).dump() << std::endl;
-  std::cerr << "imsmc: error: " << (field.empty() ? "" : field + ": ") << message << std::endl;
+  const Json error = error_object(code, field, message);  // sanitised: one line, valid UTF-8
+  std::cout << error.dump() << std::endl;
+  const std::string& safe_field = error["error"]["field"].get_ref<const std::string&>();
+  std::cerr << "imsmc: error: " << (safe_field.empty() ? "" : safe_field + ": ")
+            << error["error"]["message"].get_ref<const std::string&>() << std::endl;
   return exit_code;
+}
+
+// CLI11's parse messages name the option; strip its internal prefixes and keep one line.
+std::string usage_message(const CLI::ParseError& e) {
+  std::string message = e.what();
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  return message;
+}
+
+// `imsmc help [SUB]`: the same text as `imsmc SUB --help`.
+int print_help(const CLI::App& app, const std::vector<std::string>& topic) {
+  // app.help() would delegate to the selected subcommand (here: help itself).
+  if (topic.empty()) {
+    std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+    return kExitOk;
+  }
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == topic.front() && sub->get_name() != "help") {
+      std::cout << sub->help(app.get_name());
+      return kExitOk;
+    }
+  }
+  return report_error(kExitInvalidInput, "usage", "help", "unknown subcommand \"" + sanitize_text(topic.front(), 100) +
+                                                             "\" (imsmc --help lists them)");
 }
 
 void add_digits_option(CLI::App* cmd, unsigned& digits) {
@@ -30,11 +60,13 @@ void add_digits_option(CLI::App* cmd, unsigned& digits) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  install_interrupt_cleanup();  // before any thread: workers inherit the blocked signals
   CLI::App app{"imsmc: reference oracle, production cores and proofs for sliding-mode control of "
                "induction motors.\nExit codes: 0 ok, 1 violation found, 2 invalid input or usage, "
                "3 internal error."};
   app.require_subcommand(1, 1);
   app.fallthrough(false);
+  app.set_version_flag("--version", "imsmc " + tool_version());
 
   DesignOptions design;
   auto* design_cmd = app.add_subcommand("design", "Design record of one law from a spec (JSON)");
@@ -56,7 +88,10 @@ int main(int argc, char** argv) {
   SimulateOptions simulate;
   auto* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
   simulate_cmd->add_option("SCENARIO", simulate.scenario, "Scenario name or JSON file")->required();
-  simulate_cmd->add_option("--out", simulate.out_dir, "Output directory")->capture_default_str();
+  simulate_cmd->add_option("--out", simulate.out_dir,
+                           "Output directory (a new one, or one imsmc wrote before; see --force)")
+      ->capture_default_str();
+  simulate_cmd->add_flag("--force", simulate.force, "Replace an existing --out directory that imsmc did not write");
   simulate_cmd->add_option("--impl", simulate.impl,
                             "Controller: reference (double), reference_float128, reference_mpdyn (--digits), "
                             "or the production cores double / float")
@@ -95,20 +130,26 @@ int main(int argc, char** argv) {
 
   EvidenceOptions evidence;
   auto* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");
-  evidence_cmd->add_option("--out", evidence.out_dir, "Output directory")->capture_default_str();
+  evidence_cmd->add_option("--out", evidence.out_dir,
+                           "Output directory (a new one, or one imsmc wrote before; see --force)")
+      ->capture_default_str();
+  evidence_cmd->add_flag("--force", evidence.force, "Replace an existing --out directory that imsmc did not write");
   evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   // Unsigned options reject a sign: CLI11 would otherwise wrap "-3" to 2^64 - 3.
   evidence_cmd->add_option("--cases", evidence.cases, "Campaign size (0: default)")->check(CLI::NonNegativeNumber);
 
   app.add_subcommand("version", "Tool and library versions (JSON)");
+  std::vector<std::string> help_topic;
+  auto* help_cmd = app.add_subcommand("help", "Help of imsmc or of one subcommand (imsmc help SUB = imsmc SUB --help)");
+  help_cmd->add_option("SUBCOMMAND", help_topic, "Subcommand");
 
   const auto known = app.get_subcommands([](const CLI::App*) { return true; });
   const bool known_name = argc > 1 && std::any_of(known.begin(), known.end(), [&](const CLI::App* s) {
                             return s->get_name() == argv[1];
                           });
   if (argc > 1 && argv[1][0] != '-' && !known_name) {
-    std::cerr << app.help() << std::endl;
-    return report_error(kExitInvalidInput, "usage", "", std::string("unknown subcommand: ") + argv[1]);
+    return report_error(kExitInvalidInput, "usage", "", std::string("unknown subcommand \"") + argv[1] +
+                                                            "\" (imsmc --help lists them)");
   }
   try {
     app.parse(argc, argv);
@@ -116,12 +157,23 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // Unknown subcommand or option, missing argument, out-of-range value: usage error.
+    // Unknown subcommand or option, missing argument, out-of-range value: usage error, one
+    // line naming the option (`imsmc SUB --help` shows the usage).
     const CLI::App* failing = &app;
     for (const CLI::App* sub : app.get_subcommands()) failing = sub;
-    std::cerr << failing->help() << std::endl;
-    return report_error(kExitInvalidInput, "usage", "", e.what());
+    const std::string where = failing == &app ? "imsmc --help" : "imsmc " + failing->get_name() + " --help";
+    return report_error(kExitInvalidInput, "usage", "", usage_message(e) + " (" + where + ")");
+  }
+  // An option given with an empty value is a mistake, not "no file".
+  const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &design.emit_gains},
+                                                                 {"--emit-header", &design.emit_header}};
+  for (const auto& [option, value] : emitted) {
+    if (design_cmd->get_option(option)->count() > 0 && value->empty()) {
+      return report_error(kExitInvalidInput, "usage", option, "empty file name");
+    }
   }
 
   try {
@@ -135,10 +187,11 @@ int main(int argc, char** argv) {
     if (name == "prove") return run_prove(prove);
     if (name == "evidence") return run_evidence(evidence);
     if (name == "version") return run_version();
+    if (name == "help") return print_help(app, help_topic);
     return report_error(kExitInternal, "internal", "", "unhandled subcommand " + name);
   } catch (const imsmc::InputError& e) {
     return report_error(kExitInvalidInput, e.code(), e.field(), e.message());
   } catch (const std::exception& e) {
-    return report_error(kExitInternal, "internal", "", e.what());
+    return report_error(kExitInternal, "internal", "", std::string("internal error (please report): ") + e.what());
   }
 }

@@ -15,6 +15,12 @@
 namespace imsmc::oracle {
 
 int run_design(const DesignOptions& options) {
+  // Every output is checked before the design work: a run that cannot deliver fails first.
+  if (!options.emit_gains.empty()) resolve_output_file(options.emit_gains, "--emit-gains");
+  if (!options.emit_header.empty()) {
+    resolve_output_file(options.emit_header, "--emit-header");
+    header_namespace_parts(options.header_namespace);
+  }
   reference::ScopedDigits digits(options.digits);
   const Json spec = read_json_file(options.spec_path);
   const Json record = design_record(spec, "");

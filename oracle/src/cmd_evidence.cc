@@ -166,7 +166,7 @@ std::string field_or(const Json& j, const char* key) {
 
 int run_evidence(const EvidenceOptions& options) {
   reference::ScopedDigits digits(kDefaultDigits);
-  StagedDirectory out(options.out_dir);
+  StagedDirectory out(options.out_dir, options.force);  // refuses a bad --out before any work
   const fs::path root = out.staging();
   fs::create_directories(root / "designs");
   fs::create_directories(root / "gains");

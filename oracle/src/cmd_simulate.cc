@@ -37,11 +37,11 @@ int run_simulate(const SimulateOptions& options) {
   if (config.kind == ScenarioKind::kPaper2OpenLoop && impl != Impl::kReference) {
     throw InputError("invalid_value", "impl", "paper2-open-loop has no controller: use --impl reference");
   }
+  StagedDirectory out(options.out_dir, options.force);  // refuses a bad --out before the run
   const auto start = std::chrono::steady_clock::now();
   ScenarioResult result = run_scenario(config, impl, options.digits);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  StagedDirectory out(options.out_dir);
   const ScenarioOutputs written = write_scenario_outputs(out.staging(), config, result, options.digits, seconds);
   out.commit();
   std::cout << written.summary.dump(2) << "\n";

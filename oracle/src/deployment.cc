@@ -10,6 +10,7 @@
 
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/text.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/sector_design.hpp"
 
@@ -172,12 +173,21 @@ std::vector<GainsRecord> records_from_gains_json(const Json& j, const std::strin
     const std::string at = join_path(path, "gains") + "[" + std::to_string(k) + "]";
     const Json& g = list[k];
     GainsRecord r;
-    r.core = require(g, "core", at).get<std::string>();
-    r.gains_type = require(g, "type", at).get<std::string>();
-    if (const Json* n = optional(g, "n", at)) r.n = n->get<std::size_t>();
-    if (const Json* h = optional(g, "hysteresis", at)) r.hysteresis = h->get<bool>();
-    if (const Json* m = optional(g, "mode", at)) r.mode = m->get<std::string>();
+    r.core = require_string(g, "core", at);
+    r.gains_type = require_string(g, "type", at);
+    if (const Json* n = optional(g, "n", at)) {
+      if (!n->is_number_unsigned() || n->get<std::uint64_t>() > 64) {
+        throw InputError("wrong_type", join_path(at, "n"), "expected a state dimension between 0 and 64");
+      }
+      r.n = n->get<std::size_t>();
+    }
+    if (const Json* h = optional(g, "hysteresis", at)) {
+      if (!h->is_boolean()) throw InputError("wrong_type", join_path(at, "hysteresis"), "expected true or false");
+      r.hysteresis = h->get<bool>();
+    }
+    if (optional(g, "mode", at) != nullptr) r.mode = require_string(g, "mode", at);
     const Json& fields = require(g, "fields", at);
+    require_object(fields, join_path(at, "fields"));
     for (auto it = fields.begin(); it != fields.end(); ++it) {
       const std::string field = join_path(at, "fields." + it.key());
       GainField f{it.key(), {}, {}};
@@ -188,8 +198,14 @@ std::vector<GainsRecord> records_from_gains_json(const Json& j, const std::strin
         return *q;
       };
       if (it->is_object()) {
-        f.shape = require(*it, "shape", field).get<std::vector<std::size_t>>();
+        const Json& shape = require(*it, "shape", field);
+        if (!shape.is_array() || shape.size() > 2 ||
+            !std::all_of(shape.begin(), shape.end(), [](const Json& d) { return d.is_number_unsigned() && d.get<std::uint64_t>() <= 64; })) {
+          throw InputError("wrong_type", field + ".shape", "expected [n] or [n, m] with dimensions up to 64");
+        }
+        f.shape = shape.get<std::vector<std::size_t>>();
         const Json& values = require(*it, "values", field);
+        if (!values.is_array()) throw InputError("wrong_type", field + ".values", "expected an array of hex-float strings");
         for (std::size_t i = 0; i < values.size(); ++i) f.exact.push_back(exact(values[i], field + "[" + std::to_string(i) + "]"));
       } else {
         f.exact.push_back(exact(*it, field));
@@ -201,10 +217,28 @@ std::vector<GainsRecord> records_from_gains_json(const Json& j, const std::strin
   return records;
 }
 
-std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
-                         const std::string& spec_sha256, const std::string& ns) {
-  // Identifiers separated by "::", none reserved (leading "__" or "_" + capital).
-  std::string guard_ns;
+namespace {
+
+// C++20 keywords and alternative tokens: none can name a namespace.
+bool is_cpp_keyword(const std::string& word) {
+  static const char* const kKeywords[] = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  return std::any_of(std::begin(kKeywords), std::end(kKeywords), [&](const char* k) { return word == k; });
+}
+
+}  // namespace
+
+std::vector<std::string> header_namespace_parts(const std::string& ns) {
+  // Identifiers separated by "::", none reserved (leading "__" or "_" + capital), no keyword.
+  std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
     const std::size_t end = ns.find("::", start);
@@ -213,16 +247,29 @@ std::string gains_header(const std::vector<GainsRecord>& records, const std::str
                             std::all_of(part.begin(), part.end(), [](char c) {
                               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
                             });
-    const bool reserved = part.rfind("__", 0) == 0 ||
+    const bool reserved = part.rfind("__", 0) == 0 || part.find("__") != std::string::npos ||
                           (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1])));
     if (!identifier || reserved) {
       throw InputError("invalid_value", "--header-namespace",
-                       "\"" + ns + "\" is not a C++ namespace name (identifiers separated by ::)");
+                       "\"" + sanitize_text(ns, 200) + "\" is not a C++ namespace name (identifiers separated by ::)");
     }
-    for (char c : part) guard_ns += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (is_cpp_keyword(part)) {
+      throw InputError("invalid_value", "--header-namespace",
+                       "\"" + part + "\" is a C++ keyword and cannot name a namespace");
+    }
+    parts.push_back(part);
     if (end == std::string::npos) break;
-    guard_ns += "_";
     start = end + 2;
+  }
+  return parts;
+}
+
+std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
+                         const std::string& spec_sha256, const std::string& ns) {
+  std::string guard_ns;
+  for (const std::string& part : header_namespace_parts(ns)) {
+    if (!guard_ns.empty()) guard_ns += "_";
+    for (char c : part) guard_ns += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   }
   const std::string guard =
       "IMSMC_GENERATED_GAINS_" + guard_ns + "_" + (scalar == "float" ? "FLOAT" : "DOUBLE") + "_" + spec_sha256.substr(0, 16);

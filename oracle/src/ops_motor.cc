@@ -33,10 +33,12 @@ Voltage2<MpDyn> read_voltage(const Json& request) {
           read_scalar<MpDyn>(require(u, "u_beta", "u"), "u.u_beta")};
 }
 
-/// The sampling period T [s]; must be finite and > 0.
+/// The sampling period T [s]; must be > 0 and at most kMaxMotorPeriodSeconds (the flow
+/// integrates over T at working precision: its cost grows with T).
 MpDyn read_period(const Json& request) {
   const MpDyn T = read_scalar<MpDyn>(require(request, "T"), "T");
   if (!(T > 0)) throw InputError("out_of_range", "T", "sampling period must be > 0");
+  check_motor_period(T, "T");
   return T;
 }
 

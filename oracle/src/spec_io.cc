@@ -4,19 +4,22 @@
 #include <algorithm>
 #include <cstring>
 
+#include "imsmc/oracle/text.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/numeric_io.hpp"
 
 namespace imsmc::oracle {
 
 void reject_unknown_fields(const Json& j, std::initializer_list<const char*> allowed,
                            const std::string& path) {
+  require_object(j, path);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&](const char* a) { return it.key() == a; });
     if (!known) {
       std::string list;
       for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      throw InputError("unknown_field", join_path(path, it.key()),
+      throw InputError("unknown_field", join_path(path, sanitize_text(it.key(), 200)),
                        "unknown field (expected one of: " + list + ")");
     }
   }
@@ -25,13 +28,13 @@ void reject_unknown_fields(const Json& j, std::initializer_list<const char*> all
 Law read_law(const Json& spec, const std::string& path) {
   const Json& law = require(spec, "law", path);
   const std::string field = join_path(path, "law");
-  if (!law.is_string()) throw InputError("wrong_type", field, "expected a string");
+  if (!law.is_string()) throw InputError("wrong_type", field, std::string("expected a string, got ") + law.type_name());
   const auto& name = law.get_ref<const std::string&>();
   if (name == "pr_sector_continuous") return Law::kPrSectorContinuous;
   if (name == "pr_sector_discrete") return Law::kPrSectorDiscrete;
   if (name == "block_control") return Law::kBlockControl;
   throw InputError("unknown_law", field,
-                   "unknown law \"" + name +
+                   "unknown law \"" + sanitize_text(name, 100) +
                        "\" (expected pr_sector_continuous, pr_sector_discrete or block_control)");
 }
 
@@ -46,11 +49,32 @@ const char* law_name(Law law) {
 
 namespace {
 std::string prefix_of(const std::string& path) { return path.empty() ? std::string() : path + "."; }
+
+// Sampling periods beyond these bounds mean a unit error, and they make the design and the
+// models' integration unbounded in time (docs/cli.md, "Limits").
+template <typename T>
+void check_period(const T& period, const T& max_seconds, const std::string& field) {
+  if (period > max_seconds) {
+    throw InputError("out_of_range", field,
+                     "sampling period above " + reference::to_decimal(max_seconds, 3) + " s (is the unit seconds?)");
+  }
+}
+
+// The plant dimension, checked on the raw JSON before any number is read.
+void check_state_dimension(const Json& j, const std::string& path) {
+  const Json& A = require(j, "A", path);
+  if (A.is_array() && A.size() > kMaxStateDimension) {
+    throw InputError("bad_dimension", join_path(path, "A"),
+                     "state dimension " + std::to_string(A.size()) + " exceeds the supported maximum of " +
+                         std::to_string(kMaxStateDimension));
+  }
+}
 }  // namespace
 
 template <typename T>
 reference::ContinuousSectorSpec<T> read_continuous_sector_spec(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"law", "A", "B", "Q", "r", "alpha", "K"}, path);
+  check_state_dimension(j, path);
   reference::ContinuousSectorSpec<T> s;
   s.A = read_matrix<T>(require(j, "A", path), join_path(path, "A"));
   s.B = read_matrix<T>(require(j, "B", path), join_path(path, "B"));
@@ -65,6 +89,7 @@ reference::ContinuousSectorSpec<T> read_continuous_sector_spec(const Json& j, co
 template <typename T>
 reference::DiscreteSectorSpec<T> read_discrete_sector_spec(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"law", "A", "B", "Q", "Ts", "r", "Kd", "alpha"}, path);
+  check_state_dimension(j, path);
   reference::DiscreteSectorSpec<T> s;
   s.A = read_matrix<T>(require(j, "A", path), join_path(path, "A"));
   s.B = read_matrix<T>(require(j, "B", path), join_path(path, "B"));
@@ -76,6 +101,7 @@ reference::DiscreteSectorSpec<T> read_discrete_sector_spec(const Json& j, const 
     s.alpha = read_scalar<T>(*a, join_path(path, "alpha"));
   }
   reference::validate(s, prefix_of(path));
+  check_period(s.Ts, T(kMaxSectorPeriodSeconds), join_path(path, "Ts"));
   return s;
 }
 
@@ -116,10 +142,11 @@ reference::BlockControlSpec<T> read_block_control_spec(const Json& j, const std:
     } else if (m == "observer") {
       s.mode = reference::BlockControlMode::kObserver;
     } else {
-      throw InputError("out_of_range", field, "expected \"full_state\" or \"observer\", got \"" + m + "\"");
+      throw InputError("out_of_range", field, "expected \"full_state\" or \"observer\", got \"" + sanitize_text(m, 100) + "\"");
     }
   }
   reference::validate(s, prefix_of(path));
+  check_period(s.T_s, T(kMaxMotorPeriodSeconds), join_path(path, "T"));
   return s;
 }
 
@@ -133,6 +160,11 @@ AnySpec<T> read_spec(const Json& j, const std::string& path) {
   throw std::logic_error("unreachable");
 }
 
+template <typename T>
+void check_motor_period(const T& period, const std::string& field) {
+  check_period(period, T(kMaxMotorPeriodSeconds), field);
+}
+
 #define IMSMC_SPEC_IO_INSTANTIATE(T)                                                               \
   template reference::ContinuousSectorSpec<T> read_continuous_sector_spec<T>(const Json&,          \
                                                                              const std::string&); \
@@ -141,7 +173,8 @@ AnySpec<T> read_spec(const Json& j, const std::string& path) {
   template reference::MotorParams<T> read_motor<T>(const Json&, const std::string&);              \
   template reference::BlockControlSpec<T> read_block_control_spec<T>(const Json&,                  \
                                                                      const std::string&);         \
-  template AnySpec<T> read_spec<T>(const Json&, const std::string&);
+  template AnySpec<T> read_spec<T>(const Json&, const std::string&);                               \
+  template void check_motor_period<T>(const T&, const std::string&);
 IMSMC_FOR_EACH_REFERENCE_SCALAR(IMSMC_SPEC_IO_INSTANTIATE)
 
 }  // namespace imsmc::oracle

@@ -13,6 +13,9 @@ namespace imsmc::reference {
 namespace {
 
 constexpr long kMaxDecimalExponent = 100000;
+// Longest literal read [characters]: 1000 significant digits (the largest --digits) with sign,
+// point and exponent fit; the digit loop is quadratic, so this also bounds the reading time.
+constexpr std::size_t kMaxLiteralChars = 1200;
 constexpr long kMaxBinaryExponent = 400000;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -104,6 +107,7 @@ using std::signbit;
 }  // namespace
 
 std::optional<Rational> parse_exact(std::string_view s) {
+  if (s.size() > kMaxLiteralChars) return std::nullopt;
   std::size_t pos = 0;
   bool negative = false;
   if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) negative = s[pos++] == '-';
@@ -188,6 +192,11 @@ T from_rational(const Rational& value, const std::string& field) {
 
 template <typename T>
 T parse_scalar(std::string_view text, const std::string& field) {
+  if (text.size() > kMaxLiteralChars) {
+    throw InputError("too_long", field,
+                     "number literal of " + std::to_string(text.size()) + " characters exceeds the limit of " +
+                         std::to_string(kMaxLiteralChars));
+  }
   const std::optional<Rational> exact = parse_exact(text);
   if (!exact) {
     throw InputError("not_a_number", field,

@@ -1,3 +1,3 @@
 imsmc_add_test(NAME foundation_tests
-  SOURCES numeric_io_test.cc json_io_test.cc cli_test.cc contract_test.cc
+  SOURCES numeric_io_test.cc json_io_test.cc cli_test.cc contract_test.cc hostile_input_test.cc
   LABELS unit)

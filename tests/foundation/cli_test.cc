@@ -2,6 +2,7 @@
 // with usage), the JSON error object with the field named, the eval service's error recovery.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "imsmc/oracle/json_io.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 using oracle::Json;
 
-const char* kSubcommands[] = {"design", "eval", "simulate", "check", "diff", "prove", "evidence", "version"};
+const char* kSubcommands[] = {"design", "eval", "simulate", "check", "diff", "prove", "evidence", "version", "help"};
 
 Json last_json_line(const std::string& out) {
   const auto end = out.find_last_not_of('\n');
@@ -40,7 +41,8 @@ TEST(Cli, UnknownSubcommandOrOptionIsAUsageError) {
         {"eval", "--digits", "5"}, {"eval", "--digits", "abc"}, {}, {"--bogus"}}) {
     const CommandResult r = run_imsmc(args);
     EXPECT_EQ(r.exit_code, 2) << (args.empty() ? "(none)" : args[0]);
-    EXPECT_NE(r.err.find("Usage"), std::string::npos) << "usage is printed on stderr";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line on stderr: " << r.err;
+    EXPECT_NE(r.err.find("--help"), std::string::npos) << "the line points at the usage: " << r.err;
     EXPECT_EQ(last_json_line(r.out)["error"]["code"], "usage");
   }
 }
@@ -63,7 +65,7 @@ TEST(Cli, InvalidSpecIsAJsonErrorNamingTheField) {
       {R"({"law":"block_control","motor":{"Rs":"14","Ls":"0.4","M":"0.377","Rr":"10.1","Lr":"0.4128",
           "np":"2","J":"0.01"},"T":"0","k1":"0.9","k2":"0.9","u0":"330","g":"1.9","l1":"0.5","l2":"-0.5"})",
        "out_of_range", "T"},
-      {R"({"law":"pr_sector_continuous", "A": 1.5e+})", "invalid_json", ""},
+      {R"({"law":"pr_sector_continuous", "A": 1.5e+})", "invalid_json", "A"},
       {R"({"law":"pr_sector_continuous","A":[["0","1"],["0","nan"]]})", "not_a_number", "A[1][1]"},
   };
   int i = 0;
@@ -106,6 +108,24 @@ TEST(Cli, EvalAnswersEveryLineInOrderAndSurvivesBadLines) {
   EXPECT_EQ(lines[4]["id"], 5);
   EXPECT_EQ(lines[4]["error"]["field"], "spec.law");
   for (const Json& l : lines) EXPECT_EQ(l["ok"], false);
+}
+
+TEST(Cli, VersionFlagAndHelpSubcommand) {
+  const CommandResult version = run_imsmc({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  const CommandResult json = run_imsmc({"version"});
+  const Json v = Json::parse(json.out);
+  EXPECT_EQ(version.out, "imsmc " + v["imsmc"].get<std::string>() + "\n") << "the same version, one line";
+  for (const char* name : kSubcommands) {
+    if (std::string(name) == "help") continue;
+    const CommandResult help = run_imsmc({"help", name});
+    EXPECT_EQ(help.exit_code, 0) << name;
+    EXPECT_EQ(help.out, run_imsmc({name, "--help"}).out) << "imsmc help " << name << " = imsmc " << name << " --help";
+  }
+  EXPECT_EQ(run_imsmc({"help"}).out, run_imsmc({"--help"}).out);
+  const CommandResult unknown = run_imsmc({"help", "frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(Json::parse(unknown.out)["error"]["field"], "help");
 }
 
 TEST(Cli, VersionIsJson) {

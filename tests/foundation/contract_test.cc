@@ -55,10 +55,14 @@ TEST(StagedDirectory, UncommittedRunLeavesNothing) {
   fs::remove_all(dir);
 }
 
-TEST(StagedDirectory, CommitReplacesAnOldOutput) {
+TEST(StagedDirectory, CommitReplacesAnOldOutputOfImsmc) {
   const fs::path dir = test::make_temp_dir("staged");
-  fs::create_directory(dir / "run");
-  test::write_text((dir / "run" / "stale.txt").string(), "old");
+  {
+    StagedDirectory first(dir / "run");
+    test::write_text((first.staging() / "stale.txt").string(), "old");
+    first.commit();
+  }
+  ASSERT_TRUE(written_by_imsmc(dir / "run"));
   {
     StagedDirectory out(dir / "run");
     write_file_atomic(out.staging() / "summary.json", "{}");
@@ -67,6 +71,22 @@ TEST(StagedDirectory, CommitReplacesAnOldOutput) {
   EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
   EXPECT_FALSE(fs::exists(dir / "run" / "stale.txt"));
   EXPECT_EQ(entries(dir), 1u);
+  fs::remove_all(dir);
+}
+
+TEST(StagedDirectory, ADirectoryImsmcDidNotWriteIsRefusedUnlessForced) {
+  const fs::path dir = test::make_temp_dir("staged");
+  fs::create_directory(dir / "mine");
+  test::write_text((dir / "mine" / "notes.txt").string(), "keep");
+  EXPECT_THROW(StagedDirectory(dir / "mine"), InputError);
+  EXPECT_EQ(test::read_text((dir / "mine" / "notes.txt").string()), "keep");
+  EXPECT_EQ(entries(dir), 1u) << "no staging directory left behind";
+  {
+    StagedDirectory forced(dir / "mine", /*force=*/true);
+    forced.commit();
+  }
+  EXPECT_FALSE(fs::exists(dir / "mine" / "notes.txt"));
+  EXPECT_TRUE(written_by_imsmc(dir / "mine"));
   fs::remove_all(dir);
 }
 

@@ -20,6 +20,11 @@ CommandResult run_program(const std::string& exe, const std::vector<std::string>
 /// Runs IMSMC_EXE with `args` (no shell), feeding `input` on stdin.
 CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input = {});
 
+/// Runs IMSMC_EXE with `args` (stdin empty) and sends it `signal` after
+/// `after_seconds` (if it is still running); the exit code is the process's own (128 + signal
+/// when it died of the signal without handling it).
+CommandResult run_imsmc_interrupted(const std::vector<std::string>& args, int signal, double after_seconds);
+
 /// A fresh empty directory under the test's temporary area, removed by the caller or at exit.
 std::string make_temp_dir(const std::string& tag);
 

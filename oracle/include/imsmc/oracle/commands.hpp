@@ -36,6 +36,7 @@ struct SimulateOptions {
   std::string out_dir = "out";
   std::string impl = "reference";  ///< reference | double | float
   unsigned digits = 34;
+  bool force = false;  ///< --force: replace an existing --out directory imsmc did not write
 };
 int run_simulate(const SimulateOptions& options);
 
@@ -69,6 +70,7 @@ struct EvidenceOptions {
   std::string out_dir = "evidence";
   std::uint64_t seed = 1;
   std::uint64_t cases = 0;  ///< 0: the default campaign size (about two minutes on 2 cores)
+  bool force = false;       ///< --force: replace an existing --out directory imsmc did not write
 };
 int run_evidence(const EvidenceOptions& options);
 

@@ -51,6 +51,11 @@ Json gains_json(const std::vector<GainsRecord>& records, const std::string& scal
 std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
                          const std::string& spec_sha256, const std::string& ns = "imsmc_generated");
 
+/// The identifiers of a C++ namespace name ("fw::gains" -> {"fw", "gains"}).
+/// @throws InputError("invalid_value", "--header-namespace", ...) for anything that cannot
+///         name a namespace: not identifiers separated by "::", reserved ("__", "_X"), a keyword.
+std::vector<std::string> header_namespace_parts(const std::string& ns);
+
 /// Rounded production Gains from a record (each value rounded once to F).
 template <typename F, std::size_t N>
 production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord& record);

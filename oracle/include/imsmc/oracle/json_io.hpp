@@ -18,12 +18,26 @@ namespace imsmc::oracle {
 
 using Json = nlohmann::json;
 
+/// The largest JSON text (a spec, a certificate, a summary, one eval line) read [bytes].
+inline constexpr std::size_t kMaxJsonTextBytes = std::size_t{64} << 20;
+
 /// Parses JSON text; floats become strings holding their lexeme.
-/// @throws InputError("invalid_json", "", message with the byte offset) on malformed text,
-///         InputError("duplicate_key", path, ...) on a repeated key.
+/// @throws InputError("invalid_utf8", "", ...) when the text is not UTF-8 (byte, line, column);
+///         InputError("invalid_json", path, message with line and column) on malformed text;
+///         InputError("duplicate_key", path, ...) on a repeated key;
+///         InputError("too_large", "", ...) above kMaxJsonTextBytes.
 Json parse_json_exact(std::string_view text);
 
-/// Reads a file and parses it with parse_json_exact.
+/// The message for a JSON syntax error: where (line, column), what, and the text read last
+/// (escaped), without the library's internals.
+std::string malformed_json_message(std::string_view text, std::size_t position, const std::string& last_token,
+                                   const std::string& library_message);
+
+/// Reads a whole input file (regular file, FIFO or /dev/stdin; not a directory).
+/// @throws InputError("io_error", path, ...) when it cannot be read, ("too_large", ...) above max_bytes.
+std::string read_input_file(const std::string& path, std::size_t max_bytes);
+
+/// Reads a file and parses it with parse_json_exact; error fields name the file.
 /// @throws InputError("io_error", path, ...) when the file cannot be read.
 Json read_json_file(const std::string& path);
 
@@ -32,6 +46,10 @@ Json read_json_file(const std::string& path);
 const Json& require(const Json& j, const std::string& key, const std::string& path = {});
 /// The member or nullptr when absent.
 const Json* optional(const Json& j, const std::string& key, const std::string& path = {});
+/// The member `key`, which must be a string. @throws InputError("missing_field"|"wrong_type", ...)
+const std::string& require_string(const Json& j, const std::string& key, const std::string& path = {});
+/// @throws InputError("wrong_type", path, ...) unless j is an object.
+void require_object(const Json& j, const std::string& path);
 
 /// Joins a JSON path: join_path("spec", "Q") == "spec.Q", join_path("", "Q") == "Q".
 std::string join_path(const std::string& path, const std::string& key);
@@ -41,7 +59,11 @@ std::string join_path(const std::string& path, const std::string& key);
 template <typename T>
 T read_scalar(const Json& j, const std::string& field);
 
-/// A matrix from an array of equal-length rows of scalars (at least 1 x 1).
+/// The most rows, columns or vector entries a matrix or vector input may have.
+inline constexpr std::size_t kMaxMatrixDimension = 64;
+
+/// A matrix from an array of equal-length rows of scalars (at least 1 x 1, at most
+/// kMaxMatrixDimension each way; "bad_dimension" otherwise).
 template <typename T>
 reference::Mat<T> read_matrix(const Json& j, const std::string& field);
 

@@ -10,6 +10,16 @@
 
 namespace imsmc::oracle {
 
+/// Limits of what the tool accepts (docs/cli.md, "Limits"): a larger state dimension, or a
+/// sampling period above these, is an input error (exit 2) before any work.
+inline constexpr std::size_t kMaxStateDimension = 16;
+inline constexpr double kMaxSectorPeriodSeconds = 10;  ///< Ts of pr_sector_discrete [s]
+inline constexpr double kMaxMotorPeriodSeconds = 1;    ///< T of block_control and motor.* ops [s]
+
+/// @throws InputError("out_of_range", field, ...) for a paper-2 period above kMaxMotorPeriodSeconds.
+template <typename T>
+void check_motor_period(const T& period, const std::string& field);
+
 /// The law named by a spec's "law" field.
 enum class Law { kPrSectorContinuous, kPrSectorDiscrete, kBlockControl };
 

@@ -1,0 +1,27 @@
+// Text that crosses the tool's boundary: UTF-8 validation of inputs and safe rendering of user
+// text inside messages (error objects, stderr lines, reports).
+#ifndef IMSMC_ORACLE_TEXT_HPP
+#define IMSMC_ORACLE_TEXT_HPP
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace imsmc::oracle {
+
+/// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629:
+/// no overlong forms, no surrogates, nothing above U+10FFFF), or nullopt for valid text.
+std::optional<std::size_t> first_invalid_utf8(std::string_view text);
+
+/// `text` made safe for a one-line message and for JSON output: valid UTF-8 is kept, every
+/// byte of an ill-formed sequence becomes "\xHH", control characters become "\n", "\t",
+/// "\r" or "\u00HH"; the result is cut to `max_bytes` (then "..." is appended).
+std::string sanitize_text(std::string_view text, std::size_t max_bytes = 4096);
+
+/// Two lower-case hex digits.
+std::string hex_byte(unsigned char byte);
+
+}  // namespace imsmc::oracle
+
+#endif  // IMSMC_ORACLE_TEXT_HPP
