@@ -1,5 +1,5 @@
-// Block-control law of paper 2 (formulas.md item 6), transcribed step by step from the per-step
-// algorithm; instantiated for every reference scalar.
+// Block-control law of paper 2, transcribed step by step from the per-step algorithm
+// (docs/equations.md [P2 steps]); instantiated for every reference scalar.
 #include "imsmc/reference/block_control.hpp"
 
 #include <cmath>
@@ -43,7 +43,7 @@ AlphaBetaVec<T> block_desired_current(const Paper2Constants<T>& c, const AlphaBe
   const T norm2 = psi.squaredNorm();
   if (norm2 == T(0)) {
     throw InputError("singular_flux", field,
-                     "the flux is zero, where B_1 = diag(c1, c2) W(Psi) is singular (item 6)");
+                     "the flux is zero, where B_1 = diag(c1, c2) W(Psi) is singular");
   }
   // W(Psi)^{-1} = W(Psi) / |Psi|^2, and the inverse of diag(c1,c2) W is W^{-1} diag(1/c1, 1/c2).
   const AlphaBetaVec<T> scaled(v(0) / c.c1, v(1) / c.c2);

@@ -1,5 +1,5 @@
 // Paper 2 alpha-beta model: continuous right-hand side and the discrete model (4)
-// (motor_paper2.hpp; formulas.md item 5).
+// (motor_paper2.hpp; [P2 (1)], [P2 (4)]).
 #include <cmath>
 
 #include "imsmc/reference/motor_paper2.hpp"

@@ -1,4 +1,4 @@
-// Reduced-order flux/load observer of paper 2 (eq. 15, formulas.md item 7); instantiated for
+// Reduced-order flux/load observer of paper 2 (eq. 15, [P2 (15)]); instantiated for
 // every reference scalar.
 #include "imsmc/reference/observers.hpp"
 

@@ -1,4 +1,4 @@
-// PR-sector laws of paper 1 (formulas.md items 2-4), instantiated for every reference scalar.
+// PR-sector laws of paper 1 ([P1 (38)], [P1 (39)], [P1 (47)]), instantiated for every reference scalar.
 #include "imsmc/reference/pr_sector_laws.hpp"
 
 #include <cmath>

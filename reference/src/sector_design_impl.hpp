@@ -114,7 +114,7 @@ DiscreteSectorDesign<T> design_discrete_sector(const DiscreteSectorSpec<T>& spec
   d.riccati_residual = dare_solution.residual;
   using std::sqrt;
   const T g = (d.Gamma.transpose() * d.P * d.Gamma)(0, 0);
-  d.S = (d.Gamma.transpose() * d.P * d.Phi) / T(sqrt(T(1) + g));  // S_d, formulas.md item 4
+  d.S = (d.Gamma.transpose() * d.P * d.Phi) / T(sqrt(T(1) + g));  // S_d, [P1 (47)]
   d.SGamma = (d.S * d.Gamma)(0, 0);
   d.Delta = spec.r * spec.Q;
   d.R = (T(1) - spec.r) * spec.Q;

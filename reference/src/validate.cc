@@ -1,4 +1,4 @@
-// Boundary validation of the specs (formulas.md items 2, 4, 5, 6): named fields, clear reasons.
+// Boundary validation of the specs ([P1 (40)], [P1 (47)], [P2 (1)], [P2 (9)]): named fields, clear reasons.
 #include <Eigen/Cholesky>
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Paper-2 discrete-time block control of the induction motor with the current-magnitude
-// observer Im_hat and voltage saturation u0 (formulas.md item 6, per-step algorithm; derived
+// observer Im_hat and voltage saturation u0 (docs/equations.md [P2 steps]; derived
 // torque factor c1 = (mu/alpha)(1 - a)). Stationary alpha-beta frame; units V, A, Wb, rad/s.
-// psi_r is the reference of the SQUARED flux magnitude [Wb^2] (item 6 "Variables").
+// psi_r is the reference of the SQUARED flux magnitude [Wb^2] ([P2 (5)-(8)]).
 #ifndef IMSMC_PRODUCTION_BLOCK_CONTROL_HPP
 #define IMSMC_PRODUCTION_BLOCK_CONTROL_HPP
 
@@ -37,7 +37,7 @@ struct BlockControlOutput {
   Status status;          ///< kOk, kSaturated, or a fault (then u = u_eq = S = 0, state unchanged)
 };
 
-/// Block controller (items 6-7). The only state is Im_hat (0 after construction and reset()).
+/// Block controller ([P2 steps], [P2 (15)]). The only state is Im_hat (0 after construction and reset()).
 /// In kObserver mode the caller feeds the FluxLoadObserver's estimates psi_hat_k, TL_hat_k
 /// (taken before that observer's own update for sample k) as psi and TL.
 ///
@@ -82,7 +82,7 @@ class BlockControl {
     // 4: omega_{k+1} = (w + c1 tau) - (T/J) TL: E(w1) <= gamma_3 (|w| + |c1 tau| + |load_w|) + c1 E(tau).
     const T load_w = g.T_over_J * in.TL;
     const T w1 = w + g.c1 * tau - load_w;
-    // 5: rotation angle np dtheta (full state, item 5) or np T w (observer, G_k):
+    // 5: rotation angle np dtheta (full state, [P2 (4)]) or np T w (observer, G_k):
     //    E(angle) <= np (gamma_4 (|T w| + |c_th tau| + |c_L TL|) + c_th E(tau)) resp. u |angle|.
     const T angle = (g.mode == BlockControlMode::kFullState)
                         ? g.np * (g.T_s * w + g.c_theta * tau - g.c_load_theta * in.TL)
@@ -156,7 +156,7 @@ class BlockControl {
     return out;
   }
 
-  /// Im_hat := its initial value (0 by default, item 8).
+  /// Im_hat := its initial value (0 by default, [P2 scenario]).
   void reset() noexcept { im_hat_ = im_hat0_; }
   T im_hat() const noexcept { return im_hat_; }
   void set_im_hat(T v) noexcept { im_hat_ = v; }

@@ -1,4 +1,4 @@
-// Paper-2 reduced-order flux / load-torque observer (eq. 15 with c1; formulas.md item 7).
+// Paper-2 reduced-order flux / load-torque observer (eq. 15 with c1; [P2 (15)]).
 // Stationary alpha-beta frame; inputs: measured speed omega_k [rad/s] and current i_k [A].
 #ifndef IMSMC_PRODUCTION_FLUX_LOAD_OBSERVER_HPP
 #define IMSMC_PRODUCTION_FLUX_LOAD_OBSERVER_HPP
@@ -36,7 +36,7 @@ class FluxLoadObserver {
     Status status;
   };
 
-  /// Paper-2 initial estimates (item 8): omega_hat = TL_hat = 0, psi_hat = (0.001, 0.001) Wb.
+  /// Paper-2 initial estimates ([P2 scenario]): omega_hat = TL_hat = 0, psi_hat = (0.001, 0.001) Wb.
   static constexpr Estimate kPaperInitial{T(0), T(0), T(0.001), T(0.001)};
 
   explicit FluxLoadObserver(const Gains& g, const Estimate& initial = kPaperInitial) noexcept

@@ -1,5 +1,6 @@
 // Gains records of the production cores: exactly the coefficients each per-step core runs on,
-// plus builders that derive them from the design quantities (formulas.md items 2-7).
+// plus builders that derive them from the design quantities (docs/equations.md,
+// [P1 (39)]-[P1 (47)] and [P2 (3)]-[P2 (16)-(19)]).
 //
 // Conventions. Every record is a plain aggregate of T (float or double) so that a generator
 // (`imsmc design --emit-gains/--emit-header`) can fill it field by field with values rounded to
@@ -83,12 +84,12 @@ inline long double t_minus_one_minus_a_over_alpha(long double alpha, long double
 }  // namespace internal
 
 // ---------------------------------------------------------------------------------------------
-/// Discrete PR-sector law (paper 1 sec. 5, formulas.md item 4), state dimension N:
+/// Discrete PR-sector law (paper 1 sec. 5, [P1 (47)]), state dimension N:
 ///   s_k = S_d x_k,  delta_k = sqrt(x_k^T Delta_d x_k),
 ///   u_k = 0 if |s_k| <= delta_k, else u_k = -(F x_k + kd_over_abs_sg * sign(s_k) * delta_k)
 /// with F = (S_d Gamma)^{-1} S_d Phi and kd_over_abs_sg = K_d/|S_d Gamma|, which equals the
 /// printed -(S_d Gamma)^{-1}(S_d Phi x + K_d sign(S_d Gamma s) delta).
-/// With `hysteresis` the switch uses the inner sector |s| <= alpha delta (item 3 rule).
+/// With `hysteresis` the switch uses the inner sector |s| <= alpha delta ([P1 (38)] rule).
 template <typename T, std::size_t N>
 struct PrSectorDiscreteGains {
   static_assert(internal::kIsProductionScalar<T>, "production cores support float and double");
@@ -159,7 +160,7 @@ struct PrSectorDiscreteGains {
   }
 
   /// As from_design, with S_d = Gamma^T P_d Phi / sqrt(1 + Gamma^T P_d Gamma) formed from the
-  /// DARE solution P_d (N x N symmetric; formulas.md item 4, eq. 47).
+  /// DARE solution P_d (N x N symmetric; [P1 (47)]).
   template <typename D>
   static BuildResult<PrSectorDiscreteGains> from_riccati(const Matrix<D, N>& Phi,
                                                          const Vector<D, N>& Gamma,
@@ -195,9 +196,9 @@ struct PrSectorDiscreteGains {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Sampled continuous PR-sector law (paper 1 sec. 4, eq. 39; formulas.md items 2-3):
+/// Sampled continuous PR-sector law (paper 1 sec. 4, [P1 (39)], [P1 (38)]):
 ///   s = S x, delta = sqrt(x^T Delta x), u = -sigma (SB)^{-1}(S A x + K s) = -sigma G x
-/// with the single precomputed row G = (S A + K S)/SB, and the hysteresis sigma of item 3.
+/// with the single precomputed row G = (S A + K S)/SB, and the hysteresis sigma of [P1 (38)].
 template <typename T, std::size_t N>
 struct PrSectorContinuousGains {
   static_assert(internal::kIsProductionScalar<T>, "production cores support float and double");
@@ -289,7 +290,7 @@ struct MotorParameters {
 
 namespace internal {
 
-/// Paper-2 constants (formulas.md items 5-6) in long double, from the motor and T.
+/// Paper-2 constants ([P2 (1)], [P2 (5)-(8)]) in long double, from the motor and T.
 struct Paper2Derived {
   long double alpha, sigma, beta, gamma, mu, a, one_minus_a, c1, c2, c_theta;
   bool valid;
@@ -310,7 +311,7 @@ inline Paper2Derived paper2_derived(const MotorParameters<D>& m, D T_in) noexcep
   d.mu = 1.5L * np * M / (J * Lr);
   d.one_minus_a = -std::expm1(-d.alpha * T_s);  // 1 - a without cancellation
   d.a = 1.0L - d.one_minus_a;
-  d.c1 = d.mu / d.alpha * d.one_minus_a;        // derived torque factor, no printed M (item 5)
+  d.c1 = d.mu / d.alpha * d.one_minus_a;        // derived torque factor, no printed M ([P2 errata 1])
   d.c2 = 2.0L * d.a * d.one_minus_a * M;
   d.c_theta = d.mu / d.alpha * t_minus_one_minus_a_over_alpha(d.alpha, T_s);
   return d;
@@ -319,7 +320,7 @@ inline Paper2Derived paper2_derived(const MotorParameters<D>& m, D T_in) noexcep
 }  // namespace internal
 
 // ---------------------------------------------------------------------------------------------
-/// Paper-2 discrete motor model step (formulas.md item 5, derived torque factor):
+/// Paper-2 discrete motor model step ([P2 (4)], derived torque factor):
 ///   tau = i_b psi_a - i_a psi_b
 ///   omega+ = omega + c1 tau - T_over_J TL
 ///   dtheta = T omega + c_theta tau - c_load_theta TL ;  theta+ = theta + dtheta
@@ -374,18 +375,18 @@ struct MotorDiscreteGains {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Which flux/load values the block control runs on (formulas.md item 6).
+/// Which flux/load values the block control runs on ([P2 step 1]).
 enum class BlockControlMode : std::uint8_t {
-  kFullState = 0,  ///< plant Psi_k, TL_k; flux prediction rotates by np * dtheta_k (item 5)
+  kFullState = 0,  ///< plant Psi_k, TL_k; flux prediction rotates by np * dtheta_k ([P2 (4)])
   kObserver = 1,   ///< observer estimates; flux prediction rotates by G_k = R(np T omega_k)
 };
 
 /// Default |Psi|^2 threshold [Wb^2] below which block control reports kFluxTooSmall. The
-/// paper's smallest flux is |Psi(0)|^2 = 2e-6 Wb^2 (item 8); at 1e-10 Wb^2 the desired current
+/// paper's smallest flux is |Psi(0)|^2 = 2e-6 Wb^2 ([P2 scenario]); at 1e-10 Wb^2 the desired current
 /// x2d ~ |v|/(c |Psi|) is already ~1e5 |v|/c A, so nothing below it is a meaningful command.
 inline constexpr double kDefaultPsi2Min = 1e-10;
 
-/// Paper-2 block control (formulas.md item 6, per-step algorithm) with the |i| observer.
+/// Paper-2 block control ([P2 steps], the per-step algorithm) with the |i| observer.
 template <typename T>
 struct BlockControlGains {
   static_assert(internal::kIsProductionScalar<T>, "production cores support float and double");
@@ -470,7 +471,7 @@ struct BlockControlGains {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Paper-2 reduced-order flux/load observer (formulas.md item 7, eq. 15, with c1):
+/// Paper-2 reduced-order flux/load observer ([P2 (15)], with c1):
 ///   w_hat+  = omega + c1 i^T J psi_hat - T_over_J TL_hat + l1 (omega - w_hat)
 ///   TL_hat+ = TL_hat + l2 (omega - w_hat)
 ///   psi_hat+ = G_k (a psi_hat + m_i i),  G_k = R(npT omega)
@@ -511,7 +512,7 @@ struct FluxLoadObserverGains {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Paper-1 field-orientation relations (eqs. 2-4, formulas.md item 1), with psi_dr = psi_r*:
+/// Paper-1 field-orientation relations ([P1 (2)-(4)]), with psi_dr = psi_r*:
 ///   ids* = psi_r*/Lm,  iqs* = Lr Te*/(np Lm psi_r*),  w_sg = (Lm/Tr) iqs*/psi_r*,
 ///   w_s = np w_m + w_sg,  theta_s+ = theta_s + T w_s (wrapped to [-pi, pi)).
 template <typename T>

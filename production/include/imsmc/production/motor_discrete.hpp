@@ -1,4 +1,4 @@
-// Paper-2 discrete induction-motor model step (formulas.md item 5, derived torque factor
+// Paper-2 discrete induction-motor model step ([P2 (4)], derived torque factor
 // c1 = (mu/alpha)(1 - a), no printed M), for prediction and software-in-the-loop plants.
 // Stationary alpha-beta frame; state [omega (rad/s), psi_a, psi_b (Wb), i_a, i_b (A), theta (rad)].
 #ifndef IMSMC_PRODUCTION_MOTOR_DISCRETE_HPP

@@ -1,4 +1,4 @@
-// Sampled continuous PR-sector law of paper 1 sec. 4 (eq. 39; formulas.md items 2-3) with the
+// Sampled continuous PR-sector law of paper 1 sec. 4 ([P1 (39)], [P1 (38)]) with the
 // hysteresis state sigma, evaluated at each controller sample and held (ZOH) in between.
 // State x in R^N (paper: x = [theta_m - theta_m*, omega_m]); scalar input u (paper: iqs* [A]).
 #ifndef IMSMC_PRODUCTION_PR_SECTOR_CONTINUOUS_HPP
@@ -14,7 +14,7 @@
 
 namespace imsmc::production {
 
-/// Where the sample lies relative to the sector (formulas.md item 3).
+/// Where the sample lies relative to the sector ([P1 (38)]).
 enum class SectorRegion : std::uint8_t {
   kInner = 0,    ///< |s| <= alpha delta (S_i): sigma := 0
   kOuter = 1,    ///< alpha delta < |s| <= delta (S_o): sigma kept
@@ -22,7 +22,7 @@ enum class SectorRegion : std::uint8_t {
 };
 
 /// u = -sigma (SB)^{-1}(S A x + K s) = -sigma G x (G precomputed, see PrSectorContinuousGains).
-/// sigma starts at 0 (sigma(0-) = 0, item 3 convention) after construction and reset(), so the
+/// sigma starts at 0 (sigma(0-) = 0, [P1 (38)] convention) after construction and reset(), so the
 /// first sample switches the law on iff |s_0| > delta_0.
 /// @tparam T float or double.  @tparam N state dimension.
 template <typename T, std::size_t N>
@@ -81,7 +81,7 @@ class PrSectorContinuous {
     return Output{u, s, delta, sigma, region, Status::kOk};
   }
 
-  /// sigma := 0 (item 3 initial-value convention).
+  /// sigma := 0 ([P1 (38)] initial-value convention).
   void reset() noexcept { sigma_ = false; }
 
   /// Hysteresis state, e.g. to evaluate one step from a given sigma_prev.

@@ -1,4 +1,4 @@
-// Discrete PR-sector law of paper 1 sec. 5 (formulas.md item 4) as a fixed-size per-step core.
+// Discrete PR-sector law of paper 1 sec. 5 ([P1 (47)]) as a fixed-size per-step core.
 // State x in R^N (paper: x = [theta_m - theta_m*, omega_m]), scalar input u (paper: iqs* [A]).
 #ifndef IMSMC_PRODUCTION_PR_SECTOR_DISCRETE_HPP
 #define IMSMC_PRODUCTION_PR_SECTOR_DISCRETE_HPP
@@ -82,7 +82,7 @@ class PrSectorDiscrete {
     return Output{u, s, delta, in_sector, active, Status::kOk};
   }
 
-  /// Back to the initial state: hysteresis flag off (sigma(0-) = 0, formulas.md item 3).
+  /// Back to the initial state: hysteresis flag off (sigma(0-) = 0, [P1 (38)]).
   void reset() noexcept { active_ = false; }
 
   /// Hysteresis memory (meaningful with Gains::hysteresis), e.g. for bumpless start-up or to

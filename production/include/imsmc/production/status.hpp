@@ -16,13 +16,13 @@ enum class Status : std::uint8_t {
   /// Inputs finite, output computed by the law, no limit active.
   kOk = 0,
   /// Information, not a fault (block control only): ||u_eq||_2 > u0, so u = u0 u_eq/||u_eq||_2
-  /// was applied (formulas.md item 6, saturation).
+  /// was applied ([P2 (12)]).
   kSaturated = 1,
   /// A step input (state, measurement, reference, load) is NaN or +-Inf.
   kNonFiniteInput = 2,
   /// Block control: |Psi_k|^2 or the predicted |Psi_{k+1}|^2 is below Gains::psi2_min
   /// (W(Psi) = [[-psi_b, psi_a],[psi_a, psi_b]] has det -|Psi|^2, so B_1 is singular or
-  /// numerically meaningless there; formulas.md item 6).
+  /// numerically meaningless there; [P2 (5)-(8)]).
   kFluxTooSmall = 3,
   /// Gains: the scalar that the sector law divides by (S_d Gamma, SB) is zero, or its
   /// precomputed reciprocal products are not finite, or a builder found it at rounding-noise

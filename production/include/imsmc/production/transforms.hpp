@@ -1,4 +1,4 @@
-// Clarke/Park transforms and the paper-1 field-orientation relations (formulas.md item 1).
+// Clarke/Park transforms and the paper-1 field-orientation relations ([P1 (1)], [P1 (2)-(4)]).
 // Frames: abc phase quantities, stationary alpha-beta, rotating dq at angle theta (d axis
 // along theta). Rotation R(theta) = [[c, -s], [s, c]]; park = R(-theta), inverse_park = R(theta).
 #ifndef IMSMC_PRODUCTION_TRANSFORMS_HPP

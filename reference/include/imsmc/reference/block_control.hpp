@@ -1,5 +1,5 @@
-// Block-control discrete sliding-mode law of paper 2 (formulas.md item 6, per-step algorithm
-// steps 1-16), with voltage saturation u0 and the current-magnitude observer (step 2).
+// Block-control discrete sliding-mode law of paper 2 (docs/equations.md [P2 steps], steps
+// [P2 step 1]-[P2 step 16]), with voltage saturation u0 and the current-magnitude observer (step 2).
 // Fixed alpha-beta frame; units: rad/s, Wb, A, V, N m, s. J = [[0,-1],[1,0]].
 // psi_k denotes the SQUARED flux magnitude |Psi_k|^2 [Wb^2] (paper 2's "magnitude").
 #ifndef IMSMC_REFERENCE_BLOCK_CONTROL_HPP
@@ -55,17 +55,17 @@ struct BlockControlStep {
   AlphaBetaVec<T> phi;    ///< Euler current drift phi_k (step 14); i_{k+1} = phi_k + (T/sigma) u_k
 };
 
-/// W(Psi) = [[-psi_beta, psi_alpha], [psi_alpha, psi_beta]] (item 6; det = -|Psi|^2).
+/// W(Psi) = [[-psi_beta, psi_alpha], [psi_alpha, psi_beta]] ([P2 (5)-(8)]; det = -|Psi|^2).
 template <typename T>
 Eigen::Matrix<T, 2, 2> block_W(const AlphaBetaVec<T>& psi);
 
-/// x2d = (diag(c1, c2) W(Psi))^{-1} v = W(Psi) diag(1/c1, 1/c2) v / |Psi|^2 (item 6, steps 10, 13).
+/// x2d = (diag(c1, c2) W(Psi))^{-1} v = W(Psi) diag(1/c1, 1/c2) v / |Psi|^2 ([P2 step 10], [P2 step 13]).
 /// @throws InputError("singular_flux", field, ...) if |Psi|^2 == 0 (B_1 is singular there).
 template <typename T>
 AlphaBetaVec<T> block_desired_current(const Paper2Constants<T>& c, const AlphaBetaVec<T>& psi,
                                       const AlphaBetaVec<T>& v, const char* field);
 
-/// One sample of the block-control law, item 6 steps 1-16 literally. spec.mode selects step 5:
+/// One sample of the block-control law, [P2 step 1]-[P2 step 16] literally. spec.mode selects step 5:
 /// full state: dth = T w_k + (mu/alpha)(T - (1-a)/alpha) tau_k - T_L T^2/(2J) (exact rotation);
 /// observer:   dth = T w_k (the observer's G_k; then psi_next equals psi_hat_{k+1}).
 /// `constants` must be paper2_constants(spec.motor, spec.T_s) (passed in so a loop computes the

@@ -1,4 +1,4 @@
-// Design records of the PR-sector laws (paper 1 secs. 4-5; formulas.md items 2, 4): what the
+// Design records of the PR-sector laws (paper 1 secs. 4-5; [P1 (40)], [P1 (47)]): what the
 // design core computes from a spec and what the laws, the proofs and the gains emitter consume.
 #ifndef IMSMC_REFERENCE_DESIGN_RECORDS_HPP
 #define IMSMC_REFERENCE_DESIGN_RECORDS_HPP

@@ -9,7 +9,7 @@
 // regula falsi (with a bisection every fourth iteration) until the bracket is no wider than
 // `time_tol` (default 8 u max(|t0|, |t1|), i.e. working precision in time). Each refinement
 // re-integrates from the start of the bracketing step, so the event state carries the flow's
-// own accuracy. Example: the continuous PR-sector law (formulas.md item 3) switches on when
+// own accuracy. Example: the continuous PR-sector law ([P1 (38)]) switches on when
 // |s| - delta crosses 0 (mode 0 -> 1) and off when |s| - alpha delta crosses 0 (mode 1 -> 0).
 #ifndef IMSMC_REFERENCE_EVENTS_HPP
 #define IMSMC_REFERENCE_EVENTS_HPP

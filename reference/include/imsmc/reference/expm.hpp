@@ -1,5 +1,5 @@
 // Matrix exponential and zero-order-hold discretisation at the reference precisions
-// (paper 1 sec. 5; formulas.md item 4).
+// (paper 1 sec. 5; [P1 (41)]).
 //
 // Method: scaling and squaring on E(X) = e^X - I (never on e^X itself), with a Taylor
 // polynomial evaluated by Paterson-Stockmeyer. Degree m and squarings s are chosen at run time
@@ -19,7 +19,7 @@ namespace imsmc::reference {
 template <typename T>
 struct Zoh {
   Mat<T> Phi;          ///< e^{A Ts}
-  Mat<T> Gamma;        ///< int_0^Ts e^{A t} dt B (formulas.md item 4; the paper drops the B)
+  Mat<T> Gamma;        ///< int_0^Ts e^{A t} dt B ([P1 (41)]; the paper drops the B)
   Mat<T> Phi_minus_I;  ///< e^{A Ts} - I, to full relative accuracy even when ||A Ts|| << 1
 };
 

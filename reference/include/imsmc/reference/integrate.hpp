@@ -3,7 +3,7 @@
 // Method: Boost.Odeint's embedded Runge-Kutta-Fehlberg 7(8) (runge_kutta_fehlberg78, 13 stages)
 // with its standard error control (odeint's default_error_checker: per component
 // |err_i| <= abs_tol + rel_tol (|x_i| + h |dx_i/dt|)), on an Eigen dynamic vector state with
-// vector_space_algebra (toolchain.md: std::array of multiprecision scalars does not compile with
+// vector_space_algebra (std::array of multiprecision scalars does not compile with odeint of
 // Boost 1.74). Default tolerance: max(1024 u, 1e-33) for both abs_tol and rel_tol (u = unit
 // roundoff), i.e. 1e-33 at 50 digits, which keeps the per-sample relative error below 1e-30
 // (tests/models/integrate_test.cc checks it against closed forms); at double and binary128 it is

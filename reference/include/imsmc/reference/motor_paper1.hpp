@@ -1,10 +1,10 @@
 // Paper 1 (Midoun-Oussedik & Hamerlain): the induction motor in the synchronous dq frame
-// (formulas.md item 1) with viscous friction, the field-orientation relations (2)-(4),
-// synchronous-frame PI current loops (item 1, option b), the ideal current-fed option, and the
-// 2nd-order position model (6) with its exact zero-order-hold discretisation (item 4).
+// ([P1 (1)] in docs/equations.md) with viscous friction, the field-orientation relations (2)-(4),
+// synchronous-frame PI current loops ([P1 defaults]), the ideal current-fed option, and the
+// 2nd-order position model (6) with its exact zero-order-hold discretisation ([P1 (41)]).
 //
 // Conventions: power-invariant Park scaling, so the torque is Te = np (Lm/Lr)(psi_dr i_qs -
-// psi_qr i_ds) with no 3/2 (item 1). sigma here is paper 1's DIMENSIONLESS leakage factor
+// psi_qr i_ds) with no 3/2 ([P1 (1)]). sigma here is paper 1's DIMENSIONLESS leakage factor
 // 1 - Lm^2/(Ls Lr), unlike paper 2's inductance. MotorParams::M is Lm. omega_m is the mechanical
 // speed [rad/s], theta_m the mechanical position [rad]; omega_s is the electrical speed of the
 // dq frame [rad/s]. Fluxes [Wb], currents [A], voltages [V], torques [N m].
@@ -41,7 +41,7 @@ struct VoltageDq {
   T v_ds, v_qs;
 };
 
-/// Right-hand side of model (1) with friction f (formulas.md item 1), frame speed omega_s:
+/// Right-hand side of model (1) with friction f ([P1 (1)]), frame speed omega_s:
 ///   dpsi_dr = (Lm/Tr) i_ds - psi_dr/Tr + (omega_s - np omega_m) psi_qr
 ///   dpsi_qr = (Lm/Tr) i_qs - psi_qr/Tr - (omega_s - np omega_m) psi_dr
 ///   di_ds   = -gamma' i_ds + omega_s i_qs + (1-sigma)/(sigma Lm Tr) psi_dr
@@ -90,7 +90,7 @@ struct PositionModel {
 template <typename T>
 PositionModel<T> paper1_position_model(const MotorParams<T>& motor, const T& psi_r_ref);
 
-/// Closed-form ZOH of model (6) over Ts (formulas.md item 4), a_f = f/J, b = Kt/J:
+/// Closed-form ZOH of model (6) over Ts ([P1 (41)]), a_f = f/J, b = Kt/J:
 /// Phi = [[1, (1 - e^{-a_f Ts})/a_f], [0, e^{-a_f Ts}]],
 /// Gamma = b [(Ts - (1 - e^{-a_f Ts})/a_f)/a_f; (1 - e^{-a_f Ts})/a_f],
 /// evaluated without cancellation (series in a_f Ts when it is small; f = 0 allowed).
@@ -103,21 +103,21 @@ template <typename T>
 PositionZoh<T> paper1_position_zoh_closed_form(const MotorParams<T>& motor, const T& psi_r_ref,
                                                const T& Ts);
 
-/// Ideal current-fed option (item 1 option a): the currents are imposed, i_ds = psi_r*/Lm,
+/// Ideal current-fed option ([P1 defaults]): the currents are imposed, i_ds = psi_r*/Lm,
 /// i_qs = i_qs*; with the flux at psi_r* the mechanics are exactly model (6):
 /// returns d/dt [theta_m, omega_m] = [omega_m, (Kt/J) i_qs - (f/J) omega_m - TL/J].
 template <typename T>
 Planar<T> paper1_current_fed_rhs(const MotorParams<T>& motor, const T& psi_r_ref,
                                  const T& theta_m, const T& omega_m, const T& i_qs_ref, const T& TL);
 
-/// Synchronous-frame PI current loops with pole-zero cancellation (item 1 option b):
+/// Synchronous-frame PI current loops with pole-zero cancellation ([P1 defaults]):
 /// Kp = sigma Ls omega_c, Ki = sigma Ls gamma' omega_c; with the cross-coupling and EMF
 /// feed-forward below each current loop is omega_c/(s + omega_c).
 template <typename T>
 struct CurrentLoopGains {
   T Kp, Ki, omega_c;
 };
-/// Default omega_c = 2 pi 500 rad/s (item 1).
+/// Default omega_c = 2 pi 500 rad/s ([P1 defaults]).
 template <typename T>
 CurrentLoopGains<T> paper1_current_loop_gains(const MotorParams<T>& motor, const T& omega_c);
 

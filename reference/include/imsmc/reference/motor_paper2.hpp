@@ -1,5 +1,5 @@
 // Paper 2 (Loukianov, Rivera, Canedo, IFAC 2002): the induction motor in the stator-fixed
-// alpha-beta frame, continuous (formulas.md item 5) and discretised (paper 2 eq. (4), corrected).
+// alpha-beta frame, continuous ([P2 (1)]) and discretised (paper 2 eq. (4), corrected).
 //
 // State order (omega, psi_alpha, psi_beta, i_alpha, i_beta, theta): rotor speed omega [rad/s]
 // (mechanical), rotor flux Psi [Wb], stator current I [A], rotor position theta [rad]
@@ -27,7 +27,7 @@ struct Voltage2 {
   T u_alpha, u_beta;
 };
 
-/// Right-hand side of the continuous model (formulas.md item 5), J = [[0,-1],[1,0]]:
+/// Right-hand side of the continuous model ([P2 (1)]), J = [[0,-1],[1,0]]:
 ///   d omega/dt = mu (psi_alpha i_beta - psi_beta i_alpha) - TL/J
 ///   d Psi/dt   = -alpha Psi + np omega J Psi + alpha M I
 ///   d I/dt     = alpha beta Psi - np beta omega J Psi - gamma I + u/sigma
@@ -39,7 +39,7 @@ MotorState2<T> paper2_continuous_rhs(const MotorParams<T>& motor, const MotorSta
                                      const Voltage2<T>& u, const T& TL);
 
 /// One step of the discrete model, paper 2 eq. (4) with the DERIVED torque factor
-/// c1 = (mu/alpha)(1-a), a = exp(-alpha Ts) (formulas.md item 5): with tau = i_beta psi_alpha -
+/// c1 = (mu/alpha)(1-a), a = exp(-alpha Ts) ([P2 (3)]): with tau = i_beta psi_alpha -
 /// i_alpha psi_beta,
 ///   omega+ = omega + c1 tau - (Ts/J) TL
 ///   dtheta = Ts omega + (mu/alpha)(Ts - (1-a)/alpha) tau - TL Ts^2/(2J),  theta+ = theta + dtheta

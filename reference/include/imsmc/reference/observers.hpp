@@ -1,5 +1,5 @@
-// Observers of paper 2: the scalar current-magnitude observer (item 6, step 2) and the
-// reduced-order flux/load observer (eq. 15, formulas.md item 7), with the error dynamics (16)/(18),
+// Observers of paper 2: the scalar current-magnitude observer ([P2 Im observer], [P2 step 2]) and
+// the reduced-order flux/load observer ([P2 (15)]), with the error dynamics (16)/(18),
 // the characteristic polynomial (19) and its Jury region.
 // Fixed alpha-beta frame; units: rad/s, Wb, A, N m, s. J = [[0,-1],[1,0]].
 #ifndef IMSMC_REFERENCE_OBSERVERS_HPP
@@ -12,7 +12,7 @@
 
 namespace imsmc::reference {
 
-/// Im_hat_{k+1} = Im_hat_k + g (Im_k - Im_hat_k), Im_k = |i_k| measured (item 6; error obeys
+/// Im_hat_{k+1} = Im_hat_k + g (Im_k - Im_hat_k), Im_k = |i_k| measured ([P2 Im observer]; error obeys
 /// e_{k+1} = (1 - g) e_k, stable for 0 < g < 2).
 template <typename T>
 T current_magnitude_observer_step(const T& Im_hat, const T& Im, const T& g) {
@@ -27,11 +27,11 @@ struct FluxLoadEstimate {
   AlphaBetaVec<T> psi_hat;  ///< Psi_hat [Wb]
 };
 
-/// G_k = R(n_p T w_k) = [[cos, -sin], [sin, cos]] of the angle n_p T w_k (item 7).
+/// G_k = R(n_p T w_k) = [[cos, -sin], [sin, cos]] of the angle n_p T w_k ([P2 (15)]).
 template <typename T>
 Eigen::Matrix<T, 2, 2> observer_rotation(const BlockControlSpec<T>& spec, const T& omega);
 
-/// One step of observer (15) (item 7), from the measured w_k, i_k and the estimates at k:
+/// One step of observer (15) ([P2 (15)]), from the measured w_k, i_k and the estimates at k:
 ///   w_hat_{k+1}   = w_k + c1 i_k^T J psi_hat_k - (T/J) TL_hat_k + l1 (w_k - w_hat_k)
 ///   TL_hat_{k+1}  = TL_hat_k + l2 (w_k - w_hat_k)
 ///   psi_hat_{k+1} = a G_k psi_hat_k + (1-a) M G_k i_k,   G_k = R(n_p T w_k)
@@ -68,7 +68,7 @@ bool jury_stable(const ObserverPolynomial<T>& p) {
   return abs(p.a2) < T(1) && T(1) + p.a1 + p.a2 > T(0) && T(1) - p.a1 + p.a2 > T(0);
 }
 
-/// The admissible gain region of item 7, in closed form:
+/// The admissible gain region of [P2 (16)-(19)], in closed form:
 /// -1 < l1 < 3 and -(1 + l1) J/T < l2 < min(0, 2(1 - l1)) J/T (equivalent to jury_stable).
 template <typename T>
 bool observer_gains_admissible(const T& l1, const T& l2, const T& T_over_J) {

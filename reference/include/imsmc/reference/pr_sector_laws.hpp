@@ -1,12 +1,13 @@
-// PR-sector control laws of paper 1 (formulas.md items 2-4): the continuous law (39) with the
-// hysteresis dead zone sigma (item 3) and the discrete law of sec. 5 as printed, with an optional
-// inner-sector hysteresis (item 4). One evaluation per controller sample; state x is the design
-// model's state (paper 1 eq. 6: x = [theta_m - theta_m*, omega_m], n = 2, but any n works).
+// PR-sector control laws of paper 1 ([P1 (39)], [P1 (40)], [P1 (47)] in docs/equations.md): the
+// continuous law (39) with the hysteresis dead zone sigma ([P1 (38)]) and the discrete law of
+// sec. 5 as printed, with an optional inner-sector hysteresis ([P1 (47)]). One evaluation per
+// controller sample; state x is the design model's state (paper 1 eq. 6:
+// x = [theta_m - theta_m*, omega_m], n = 2, but any n works).
 //
 // Conventions shared by both laws (the decisions the differential oracle re-checks):
 //   s = S x (switching function), delta = sqrt(x^T Delta x) >= 0 (sector half-width),
 //   sector S = {|s| <= delta}, inner sector S_i = {|s| <= alpha delta}, outer band
-//   S_o = {alpha delta < |s| <= delta}. Boundaries belong to the inner set (<=), as in item 3.
+//   S_o = {alpha delta < |s| <= delta}. Boundaries belong to the inner set (<=), as in [P1 (38)].
 #ifndef IMSMC_REFERENCE_PR_SECTOR_LAWS_HPP
 #define IMSMC_REFERENCE_PR_SECTOR_LAWS_HPP
 
@@ -17,7 +18,7 @@
 
 namespace imsmc::reference {
 
-/// Where a state lies relative to the sector (formulas.md item 3).
+/// Where a state lies relative to the sector ([P1 (38)]).
 enum class SectorRegion {
   kInner,    ///< |s| <= alpha delta (x in S_i)
   kOuter,    ///< alpha delta < |s| <= delta (x in S_o)
@@ -32,11 +33,11 @@ const char* sector_region_name(SectorRegion region);
 template <typename T>
 SectorRegion classify_sector(const T& abs_s, const T& delta, const T& alpha);
 
-/// Hysteresis dead zone sigma (item 3): 0 in S_i, sigma_prev in S_o, 1 outside S.
+/// Hysteresis dead zone sigma ([P1 (38)]): 0 in S_i, sigma_prev in S_o, 1 outside S.
 /// @throws InputError("out_of_range", "sigma_prev", ...) unless sigma_prev is 0 or 1.
 int hysteresis_sigma(SectorRegion region, int sigma_prev);
 
-/// One sample of the continuous PR-sector law (39), sigma per item 3.
+/// One sample of the continuous PR-sector law (39), sigma per [P1 (38)].
 template <typename T>
 struct ContinuousSectorStep {
   T u;                  ///< control input [design-model input units; iqs* in A for paper 1]
@@ -54,14 +55,14 @@ struct ContinuousSectorStep {
 /// @param design  continuous design (uses spec.A, spec.alpha, spec.K, S, SB, Delta)
 /// @param x       state, n entries (n = design.spec.A.rows())
 /// @param sigma_prev sigma of the previous sample (0 or 1); it matters only in the outer band.
-///        Initial-value convention (item 3): sigma(0^-) = 0, i.e. pass 0 at the first sample.
+///        Initial-value convention ([P1 (38)]): sigma(0^-) = 0, i.e. pass 0 at the first sample.
 /// @throws InputError("wrong_dimension", "x", ...) if x has the wrong size,
 ///         InputError("out_of_range", "sigma_prev", ...) unless sigma_prev is 0 or 1.
 template <typename T>
 ContinuousSectorStep<T> pr_sector_continuous_step(const ContinuousSectorDesign<T>& design,
                                                   const Vec<T>& x, int sigma_prev);
 
-/// One sample of the discrete PR-sector law of paper 1 sec. 5 (item 4).
+/// One sample of the discrete PR-sector law of paper 1 sec. 5 ([P1 (47)]).
 template <typename T>
 struct DiscreteSectorStep {
   T u;             ///< u_k
@@ -78,7 +79,7 @@ struct DiscreteSectorStep {
 /// (as printed; then s_{k+1} = S_d(Phi x_k + Gamma u_k) = -K_d sign(S_d Gamma) sign(s_k) delta_k).
 ///
 /// Without spec.alpha (the printed law) sigma_prev is ignored and the law is active exactly when
-/// x_k is outside S_d. With spec.alpha (optional inner-sector hysteresis, item 4) the active
+/// x_k is outside S_d. With spec.alpha (optional inner-sector hysteresis, [P1 (47)]) the active
 /// flag follows hysteresis_sigma: off in S_i = {|s| <= alpha delta}, on outside S_d, unchanged in
 /// the band, so the step needs the previous sample's sigma (initial convention: 0).
 /// @throws InputError("wrong_dimension", "x", ...); InputError("out_of_range", "sigma_prev", ...)

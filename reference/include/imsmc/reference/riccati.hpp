@@ -1,5 +1,5 @@
-// Algebraic Riccati equations of the PR-sector designs (paper 1 eqs. 30 and 47; formulas.md
-// items 2 and 4), solved to the working precision of the scalar.
+// Algebraic Riccati equations of the PR-sector designs (paper 1 eqs. 30 and 47;
+// [P1 (30)], [P1 (47)]), solved to the working precision of the scalar.
 //
 // CARE  A^T P + P A - P B B^T P + Q = 0                                   (unit input weight)
 // DARE  P = Q + Phi^T P Phi - Phi^T P Gamma (I + Gamma^T P Gamma)^{-1} Gamma^T P Phi

@@ -6,7 +6,7 @@
 //               about 2x faster than MPFR-50 for small matrix products, docs/precision.md).
 // MpDyn       : MPFR with precision chosen at run time (`--digits`, 10..1000), the CLI's scalar.
 // Expression templates are off for every multiprecision type: Eigen's decompositions and
-// .exp() do not compile with them on (shared/spec/toolchain.md).
+// .exp() do not compile with them on (Eigen 3.4 with Boost 1.74).
 #ifndef IMSMC_REFERENCE_SCALAR_HPP
 #define IMSMC_REFERENCE_SCALAR_HPP
 

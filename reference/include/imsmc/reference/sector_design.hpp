@@ -1,5 +1,5 @@
 // PR-sector designs of paper 1 (sec. 4: continuous, eqs. 30, 39, 40; sec. 5: discrete, eq. 47)
-// at the reference precisions, as resolved in formulas.md items 2 and 4. Every design number
+// at the reference precisions, as resolved in docs/equations.md [P1 (40)] and [P1 (47)]. Every design number
 // the project prints comes from here.
 #ifndef IMSMC_REFERENCE_SECTOR_DESIGN_HPP
 #define IMSMC_REFERENCE_SECTOR_DESIGN_HPP
@@ -14,14 +14,14 @@ namespace imsmc::reference {
 
 /// Continuous PR-sector design: P of the CARE (30), S = B^T P, SB, Delta = r Q, R = (1-r) Q,
 /// K0 = max(0, -lambda_min(N, Q)) / (2 alpha^2 r) with N = S^T S A + A^T S^T S (the minimal K0
-/// of the matrix inequality (40), formulas.md item 2), K_min = max(SB/2, K0), K_ok = K > K_min.
+/// of the matrix inequality (40), [P1 (40)]), K_min = max(SB/2, K0), K_ok = K > K_min.
 /// @pre none (the spec is validated here: fields "A", "B", "Q", "r", "alpha", "K").
 /// @throws InputError("uncontrollable", "B", ...) if (A, B) is not controllable at working
 ///         precision, and the errors of validate() and care().
 template <typename T>
 ContinuousSectorDesign<T> design_continuous_sector(const ContinuousSectorSpec<T>& spec);
 
-/// Discrete PR-sector design: Phi, Gamma = ZOH of (A, B) over Ts (formulas.md item 4), P_d of
+/// Discrete PR-sector design: Phi, Gamma = ZOH of (A, B) over Ts ([P1 (41)]), P_d of
 /// the DARE (47), S_d = Gamma^T P_d Phi / sqrt(1 + Gamma^T P_d Gamma), S_d Gamma, Delta_d = r Q,
 /// R_d = (1-r) Q.
 /// @throws InputError("uncontrollable", "B") if (A, B) is not controllable,

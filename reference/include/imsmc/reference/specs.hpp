@@ -10,7 +10,7 @@
 
 namespace imsmc::reference {
 
-/// Continuous PR-sector law (paper 1, sec. 4; formulas.md item 2).
+/// Continuous PR-sector law (paper 1, sec. 4; [P1 (39)], [P1 (40)]).
 /// A: n x n, B: n x 1 (the sector law has one input), Q: n x n symmetric positive definite,
 /// 0 < r < 1 (Delta = rQ, R = (1-r)Q), 0 < alpha < 1 (inner sector |s| <= alpha delta), K > 0.
 template <typename T>
@@ -19,7 +19,7 @@ struct ContinuousSectorSpec {
   T r, alpha, K;
 };
 
-/// Discrete PR-sector law (paper 1, sec. 5; formulas.md item 4). Ts > 0 [s] is the sampling
+/// Discrete PR-sector law (paper 1, sec. 5; [P1 (47)]). Ts > 0 [s] is the sampling
 /// period, 0 <= Kd <= 1. `alpha`, when present (0 < alpha < 1), switches on the optional
 /// inner-sector hysteresis; the printed law has none.
 template <typename T>
@@ -44,7 +44,7 @@ enum class BlockControlMode {
 };
 
 /// Block-control law with the current-magnitude and flux/load observers (paper 2;
-/// formulas.md items 6-7). T [s] sampling period; 0 < k1, k2 < 1; u0 > 0 [V]; 0 < g < 2.
+/// [P2 steps], [P2 (15)]). T [s] sampling period; 0 < k1, k2 < 1; u0 > 0 [V]; 0 < g < 2.
 template <typename T>
 struct BlockControlSpec {
   MotorParams<T> motor;
@@ -53,7 +53,7 @@ struct BlockControlSpec {
   BlockControlMode mode = BlockControlMode::kFullState;
 };
 
-/// Constants of paper 2 (formulas.md item 5-6), derived from MotorParams and T.
+/// Constants of paper 2 ([P2 (1)], [P2 (5)-(8)]), derived from MotorParams and T.
 /// alpha = Rr/Lr [1/s]; sigma = Ls - M^2/Lr [H] (an inductance, unlike paper 1's sigma);
 /// beta = M/(sigma Lr); gamma = M^2 Rr/(sigma Lr^2) + Rs/sigma [1/s]; mu = (3/2) np M/(J Lr);
 /// a = exp(-alpha T); c1 = (mu/alpha)(1-a) (derived, no printed M); c2 = 2a(1-a)M.

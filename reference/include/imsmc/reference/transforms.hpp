@@ -4,7 +4,7 @@
 // rotating frame; angles are electrical [rad]; R(phi) = [[cos phi, -sin phi], [sin phi, cos phi]]
 // rotates counter-clockwise and J = R(pi/2) = [[0, -1], [1, 0]] (paper 2's J).
 // Paper 2 uses the amplitude-invariant Clarke transform (its mu carries the factor 3/2);
-// paper 1 uses the power-invariant one (no 3/2 in the torque), formulas.md item 1.
+// paper 1 uses the power-invariant one (no 3/2 in the torque), [P1 (1)].
 #ifndef IMSMC_REFERENCE_TRANSFORMS_HPP
 #define IMSMC_REFERENCE_TRANSFORMS_HPP
 
