@@ -159,7 +159,7 @@ ObligationResult prove_observer_jury(const Rational& l1, const Rational& l2,
       "observer.jury_19",
       "P(z) = z^2 + (l1 - 1) z - l1 - (T/J) l2 has both roots in |z| < 1 (Jury: |a2| < 1, "
       "P(1) = 1 + a1 + a2 > 0, P(-1) = 1 - a1 + a2 > 0 with a1 = l1 - 1, a2 = -l1 - (T/J) l2)",
-      "paper 2 eqs. (18)-(19) (printed 'a1 < 1' reads |a2| < 1); formulas.md item 7");
+      "paper 2 eqs. (18)-(19) (printed 'a1 < 1' reads |a2| < 1); [P2 (16)-(19)]");
   const Rational a1 = l1 - 1;
   const Rational a2 = -l1 - T_over_J * l2;
   const Jury2Check j = check_jury_degree2(a1, a2);
@@ -189,7 +189,7 @@ ObligationResult prove_observer_jury(const Rational& l1, const Rational& l2,
 
 std::vector<ObligationResult> prove_block_control(const BlockControlCertificateInput& in) {
   std::vector<ObligationResult> out;
-  const std::string eq_k = "paper 2 eq. (9) (printed k_i > 0 is insufficient); formulas.md item 6";
+  const std::string eq_k = "paper 2 eq. (9) (printed k_i > 0 is insufficient); [P2 (9)]";
   out.push_back(prove_in_interval("block_control.k1_range",
                                   "0 < k1 < 1, so z1_{k+1} = k1 z1_k (speed error) contracts",
                                   eq_k, "k1", in.k1, Rational(0), Rational(1)));
@@ -198,18 +198,18 @@ std::vector<ObligationResult> prove_block_control(const BlockControlCertificateI
                                   eq_k, "k2", in.k2, Rational(0), Rational(1)));
   out.push_back(prove_in_interval("block_control.u0_positive",
                                   "u0 > 0 (the bound of the saturated control)",
-                                  "paper 2 eq. (12); formulas.md item 6", "u0", in.u0,
+                                  "paper 2 eq. (12); [P2 (12)]", "u0", in.u0,
                                   Rational(0), std::nullopt));
   out.push_back(prove_in_interval(
       "observer.g_range",
       "0 < g < 2, so the current-magnitude observer error e_{k+1} = (1 - g) e_k contracts",
-      "paper 2 sec. 4 (Im observer); formulas.md item 6", "g", in.g, Rational(0), Rational(2)));
+      "paper 2 sec. 3.1 (Im observer); [P2 Im observer]", "g", in.g, Rational(0), Rational(2)));
 
   ObligationResult a = make(
       "observer.flux_contraction",
       "a = exp(-alpha T) < 1, so the flux-observer error |e_{k+1}| = a |e_k| contracts"
       " (and |a_deployed| < 1 for the stored coefficient)",
-      "paper 2 eq. (17); formulas.md item 7");
+      "paper 2 eq. (17); [P2 (16)-(19)]");
   a.witness["alpha_T"] = json_exact(in.alpha_T);
   bool ok = in.alpha_T > 0;
   if (!ok) {
@@ -445,7 +445,7 @@ ObligationResult prove_gain_hypothesis(const ContinuousSectorCertificateInput& i
   ObligationResult r = make(
       "pr_continuous.gain_hypothesis",
       "K > max(SB/2, K0) for some K0 > 0 with 2 K0 alpha^2 r Q + S^T S A + A^T S^T S > 0",
-      "paper 1 eqs. (39)-(40) (printed 'K > max{2/2, K0}'); formulas.md item 2");
+      "paper 1 eqs. (39)-(40) (printed 'K > max{2/2, K0}'); [P1 (40)]");
   const GainForms forms = gain_forms(in);
   const Rational& SB = forms.SB;
   const Matrix& N = forms.N;
@@ -512,7 +512,7 @@ ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& i
       "for every x with (S x)^2 >= alpha^2 x^T Delta x (outside the inner sector, sigma = 1): "
       "x^T (A^T P + P A - P B G - G^T B^T P) x <= -eps x^T R x, u = -G x the deployed law, "
       "eps = " + to_decimal(in.eps, 6),
-      "paper 1 eq. (39) and the proof of its gain condition; formulas.md item 2");
+      "paper 1 eq. (39) and the proof of its gain condition; [P1 (40)]");
   const Rational SB = deployed_SB(in);
   if (!in.G && SB == 0) {
     r.status = Status::kRefuted;
@@ -533,19 +533,19 @@ std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCert
   std::vector<ObligationResult> out;
   out.push_back(prove_positive_definite("pr_continuous.P_positive_definite", "P",
                                         "paper 1 eq. (30) (P > 0 solves the Riccati equation); "
-                                        "formulas.md item 2",
+                                        "[P1 (30)]",
                                         in.P));
   out.push_back(prove_sector_matrix("pr_continuous.Delta_psd_nonzero",
-                                    "paper 1 eqs. (35)-(36); formulas.md item 2", in.Delta));
+                                    "paper 1 eqs. (35)-(36); [P1 (30)]", in.Delta));
   out.push_back(prove_positive_semidefinite("pr_continuous.R_psd", "R",
-                                            "paper 1 eq. (36) (R >= 0); formulas.md item 2",
+                                            "paper 1 eq. (36) (R >= 0); [P1 (30)]",
                                             in.R));
   out.push_back(prove_gain_hypothesis(in));
   out.push_back(prove_sector_decrease(
       "pr_continuous.sector_decrease",
       "for every x with (S x)^2 <= x^T Delta x:  x^T (A^T P + P A) x <= -(1 - eps) x^T R x, "
       "eps = " + to_decimal(in.eps, 6),
-      "paper 1 eqs. (31)-(36); formulas.md item 2",
+      "paper 1 eqs. (31)-(36); [P1 (30)]",
       in.A.transpose() * in.P + in.P * in.A, in.S, in.Delta, in.R, in.eps));
   out.push_back(prove_active_decrease(in));
   return out;
@@ -595,17 +595,17 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   std::vector<ObligationResult> out;
   out.push_back(prove_positive_definite("pr_discrete.P_positive_definite", "P_d",
                                         "paper 1 eq. (47) (P_d > 0 solves the DARE); "
-                                        "formulas.md item 4",
+                                        "[P1 (47)]",
                                         in.P));
   out.push_back(prove_sector_matrix("pr_discrete.Delta_psd_nonzero",
-                                    "paper 1 sec. 5.1 (Delta_d = Q_d - R_d); formulas.md item 4",
+                                    "paper 1 sec. 5.1 (Delta_d = Q_d - R_d); [P1 (47)]",
                                     in.Delta));
   out.push_back(prove_positive_semidefinite("pr_discrete.R_psd", "R_d",
-                                            "paper 1 sec. 5.1; formulas.md item 4", in.R));
+                                            "paper 1 sec. 5.1; [P1 (47)]", in.R));
 
   ObligationResult sg = make("pr_discrete.S_Gamma_nonzero",
                              "S_d Gamma != 0 (the discrete law divides by it)",
-                             "paper 1 sec. 5.2 control law; formulas.md item 4");
+                             "paper 1 sec. 5.2 control law; [P1 (47)]");
   const Rational SGamma = (in.S * in.Gamma)(0, 0);
   sg.witness["S_Gamma"] = json_exact(SGamma);
   sg.witness["S_Gamma_approx"] = approx(SGamma);
@@ -620,7 +620,7 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
       "for every x with (S_d x)^2 <= x^T Delta_d x and every Phi' with ||Phi' - Phi||_2 <= rho: "
       " x^T (Phi'^T P_d Phi' - P_d) x <= -(1 - eps) x^T R_d x, eps = " + to_decimal(in.eps, 6) +
           ", rho = " + to_decimal(rho, 6),
-      "paper 1 sec. 5.1 (Delta L for u = 0); formulas.md item 4", D, in.S, in.Delta, in.R,
+      "paper 1 sec. 5.1 (Delta L for u = 0); [P1 (47)]", D, in.S, in.Delta, in.R,
       in.eps);
   dec.witness["rho"] = json_exact(rho);
   dec.witness["rounding_cover"] = json_exact(cover);

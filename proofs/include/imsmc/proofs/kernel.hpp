@@ -70,8 +70,8 @@ Matrix cone_matrix(const Matrix& S, const Matrix& Delta);
 /// Certificate: a rational tau >= 0 with  M - tau (S^T S - Delta) <= 0  (negative semidefinite).
 /// Sufficiency: on the cone x^T (S^T S - Delta) x <= 0, so x^T M x <= tau x^T (S^T S - Delta) x
 /// <= 0. (By the S-lemma it is also necessary when some x has |S x|^2 < x^T Delta x.)
-/// Note the sign: "M + tau (S^T S - Delta) <= 0", as the issue text writes it, would certify the
-/// complementary region instead.
+/// Note the sign: "M + tau (S^T S - Delta) <= 0" would certify the complementary region instead
+/// (docs/equations.md [P1 (30)]).
 /// Returns the NSD test of M - tau (S^T S - Delta): holds, or a witness x with
 /// x^T (M - tau H) x > 0 (which refutes this tau only, not the claim).
 /// @throws InputError("negative_multiplier", "tau", ...) for tau < 0.

@@ -27,12 +27,12 @@ std::string to_string(Status status);
 struct ObligationResult {
   std::string id;        ///< stable identifier, e.g. "observer.jury_19"
   std::string claim;     ///< the claim in readable mathematics
-  std::string equation;  ///< where it comes from: paper equation and formulas.md item
+  std::string equation;  ///< where it comes from: paper equation and docs/equations.md tag
   Status status = Status::kUnknown;
   nlohmann::json witness = nlohmann::json::object();  ///< exact values behind the verdict
 };
 
-/// {"id", "claim", "equation", "status", "witness"} as in the certificate format of issue 8.
+/// {"id", "claim", "equation", "status", "witness"} as in the certificate format (proofs/README.md).
 nlohmann::json to_json(const ObligationResult& result);
 bool all_proved(const std::vector<ObligationResult>& results);
 
@@ -42,7 +42,7 @@ nlohmann::json json_exact(const Vector& value);
 nlohmann::json json_exact(const Matrix& value);
 
 // ---------------------------------------------------------------------------------------------
-// Paper 2: block control and observers (formulas.md items 6-7).
+// Paper 2: block control and observers ([P2 (9)], [P2 (12)], [P2 Im observer], [P2 (16)-(19)]).
 
 /// Rigorous enclosure lower <= exp(-x) <= upper of exp(-x) for x >= 0, from the Taylor
 /// polynomial E_N(x) = sum_{k<=N} x^k/k!: exp(x) >= E_N(x), and exp(x) <= E_N(x)/(1 - t) with
@@ -74,7 +74,7 @@ ObligationResult prove_observer_jury(const Rational& l1, const Rational& l2,
                                      const Rational& T_over_J);
 
 // ---------------------------------------------------------------------------------------------
-// Paper 1: PR-sliding sectors (formulas.md items 2 and 4). Generic matrix obligations.
+// Paper 1: PR-sliding sectors ([P1 (30)], [P1 (40)], [P1 (47)]). Generic matrix obligations.
 
 /// P > 0 (id `<prefix>.P_positive_definite`). Witness when refuted: x with x^T P x <= 0.
 ObligationResult prove_positive_definite(const std::string& id, const std::string& name,
@@ -128,7 +128,7 @@ ObligationResult prove_gain_hypothesis(const ContinuousSectorCertificateInput& i
 /// The decrease the deployed law actually delivers where it is active: for every x outside the
 /// inner sector, (S x)^2 >= alpha^2 x^T Delta x, the derivative of L = x^T P x under
 /// u = -G x (sigma = 1) satisfies x^T (A^T P + P A - P B G - G^T B^T P) x <= -eps x^T R x.
-/// This is what the gain hypothesis is sufficient for (formulas.md item 2); it is checked on the
+/// This is what the gain hypothesis is sufficient for ([P1 (40)]); it is checked on the
 /// deployed G directly, by the same S-lemma certificate / counterexample scheme.
 ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& in);
 
