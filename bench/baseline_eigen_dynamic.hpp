@@ -1,6 +1,6 @@
 // Baseline for the per-step benchmarks: the control laws transcribed straightforwardly with
 // dynamic-size Eigen matrices (Eigen::MatrixXd/VectorXd), the way a user would first write them
-// from formulas.md items 4-7: no precomputed rows, an explicit matrix inverse, heap temporaries.
+// from docs/equations.md ([P1 (47)], [P2 steps], [P2 (15)]): no precomputed rows, an explicit matrix inverse, heap temporaries.
 // double only. Not used by any test or by production; it only sets the bar in bench/.
 #ifndef IMSMC_BENCH_BASELINE_EIGEN_DYNAMIC_HPP
 #define IMSMC_BENCH_BASELINE_EIGEN_DYNAMIC_HPP
@@ -50,7 +50,7 @@ struct PrSectorContinuous {
   }
 };
 
-/// Paper-2 constants from the motor (item 5).
+/// Paper-2 constants from the motor ([P2 (1)], [P2 (5)-(8)]).
 struct Paper2 {
   double T, alpha, sigma, beta, gamma, mu, a, c1, c2, M, np, J;
   Paper2(double Rs, double Ls, double M_, double Rr, double Lr, double np_, double J_, double T_)

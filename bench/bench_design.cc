@@ -1,4 +1,4 @@
-// Design-core speed at 50 digits (issue 3 targets): CARE and DARE for n = 2 (< 2 ms) and
+// Design-core speed at 50 digits (the design core's speed targets): CARE and DARE for n = 2 (< 2 ms) and
 // n = 10 (< 200 ms), ZOH for n = 6 (< 1 ms). Systems are fixed: n = 2 is paper 1's position
 // model; larger n use a seeded random A in [-1, 1], B = [1 ... 1]^T, Q = I (controllable).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Benchmarks of the motor models (issue 4): paper 2's continuous flow over one 1 ms sample
+// Benchmarks of the motor models: paper 2's continuous flow over one 1 ms sample
 // (target < 20 ms at 50 digits), through the reference function and through the eval op.
 #include <benchmark/benchmark.h>
 

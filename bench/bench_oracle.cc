@@ -1,4 +1,4 @@
-// Speed of the oracle itself (issue 7): one-step comparisons per second of the discrete
+// Speed of the oracle itself: one-step comparisons per second of the discrete
 // PR-sector law (production double against the float128 reference, with the tolerances and the
 // boundary classification), through the campaign driver.
 //   compare/pr_sector_discrete/double/cases:N/threads:T   a whole campaign of N cases on T

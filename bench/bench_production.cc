@@ -92,7 +92,7 @@ using imsmc::bench::kInputs;
 using imsmc::bench::motor_samples;
 using imsmc::bench::sector_states;
 
-// ---- paper defaults (formulas.md items 2, 4, 5; 45-digit values of reference-vectors.jsonl) --
+// ---- paper defaults ([P1 (40)], [P1 (47)], [P2 (1)]; 45-digit values of reference-vectors.jsonl)
 const prod::Matrix<double, 2> kPhi{{{1.0, 0.00999500166625008331944642832344025}, {0.0, 0.999000499833374991668055357167656}}};
 const prod::Vector<double, 2> kGamma{0.00912970651091031286512634582020593, 1.82563702934890896871348736541797941};
 const prod::Vector<double, 2> kSd{10.0, 10.0902140374860260758083718206480514};
@@ -358,7 +358,7 @@ void latency_sector_base(benchmark::State& state) {
   });
 }
 
-/// Paper-2 scenario (item 8) with the observer-based block control on the production motor;
+/// Paper-2 scenario ([P2 scenario]) with the observer-based block control on the production motor;
 /// `which` selects the timed core: 0 block control, 1 observer, 2 motor.
 template <typename T>
 void latency_paper2(benchmark::State& state, int which) {

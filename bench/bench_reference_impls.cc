@@ -1,4 +1,4 @@
-// Per-step benchmarks of the high-precision reference laws, the slow end of issue 6's speed
+// Per-step benchmarks of the high-precision reference laws, the slow end of the speed goals'
 // ratios (production_double vs reference_mp50 >= 1000x):
 //   step/<core>/reference_float128   reference function at reference::Float128 (binary128)
 //   step/<core>/reference_mp50       reference function at reference::Mp50 (50 decimal digits)

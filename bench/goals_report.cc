@@ -1,7 +1,7 @@
 // main() of imsmc_bench: runs the selected benchmarks with the reporter chosen by
 // --benchmark_format (console or json; csv takes the library's own path, without summary;
 // --benchmark_out gets the library's file reporter), then prints the speed-goal summary of the
-// per-step benchmarks (issue #6): for every core of step/<core>/<impl>, the production_double time and
+// per-step benchmarks (docs/benchmarks.md): for every core of step/<core>/<impl>, the production_double time and
 // the ratios the goals are stated in. The summary goes to stdout after a console report and to
 // stderr after a json report, so that a machine-readable stdout stays parseable.
 #include <benchmark/benchmark.h>
@@ -84,7 +84,7 @@ class GoalsReporter : public benchmark::BenchmarkReporter {
     std::FILE* out = console ? stdout : stderr;
     std::fflush(stdout);
     std::fprintf(out,
-                 "\nSpeed goals (issue #6), real time per step%s:\n"
+                 "\nSpeed goals, real time per step%s:\n"
                  "  production_double >= 10x faster than baseline_eigen_dynamic and >= 1000x faster than\n"
                  "  reference_mp50; production_float no slower than production_double; 0 allocations per step.\n"
                  "  A ratio is time(other impl) / time(production_double); '-' = not run (filtered out).\n\n",
