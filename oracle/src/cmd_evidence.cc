@@ -1,4 +1,4 @@
-// `imsmc evidence --out DIR [--seed S] [--cases N]`: the evidence bundle (issue 7, item 5).
+// `imsmc evidence --out DIR [--seed S] [--cases N]`: the evidence bundle.
 //
 // DIR/designs/*.json      design records of every default configuration (50 digits)
 // DIR/gains/*             deployment gains (JSON + C++ header) for float and double
@@ -57,48 +57,55 @@ struct Trace {
   const char* tests;
 };
 const Trace kTraceability[] = {
-    {"P1 (30) CARE", "reference::care, design_continuous_sector", "(design only)", "tests/design/*"},
-    {"P1 (40) gain condition, K0", "design_continuous_sector (K0, K_min, K_ok)", "(design only)",
+    {"[P1 (30)] CARE", "reference::care, design_continuous_sector", "(design only)", "tests/design/*"},
+    {"[P1 (40)] gain condition, K0", "design_continuous_sector (K0, K_min, K_ok)", "(design only)",
      "tests/design/*, tests/proofs/obligations_test.cc"},
-    {"P1 (39) continuous law + sigma (item 3)", "reference::pr_sector_continuous_step",
+    {"[P1 (39)] continuous law + [P1 (38)] sigma", "reference::pr_sector_continuous_step",
      "production::PrSectorContinuous", "tests/laws/sector_*, tests/production/pr_sector_continuous_test.cc, campaign"},
-    {"P1 (41) ZOH Phi, Gamma", "reference::zoh", "(design only)", "tests/design/*, tests/models/paper1_test.cc"},
-    {"P1 (47) DARE, S_d", "reference::dare, design_discrete_sector", "PrSectorDiscreteGains", "tests/design/*, tests/oracle/deployment_test.cc"},
-    {"P1 sec. 5 discrete law", "reference::pr_sector_discrete_step", "production::PrSectorDiscrete",
+    {"[P1 (41)] ZOH Phi, Gamma", "reference::zoh", "(design only)", "tests/design/*, tests/models/paper1_test.cc"},
+    {"[P1 (47)] DARE, S_d", "reference::dare, design_discrete_sector", "PrSectorDiscreteGains", "tests/design/*, tests/oracle/deployment_test.cc"},
+    {"[P1 (47)] discrete law", "reference::pr_sector_discrete_step", "production::PrSectorDiscrete",
      "tests/laws/sector_*, tests/production/pr_sector_discrete_test.cc, tests/oracle/check_test.cc, campaign"},
-    {"P1 (1)-(6) dq model, FOC, position model", "reference/motor_paper1.hpp", "production/transforms.hpp",
+    {"[P1 (1)], [P1 (2)-(4)], [P1 (6)] dq model, FOC, position model", "reference/motor_paper1.hpp", "production/transforms.hpp",
      "tests/models/paper1_test.cc, tests/production/transforms_test.cc"},
-    {"P2 (1) alpha-beta model", "reference::paper2_continuous_rhs / continuous_flow", "(plant)", "tests/models/*"},
-    {"P2 (3)-(4) discrete model (derived torque factor)", "reference::paper2_discrete_step",
+    {"[P2 (1)] alpha-beta model", "reference::paper2_continuous_rhs / continuous_flow", "(plant)", "tests/models/*"},
+    {"[P2 (3)], [P2 (4)] discrete model (derived torque factor)", "reference::paper2_discrete_step",
      "production::MotorDiscrete", "tests/models/paper2_test.cc, tests/production/motor_observer_test.cc"},
-    {"P2 (5)-(13) block control", "reference::block_control_step", "production::BlockControl",
+    {"[P2 (5)-(8)] to [P2 (12)], [P2 steps] block control", "reference::block_control_step", "production::BlockControl",
      "tests/laws/paper2_*, tests/production/block_control_test.cc"},
-    {"P2 (15)-(19) flux/load observer, Jury", "reference/observers.hpp", "production::FluxLoadObserver",
+    {"[P2 (15)], [P2 (16)-(19)] flux/load observer, Jury", "reference/observers.hpp", "production::FluxLoadObserver",
      "tests/laws/paper2_*, tests/production/motor_observer_test.cc, tests/proofs/*"},
 };
 
 const char* kErrata[] = {
-    "P1 (5) lacks the torque term (Kt/J) iqs; (30) etc. print P A^T for P A; Gamma lacks B (item 4).",
-    "P1: the continuous gain condition is K > max(SB/2, K0) with (40) a matrix inequality; the paper's "
-    "K = 45 with Q = 100 I violates it (K_min = 913.7) - see the design record K_ok = false.",
-    "P1: 0 <= Kd <= 1 does not guarantee one-step sector entry; alpha is unused by the printed discrete law.",
-    "P2 (4): spurious M in the omega/theta updates and in c1 = (mu/alpha)(1-a) (tests/models/paper2_test.cc "
-    "measures the discrepancy against the integrated current-fed model).",
-    "P2: B1_bar order, missing squares in f1_bar, k_i > 0 must be 0 < k_i < 1, Jury region garbled (items 6-7).",
+    "[P1 errata 1], [P1 errata 4], [P1 errata 9]: (5) lacks the torque term (Kt/J) iqs; (30) etc. print "
+    "P A^T for P A; Gamma lacks B.",
+    "[P1 errata 7], [P1 errata 8]: the continuous gain condition is K > max(SB/2, K0) with (40) a matrix "
+    "inequality; the paper's K = 45 with Q = 100 I violates it (K_min = 913.7) - see the design record K_ok = false.",
+    "[P1 errata 11], [P1 errata 12]: 0 <= Kd <= 1 does not guarantee one-step sector entry; alpha is unused by "
+    "the printed discrete law.",
+    "[P2 errata 1]: spurious M in the omega/theta updates of (4) and in c1; the derived c1 = (mu/alpha)(1-a) is "
+    "used (tests/models/paper2_test.cc measures the discrepancy against the integrated current-fed model).",
+    "[P2 errata 5], [P2 errata 6], [P2 errata 8], [P2 errata 9]: B1_bar order, missing squares in f1_bar, "
+    "k_i > 0 must be 0 < k_i < 1, Jury region garbled.",
 };
 
-// Where this project's measurements disagree with formulas.md (the spec), with the evidence.
+// Where this project's measurements disagree with the preliminary checks quoted in
+// docs/equations.md, with the evidence.
 const char* kSpecFindings[] = {
-    "formulas.md item 4 gives 5 active samples for the discrete pi-step; the exact sampled model gives 3 on "
-    "[0, 3 s] (k = 0, 101, 242), on the design model and on the dq plant alike; active samples recur about every "
-    "1.4 s, so 5 corresponds to a horizon of about 5.4 s (scenarios/paper1-discrete*, tests/scenarios).",
-    "formulas.md item 6 expects no saturation in the full-state paper-2 loop; the reference saturates for 2 "
-    "samples at start-up (||u_eq|| > u0 while the flux builds up from 0.001 Wb; scenarios/paper2-full-state).",
-    "formulas.md item 9 reports about 13 switches for paper 1's continuous law; the sampled hysteresis law gives "
-    "6 sigma transitions (3 active intervals) with the same settling time (1.54 s) and max |u| (0.773 A); the "
-    "count of 13 presumably uses another convention (e.g. sign changes of s).",
-    "Issue 8 states the S-lemma certificate as M + tau (S^T S - Delta) <= 0; for the cone (S x)^2 <= x^T Delta x "
-    "the valid certificate is M - tau (S^T S - Delta) <= 0, tau >= 0 (proofs/docs; the kernel checks this one).",
+    "[P1 (47)]: the preliminary simulation counted 5 active samples for the discrete pi-step; the exact "
+    "sampled model gives 3 on [0, 3 s] (k = 0, 101, 242), on the design model and on the dq plant alike; active "
+    "samples recur about every 1.4 s, so 5 corresponds to a horizon of about 5.4 s (scenarios/paper1-discrete*, "
+    "tests/scenarios).",
+    "[P2 steps]: the preliminary closed-loop check saw no saturation in the full-state paper-2 loop; the "
+    "reference saturates for 2 samples at start-up (||u_eq|| > u0 while the flux builds up from 0.001 Wb; "
+    "scenarios/paper2-full-state).",
+    "[P1 defaults]: the preliminary check reported about 13 switches for paper 1's continuous law; the sampled "
+    "hysteresis law gives 6 sigma transitions (3 active intervals) with the same settling time (1.54 s) and "
+    "max |u| (0.773 A); the count of 13 presumably uses another convention (e.g. sign changes of s).",
+    "[P1 (30)]: an S-lemma certificate written M + tau (S^T S - Delta) <= 0 covers the wrong region; for the "
+    "cone (S x)^2 <= x^T Delta x the valid certificate is M - tau (S^T S - Delta) <= 0, tau >= 0 (proofs/docs; "
+    "the kernel checks this one).",
 };
 
 std::string fmt_double(double v) {
@@ -237,7 +244,7 @@ int run_evidence(const EvidenceOptions& options) {
     table.rows.push_back({r.core, r.scalar, std::to_string(r.match), std::to_string(r.boundary),
                           std::to_string(r.mismatch), fmt_double(r.max_error_ulps), fmt_double(r.max_error_ratio)});
   }
-  // Every built-in scenario with the reference controller (architecture.md names).
+  // Every built-in scenario with the reference controller (names of docs/scenarios.md).
   Table scenarios{{"scenario", "impl", "metrics"}, {}};
   std::vector<std::pair<std::string, std::vector<std::string>>> figures;  // scenario -> PNGs
   for (const std::string& name : builtin_scenario_names()) {
@@ -269,14 +276,14 @@ int run_evidence(const EvidenceOptions& options) {
      << cases << " cases per core. Reference at " << kDefaultDigits
      << " digits (designs) and float128 (campaign).\n\n## Designs of the default configurations\n\n"
      << designs.markdown() << "\nFull records: `designs/`. Deployment gains (rounded once from the reference): `gains/`.\n\n"
-     << "## Errata of the papers (formulas.md)\n\n";
+     << "## Errata of the papers (docs/equations.md [P1 errata], [P2 errata])\n\n";
   for (const char* e : kErrata) md << "- " << e << "\n";
-  md << "\n## Findings against formulas.md (measured by this tool)\n\n";
+  md << "\n## Findings against the preliminary checks of docs/equations.md (measured by this tool)\n\n";
   for (const char* f : kSpecFindings) md << "- " << f << "\n";
   md << "\n## Certificates of the deployed gains (exact rational arithmetic)\n\n" << certificates.markdown()
      << "\nEach certificate (`certificates/`) carries its exact inputs and was re-checked by the kernel from "
         "the JSON alone (`imsmc prove --recheck FILE`). Paper 1's own continuous configuration is refuted on "
-        "the gain hypothesis (formulas.md item 2); the obligations and their derivations: `proofs/docs/`.\n";
+        "the gain hypothesis ([P1 (40)]); the obligations and their derivations: `proofs/docs/`.\n";
   md << "\n## Differential campaign (production against reference)\n\n" << table.markdown()
      << "\nEvery sample is `match`, `boundary` (a decision margin inside its rounding sensitivity: either "
         "branch accepted) or `mismatch`. Tolerances are derived from each core's error budget; see "
@@ -293,7 +300,7 @@ int run_evidence(const EvidenceOptions& options) {
        << "<h1>imsmc evidence bundle</h1>\n<p>Tool: imsmc " << tool_version() << ". Campaign seed " << options.seed
        << ", " << cases << " cases per core.</p>\n<h2>Designs</h2>\n" << designs.html() << "<h2>Errata</h2>\n<ul>\n";
   for (const char* e : kErrata) html << "<li>" << html_escape(e) << "</li>\n";
-  html << "</ul>\n<h2>Findings against formulas.md</h2>\n<ul>\n";
+  html << "</ul>\n<h2>Findings against the preliminary checks of docs/equations.md</h2>\n<ul>\n";
   for (const char* f : kSpecFindings) html << "<li>" << html_escape(f) << "</li>\n";
   html << "</ul>\n<h2>Certificates</h2>\n" << certificates.html() << "<h2>Differential campaign</h2>\n"
        << table.html() << "<h2>Scenarios (reference controller)</h2>\n" << scenarios.html();

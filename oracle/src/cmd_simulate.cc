@@ -1,5 +1,5 @@
 // `imsmc simulate SCENARIO [--out DIR] [--impl reference|double|float] [--digits N]`
-// (architecture.md): runs a paper scenario or a scenario file and writes trace.csv, summary.json,
+// (docs/scenarios.md): runs a paper scenario or a scenario file and writes trace.csv, summary.json,
 // plots.gp and the PNG figures into DIR, atomically (a failed run leaves no DIR behind).
 #include <chrono>
 #include <iostream>

@@ -362,12 +362,12 @@ class MotorDiscreteBinding final : public CoreBinding {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Closed-loop trajectory comparison of the block control (issue 7 item 3): core
+// Closed-loop trajectory comparison of the block control: core
 // "closed_loop/block_control" (full-state mode: the controller reads the plant's Psi and T_L) and
 // "closed_loop/block_control_observer" (observer mode: production BlockControl on the production
 // FluxLoadObserver's estimates psi_hat_k, TL_hat_k, taken before the observer's own update).
-//   plant: the paper-2 discrete model (reference::paper2_discrete_step, formulas.md item 5) at
-//     Float128, driven by the production's u (exact F values) and the load of item 8; its
+//   plant: the paper-2 discrete model (reference::paper2_discrete_step, [P2 (4)]) at
+//     Float128, driven by the production's u (exact F values) and the load of [P2 scenario]; its
 //     rounding (~2^-113 relative per step) is far below anything judged here;
 //   production loop: the controller (and observer) read the plant state rounded to F, and the
 //     references omega_r = 70 sin(3t) rad/s, psi_r = 0.2 (1 - e^{-t/0.01}) Wb^2 at t_k, t_{k+1},
@@ -380,11 +380,11 @@ class MotorDiscreteBinding final : public CoreBinding {
 // |x_production - x_reference| / scale with scales 100 rad/s, 0.5 Wb, 5 A (the scenario's orders
 // of magnitude: |omega_r| <= 70, |Psi| -> 0.45, |i| a few A), so one number compares all
 // components; theta is not fed back and is left out.
-// Initial states: around item 8's start (omega = 0, Psi = (0.001, 0.001) Wb, i = 0, theta = 0,
+// Initial states: around the start of [P2 scenario] (omega = 0, Psi = (0.001, 0.001) Wb, i = 0, theta = 0,
 // Im_hat = 0, observer omega_hat = TL_hat = 0, psi_hat = (0.001, 0.001) Wb): omega in [-5, 5]
 // rad/s, |Psi| log-uniform in [0.001 sqrt 2, 0.1 sqrt 2] Wb at any angle, |i| <= 1 A. The horizon
-// [0, 0.5 s] lies in the square wave's first half-period, T_L = -1.1 N m: item 8's
-// "Sensitivity" paragraph finds the full-state loop free of the permanent-saturation trap there
+// [0, 0.5 s] lies in the square wave's first half-period, T_L = -1.1 N m: the
+// "Sensitivity" paragraph of [P2 scenario] finds the full-state loop free of the permanent-saturation trap there
 // with tau_psi = 0.01 s from Psi(0) = (0.001, 0.001) Wb and from (0.1, 0.1) Wb (the trap needs
 // T_L = +1.1 N m from t = 0, or a slower flux reference); `trajectories_saturated_at_end` counts
 // any trajectory still saturated at the last step, so a trap would show, not hide.
@@ -435,8 +435,8 @@ class ClosedLoopBlockControlBinding final : public CoreBinding {
     reference::MotorState2<Ref> x_ref = x_prod;
     TrajectoryJudge judge(hex_list<F>({x0[0], x0[1], x0[2], x0[3], x0[4]}));
 
-    production::BlockControl<F> law(gains_);                   // Im_hat(0) = 0 (item 8)
-    production::FluxLoadObserver<F> observer(estimator_.gains());  // item 8's initial estimates
+    production::BlockControl<F> law(gains_);                   // Im_hat(0) = 0 ([P2 scenario])
+    production::FluxLoadObserver<F> observer(estimator_.gains());  // initial estimates of [P2 scenario]
     const auto& e0 = production::FluxLoadObserver<F>::kPaperInitial;
     reference::FluxLoadEstimate<Ref> est_ref{Ref(e0.omega_hat), Ref(e0.TL_hat), {}};
     est_ref.psi_hat << Ref(e0.psi_hat_alpha), Ref(e0.psi_hat_beta);

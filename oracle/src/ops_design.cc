@@ -1,4 +1,4 @@
-// Eval ops of the design core (issue 3; architecture.md): zoh, care, dare, design, and the
+// Eval ops of the design core (docs/cli.md, `imsmc eval`): zoh, care, dare, design, and the
 // record printed by `imsmc design`. Everything runs at MpDyn with the `--digits` precision in
 // force. Reference-layer errors name bare fields ("B", "Q"); here they get the request path.
 #include <cmath>
@@ -64,7 +64,7 @@ Json discrete_record(const reference::DiscreteSectorSpec<Scalar>& spec, const st
   return out;
 }
 
-// Paper 2: constants of formulas.md items 5-6 and the observer's error dynamics (item 7):
+// Paper 2: constants of [P2 (1)], [P2 (5)-(8)] and the observer's error dynamics ([P2 (16)-(19)]):
 // characteristic polynomial (19) z^2 + a1 z + a2 with a1 = l1 - 1, a2 = -l1 - (T/J) l2.
 Json block_control_record(const reference::BlockControlSpec<Scalar>& spec) {
   using std::abs;
@@ -95,7 +95,7 @@ Json block_control_record(const reference::BlockControlSpec<Scalar>& spec) {
     eigenvalues.push_back(scalar_pair(re, im));
     eigenvalues.push_back(scalar_pair(re, Scalar(-im)));
   }
-  // Jury conditions for z^2 + a1 z + a2 (item 7): |a2| < 1, 1 + a1 + a2 > 0, 1 - a1 + a2 > 0.
+  // Jury conditions for z^2 + a1 z + a2 ([P2 (16)-(19)]): |a2| < 1, 1 + a1 + a2 > 0, 1 - a1 + a2 > 0.
   const bool jury_ok = abs(a2) < 1 && Scalar(1) + a1 + a2 > 0 && Scalar(1) - a1 + a2 > 0;
   out["observer"] = Json{{"eigenvalues", eigenvalues},
                          {"jury_ok", jury_ok},

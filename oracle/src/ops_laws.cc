@@ -1,4 +1,4 @@
-// Eval ops of the laws module (issue 5; architecture.md `imsmc eval`, field names binding):
+// Eval ops of the laws module (docs/cli.md `imsmc eval`, field names binding):
 //   pr_sector_discrete.step, pr_sector_continuous.step, block_control.step,
 //   flux_load_observer.step. Every op evaluates the reference at MpDyn (the --digits precision).
 #include <map>

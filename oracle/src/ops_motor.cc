@@ -1,5 +1,5 @@
-// Eval ops of the motor module (issue 4): motor.discrete_step, motor.continuous_rhs,
-// motor.continuous_flow on paper 2's alpha-beta model (architecture.md; field names binding).
+// Eval ops of the motor module: motor.discrete_step, motor.continuous_rhs,
+// motor.continuous_flow on paper 2's alpha-beta model (docs/cli.md; field names binding).
 // Everything runs at MpDyn, the `--digits` precision set by `imsmc eval`.
 #include <string>
 

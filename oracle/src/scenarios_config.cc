@@ -1,4 +1,4 @@
-// Scenario configuration: the built-in scenarios (architecture.md names) and scenario files.
+// Scenario configuration: the built-in scenarios (names of docs/scenarios.md) and scenario files.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +49,7 @@ std::vector<std::string> builtin_scenario_names() {
           "paper1-discrete-dq"};
 }
 
-/// Paper 2 Table 1 with f = 1e-3 N m s/rad (formulas.md item 9's proposed paper-1 machine).
+/// Paper 2 Table 1 with f = 1e-3 N m s/rad (the paper-1 machine of [P1 defaults]).
 constexpr const char* kPaper1DqMotor =
     R"({"Rs": "14", "Ls": "0.4", "M": "0.377", "Rr": "10.1", "Lr": "0.4128", "np": "2", "J": "0.01", "f": "0.001"})";
 

@@ -119,7 +119,7 @@ class Paper1DqPlant {
     if (!(n >= 1.0) || n > 1e6) throw InputError("out_of_range", "scenario.plant_dt", "Ts / plant_dt must be in [1, 1e6]");
     substeps_ = static_cast<std::size_t>(n);
     h_ = Ts / n;
-    // Pre-magnetised steady state for i_qs* = 0 (formulas.md item 9). The d loop is then at rest:
+    // Pre-magnetised steady state for i_qs* = 0 ([P1 defaults]). The d loop is then at rest:
     // with the feed-forward, di_ds/dt = -gamma' i_ds + wc e_d + gamma' wc xi_d, zero for e_d = 0 and
     // xi_d = i_ds*/wc.
     const double ids = psi_ref_ / motor_.M;
@@ -346,7 +346,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     if (impl != Impl::kReference) {
       throw InputError("invalid_value", "scenario.evaluation", "event_located needs --impl reference");
     }
-    // The law evaluated continuously (formulas.md item 3): mode sigma in {0, 1}; flows are exact
+    // The law evaluated continuously ([P1 (38)]): mode sigma in {0, 1}; flows are exact
     // matrix exponentials of A (sigma = 0) and of the closed loop A - B G, G = (S A + K S)/SB
     // (sigma = 1, ds/dt = -K s); guards |s| - delta (switch on) and |s| - alpha delta (switch off).
     const Mat<double> G = (S * A + cdesign->spec.K * S) / cdesign->SB;
@@ -363,7 +363,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     sys.reset = [](Vec<double>&, int& mode, const double&) { mode = 1 - mode; };
     reference::HybridOptions<double> opts;
     opts.max_step = Ts / 10.0;
-    // sigma(0-) = 0: on at t = 0 iff |s0| > delta0 (item 3 convention).
+    // sigma(0-) = 0: on at t = 0 iff |s0| > delta0 ([P1 (38)] convention).
     const double s0 = (S * x)(0, 0), d0 = std::sqrt((x.transpose() * Delta * x)(0, 0));
     int mode = std::abs(s0) > d0 ? 1 : 0;
     for (std::size_t k = 0; k < n_samples; ++k) {
@@ -430,8 +430,8 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     std::ostringstream dt;
     dt.precision(17);
     dt << drive->h();
-    s["plant"] = "dq_pi: 5th-order dq model (1) with friction and synchronous-frame PI current loops (formulas.md item 1 "
-                 "(b)), indirect field orientation, classical RK4 in double, dt = " + dt.str() + " s";
+    s["plant"] = "dq_pi: 5th-order dq model (1) with friction and synchronous-frame PI current loops ([P1 defaults]), "
+                 "indirect field orientation, classical RK4 in double, dt = " + dt.str() + " s";
     const auto& mo = drive->motor();
     const double Kt = reference::paper1_torque_constant(mo, c.psi_r_ref);
     s["plant_details"] = {{"model", "dq_pi"},
@@ -469,7 +469,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     s["K_ok"] = cdesign->K_ok;
     if (!cdesign->K_ok) {
       s["warning"] = "K = " + std::to_string(cdesign->spec.K) + " does NOT meet the sufficient condition K > K_min = " +
-                     std::to_string(cdesign->K_min) + " (formulas.md item 2); the scenario runs anyway";
+                     std::to_string(cdesign->K_min) + " ([P1 (40)]); the scenario runs anyway";
     }
   }
   s["design"] = design_json;

@@ -1,4 +1,4 @@
-// The comparison model of the oracle (issue 7, item 1): every production output is compared
+// The comparison model of the oracle: every production output is compared
 // with the reference value at the production's exact inputs, by a stated metric, against a
 // tolerance derived from the core's error budget and a condition estimate computed by the
 // reference at the same input.

@@ -1,5 +1,5 @@
 // The command-line contract shared by every subcommand: exit codes, the JSON error object,
-// atomic output files and staged output directories (architecture.md, "Common rules").
+// atomic output files and staged output directories (docs/cli.md, "Exit codes").
 #ifndef IMSMC_ORACLE_CONTRACT_HPP
 #define IMSMC_ORACLE_CONTRACT_HPP
 

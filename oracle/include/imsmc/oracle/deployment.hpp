@@ -1,4 +1,4 @@
-// Deployment gains (issue 6, item 4): the coefficients a production core runs on, computed by the
+// Deployment gains: the coefficients a production core runs on, computed by the
 // reference at working precision and rounded once, to nearest, to float or double. The records
 // are what `imsmc design --emit-gains/--emit-header` writes and what the oracle's differential
 // campaigns and the proofs run on, so every layer judges the very coefficients firmware embeds.

@@ -29,7 +29,7 @@ std::unique_ptr<CoreBinding> make_motor_discrete_binding(bool single_precision, 
 /// Closed-loop trajectory binding of the block control (core "closed_loop/block_control" in
 /// full-state mode, "closed_loop/block_control_observer" in observer mode, with the production
 /// FluxLoadObserver in the loop): the production on the paper-2 discrete plant (Float128) under
-/// formulas.md item 8's references and load, every step judged by the one-step judgement at the
+/// the references and load of [P2 scenario], every step judged by the one-step judgement at the
 /// production's exact inputs, and the separation from a free-running Float128 reference loop.
 /// samples_per_case() = 500 steps (0.5 s at T = 1 ms). `perturb_ulps`/`which` move a block
 /// control coefficient as for make_block_control_binding (the observer is left exact).

@@ -26,7 +26,7 @@ const EvalRegistry& eval_registry();
 /// Evaluates one request line; never throws (errors become {"ok": false, "error": ...}).
 Json evaluate_line(const std::string& line);
 
-/// The design record of a spec (architecture.md, `imsmc design`), at MpDyn; `path` names the
+/// The design record of a spec (docs/cli.md, `imsmc design`), at MpDyn; `path` names the
 /// spec in error fields ("" for a spec file, "spec" inside an eval request).
 Json design_record(const Json& spec, const std::string& path);
 

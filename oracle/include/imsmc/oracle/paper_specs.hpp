@@ -5,7 +5,7 @@
 
 namespace imsmc::oracle {
 
-/// Paper 1, continuous, Q = 100 I, K = 45 (violates K > K_min; formulas.md items 2, 9).
+/// Paper 1, continuous, Q = 100 I, K = 45 (violates K > K_min; [P1 (40)], [P1 defaults]).
 inline constexpr const char* kPaper1ContinuousSpec =
     R"({"law": "pr_sector_continuous", "A": [["0", "1"], ["0", "-0.1"]], "B": [["0"], ["182.655"]],
         "Q": [["100", "0"], ["0", "100"]], "r": "0.91", "alpha": "0.28", "K": "45"})";
@@ -13,11 +13,11 @@ inline constexpr const char* kPaper1ContinuousSpec =
 inline constexpr const char* kPaper1ContinuousCertifiedSpec =
     R"({"law": "pr_sector_continuous", "A": [["0", "1"], ["0", "-0.1"]], "B": [["0"], ["182.655"]],
         "Q": [["1", "0"], ["0", "0.1"]], "r": "0.91", "alpha": "0.28", "K": "45"})";
-/// Paper 1, discrete, Ts = 0.01 s, Q = 100 I, r = 0.91, Kd = 0.012 (formulas.md item 4).
+/// Paper 1, discrete, Ts = 0.01 s, Q = 100 I, r = 0.91, Kd = 0.012 ([P1 (47)]).
 inline constexpr const char* kPaper1DiscreteSpec =
     R"({"law": "pr_sector_discrete", "A": [["0", "1"], ["0", "-0.1"]], "B": [["0"], ["182.655"]],
         "Ts": "0.01", "Q": [["100", "0"], ["0", "100"]], "r": "0.91", "Kd": "0.012"})";
-/// Paper 2, Tables 1-2, full-state block control (formulas.md items 5-8).
+/// Paper 2, Tables 1-2, full-state block control ([P2 steps], [P2 scenario]).
 inline constexpr const char* kPaper2BlockControlSpec =
     R"({"law": "block_control",
         "motor": {"Rs": "14", "Ls": "0.4", "M": "0.377", "Rr": "10.1", "Lr": "0.4128", "np": "2", "J": "0.01"},

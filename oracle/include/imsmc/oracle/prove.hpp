@@ -1,4 +1,4 @@
-// Certificates of deployed designs (issue 8) as a library call, shared by `imsmc prove` and the
+// Certificates of deployed designs (proofs/README.md) as a library call, shared by `imsmc prove` and the
 // evidence bundle.
 #ifndef IMSMC_ORACLE_PROVE_HPP
 #define IMSMC_ORACLE_PROVE_HPP

@@ -1,4 +1,4 @@
-// The papers' simulation scenarios (issue 5, part 2; formulas.md items 3, 4, 6, 8, 9) behind
+// The papers' simulation scenarios (docs/scenarios.md; [P1 defaults], [P2 scenario]) behind
 // `imsmc simulate`: configuration (built-in or from a scenario JSON file), the closed loops, the
 // per-sample trace and the summary metrics.
 //
@@ -8,14 +8,14 @@
 //   EXACTLY over each controller sample with u held (ZOH Phi = e^{A Ts}, Gamma = int_0^Ts e^{A t}
 //   dt B): the sampled states are the exact continuous states, so "sampled" is the only
 //   approximation of the continuous law.
-// - paper 1, plant "dq_pi": the 5th-order dq model (1) with friction (formulas.md item 1) fed by
-//   the synchronous-frame PI current loops of item 1 (b) (reference::paper1_drive_rhs; Kp = sigma
+// - paper 1, plant "dq_pi": the 5th-order dq model (1) with friction ([P1 (1)]) fed by
+//   the synchronous-frame PI current loops of [P1 defaults] (reference::paper1_drive_rhs; Kp = sigma
 //   Ls wc, Ki = sigma Ls gamma' wc, cross-coupling and EMF feed-forward), indirect field
 //   orientation (frame speed np omega_m + slip of the references), the controller output u = i_qs*
-//   held over each Ts; classical RK4 in double with dt = plant_dt (item 9: 1e-5 s), pre-magnetised
+//   held over each Ts; classical RK4 in double with dt = plant_dt ([P1 defaults]: 1e-5 s), pre-magnetised
 //   initial state (psi_dr = psi_r*, psi_qr = 0, i_ds = psi_r*/Lm, i_qs = 0, PI integrators at
 //   their steady state xi_d = i_ds*/wc, xi_q = 0).
-// - paper 2: the continuous voltage-fed alpha-beta model (formulas.md item 5) integrated over
+// - paper 2: the continuous voltage-fed alpha-beta model ([P2 (1)]) integrated over
 //   each sample T with u and T_L held (reference::paper2_continuous_flow, Taylor to working
 //   precision in double).
 // Controllers: `Impl::kReference` runs the reference laws at double on a reference design;
@@ -39,8 +39,8 @@ namespace imsmc::oracle {
 enum class ScenarioKind {
   kPaper1Continuous,  ///< continuous PR-sector law (39) with hysteresis, sampled with ZOH at Ts
   kPaper1Discrete,    ///< discrete PR-sector law (sec. 5), at the design's Ts
-  kPaper2FullState,   ///< block control with the plant's flux and load (item 6)
-  kPaper2Observer,    ///< block control on the flux/load observer's estimates (items 6-7)
+  kPaper2FullState,   ///< block control with the plant's flux and load ([P2 steps])
+  kPaper2Observer,    ///< block control on the flux/load observer's estimates ([P2 steps], [P2 (15)])
   kPaper2OpenLoop,    ///< Fig. 1: continuous model against the discrete model (4), same inputs
 };
 
@@ -54,7 +54,7 @@ const char* impl_name(Impl impl);
 const char* scenario_kind_name(ScenarioKind kind);
 
 /// A scenario. Times in s, angles in rad, speeds in rad/s, flux in Wb (psi_r: Wb^2), torque N m,
-/// voltage V. Defaults are formulas.md items 8-9.
+/// voltage V. Defaults are those of docs/equations.md [P1 defaults] and [P2 scenario].
 struct ScenarioConfig {
   std::string name;
   ScenarioKind kind = ScenarioKind::kPaper1Discrete;
@@ -71,7 +71,7 @@ struct ScenarioConfig {
   /// loops, RK4; see the file comment). "dq_pi" needs evaluation "sampled".
   std::string plant = "design_model";
   /// dq_pi only: motor as in a block_control spec {"Rs", "Ls", "M", "Rr", "Lr", "np", "J", "f"}
-  /// (default: paper 2 Table 1 with f = 1e-3 N m s/rad, formulas.md item 9).
+  /// (default: paper 2 Table 1 with f = 1e-3 N m s/rad, [P1 defaults]).
   Json motor;
   double psi_r_ref = 1.0;                   ///< dq_pi: rotor flux reference psi_r* [Wb] (> 0)
   double current_loop_omega_c = 3141.592653589793;  ///< dq_pi: PI bandwidth wc [rad/s] (2 pi 500)
@@ -88,14 +88,14 @@ struct ScenarioConfig {
   double open_loop_voltage = 100.0;    ///< open loop: u = U (cos 2 pi f t, sin 2 pi f t) [V]
   double open_loop_frequency = 5.0;    ///< f [Hz]
   /// Paper 2 (closed loops): additive white noise on T_L, one N(0, std^2) draw per sample T held
-  /// over the sample (formulas.md item 8; 0 = off, the default) [N m] (>= 0).
+  /// over the sample ([P2 scenario]; 0 = off, the default) [N m] (>= 0).
   double load_noise_std = 0.0;
   /// Seed of the load noise: std::mt19937_64 (its output sequence is fixed by the C++ standard),
   /// 53-bit uniforms in (0, 1), Box-Muller (see scenarios_run.cc).
   unsigned long long seed = 1;
 };
 
-/// The binding names of architecture.md, plus the dq-plant variants paper1-continuous-dq,
+/// The built-in names of docs/scenarios.md, plus the dq-plant variants paper1-continuous-dq,
 /// paper1-continuous-certified-dq and paper1-discrete-dq (plant "dq_pi").
 std::vector<std::string> builtin_scenario_names();
 /// @throws InputError("unknown_scenario", "scenario", ...) for an unknown name.

@@ -1,4 +1,4 @@
-// JSON specs (architecture.md, `imsmc design`) -> validated reference specs.
+// JSON specs (docs/cli.md, `imsmc design`) -> validated reference specs.
 #ifndef IMSMC_ORACLE_SPEC_IO_HPP
 #define IMSMC_ORACLE_SPEC_IO_HPP
 
