@@ -1,4 +1,4 @@
-# Design core tests (issue 3): closed forms, residuals, failure paths, reference vectors, CLI
+# Design core tests: closed forms, residuals, failure paths, reference vectors, CLI
 # (unit) and 50-vs-100-digit agreement and Lyapunov identities on generated systems (property).
 imsmc_add_test(NAME design_unit_tests
   SOURCES design_unit_test.cc design_cli_test.cc

@@ -1,11 +1,11 @@
-// The design core through the oracle: the reference vectors of /work/shared/data (ops zoh,
+// The design core through the oracle: the reference vectors of tests/data (ops zoh,
 // care, dare, design) streamed through evaluate_line, the `imsmc design` records, and the
-// failure paths' exit code 2 with the field named (issue 3; architecture.md contract).
+// failure paths' exit code 2 with the field named (docs/cli.md contract).
 //
-// Provenance of the expected values: shared/data/reference-vectors.jsonl, "computed
-// independently of the project by a 60-digit mpmath transcription of spec/formulas.md"
+// Provenance of the expected values: tests/data/reference-vectors.jsonl, "computed
+// independently of the project by a 60-digit mpmath transcription" of docs/equations.md
 // (file header, 2026-12-12); each line states its relative tolerance (max-norm per field).
-// The block-control numbers come from formulas.md items 5 and 7 (printed to 6-8 digits).
+// The block-control numbers come from [P2 (1)] and [P2 (16)-(19)] (printed to 6-8 digits).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -107,7 +107,7 @@ TEST(DesignEval, ResidualsAndErrorsThroughTheService) {
   EXPECT_EQ(dare_unit.at("error").at("field"), "Phi");
 }
 
-// `imsmc design SPEC.json`: exit 2 and the field for each failure path of issue 3.
+// `imsmc design SPEC.json`: exit 2 and the field for each failure path of the design core.
 struct FailureCase {
   const char* name;
   const char* spec;
@@ -154,7 +154,7 @@ TEST(DesignCli, RecordsOfThePaperSpecs) {
   ASSERT_EQ(rc.exit_code, 0) << rc.out << rc.err;
   const Json c = Json::parse(rc.out);
   EXPECT_EQ(c.at("law"), "pr_sector_continuous");
-  EXPECT_EQ(c.at("K_ok"), false);  // formulas.md item 2: K = 45 < SB/2 = 913.7
+  EXPECT_EQ(c.at("K_ok"), false);  // [P1 (40)]: K = 45 < SB/2 = 913.7
   for (const char* key : {"P", "S", "SB", "Delta", "R", "K0", "K_min", "riccati_residual"}) {
     EXPECT_TRUE(c.contains(key)) << key;
   }
@@ -171,7 +171,7 @@ TEST(DesignCli, RecordsOfThePaperSpecs) {
   const Json b = Json::parse(rb.out);
   auto number = [](const Json& j) { return std::stod(j.get<std::string>()); };
   EXPECT_EQ(b.at("law"), "block_control");
-  // formulas.md item 5 table (printed to 5-8 significant digits; tolerance half a last unit).
+  // [P2 (1)] table (printed to 5-8 significant digits; tolerance half a last unit).
   const Json& k = b.at("constants");
   EXPECT_NEAR(number(k.at("alpha")), 24.467054, 0.5e-6);
   EXPECT_NEAR(number(k.at("sigma")), 0.055695, 0.5e-6);
@@ -182,7 +182,7 @@ TEST(DesignCli, RecordsOfThePaperSpecs) {
   // c1 = (mu/alpha)(1 - a), c2 = 2 a (1 - a) M from the printed constants (6 digits).
   EXPECT_NEAR(number(k.at("c1")), 273.9826 / 24.467054 * (1 - 0.97582984), 1e-5);
   EXPECT_NEAR(number(k.at("c2")), 2 * 0.97582984 * (1 - 0.97582984) * 0.377, 1e-7);
-  // formulas.md item 7: z = 0.965891 and -0.465891, Jury conditions hold, 1 - g = -0.9.
+  // [P2 (16)-(19)]: z = 0.965891 and -0.465891, Jury conditions hold, 1 - g = -0.9.
   const Json& o = b.at("observer");
   ASSERT_EQ(o.at("eigenvalues").size(), 2u);
   EXPECT_NEAR(number(o.at("eigenvalues")[0].at("re")), 0.965891, 0.5e-6);

@@ -1,7 +1,7 @@
-// Property tests of the design core (issue 3) on RapidCheck-generated controllable systems,
+// Property tests of the design core on RapidCheck-generated controllable systems,
 // n = 2..6: results at 50 digits (Mp50, cpp_bin_float) and at 100 digits (MpDyn) agree to
 // >= 45 digits for ZOH, CARE, DARE and K0; the true residual of the 50-digit P (evaluated at
-// 100 digits) is <= 1e-45; and the Lyapunov identities of formulas.md items 2 and 4 hold at
+// 100 digits) is <= 1e-45; and the Lyapunov identities of [P1 (30)] and [P1 (47)] hold at
 // random x to working precision.
 //
 // Inputs are doubles (exact in both scalars), so both precisions solve the very same problem.
@@ -53,7 +53,7 @@ bool well_controllable(const System& s) {
   return controllability_margin<double>(s.A, s.B) >= 0.05;
 }
 
-const Mp50 kAgreement("1e-45");  // >= 45 digits (issue 3)
+const Mp50 kAgreement("1e-45");  // >= 45 digits (the design core's accuracy goal)
 
 ContinuousSectorSpec<Mp50> continuous_spec50(const System& s) {
   ContinuousSectorSpec<Mp50> spec;
@@ -103,7 +103,7 @@ RC_GTEST_PROP(DesignProperty, ContinuousAgrees50vs100AndIdentityHolds, ()) {
   RC_ASSERT(abs(convert<MpDyn>(d50.K0) - d100.K0) <= MpDyn("1e-45") * max(k_scale, abs(d100.K0)));
   RC_ASSERT(abs(convert<MpDyn>(d50.SB) - d100.SB) <= MpDyn("1e-45") * abs(d100.SB));
 
-  // dL/dt = x^T (A^T P + P A) x = s^2 - delta^2 - x^T R x (formulas.md item 2) at random x, at
+  // dL/dt = x^T (A^T P + P A) x = s^2 - delta^2 - x^T R x ([P1 (30)]) at random x, at
   // Mp50. The two sides differ by x^T Res x with ||Res||_F <= residual x (sum of term norms),
   // plus the rounding of the evaluation (~ 4 n u of the term magnitudes), so the difference is
   // bounded by 1e3 u50 times the sum of the magnitudes of the terms involved.
@@ -161,7 +161,7 @@ RC_GTEST_PROP(DesignProperty, DiscreteAgrees50vs100AndIdentityHolds, ()) {
   RC_ASSERT(dare_residual<MpDyn>(convert<MpDyn>(d50.Phi), convert<MpDyn>(d50.Gamma), Q, convert<MpDyn>(d50.P)) <=
             MpDyn("1e-45"));
 
-  // Delta L = x^T (Phi^T P Phi - P) x = s^2 - delta^2 - x^T R_d x (formulas.md item 4), at Mp50;
+  // Delta L = x^T (Phi^T P Phi - P) x = s^2 - delta^2 - x^T R_d x ([P1 (47)]), at Mp50;
   // the bound is as in the continuous case with the DARE's term magnitudes.
   const Eigen::VectorXd xd = *rc::gen::resize(100, test::gen_state(static_cast<int>(s.A.rows()), -5.0, 5.0));
   const Vec<Mp50> x = from_double<Mp50>(xd);

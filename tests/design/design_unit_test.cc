@@ -1,8 +1,8 @@
-// Unit tests of the design core (issue 3): ZOH and expm against closed forms (formulas.md
-// item 4), CARE/DARE against hand-derived closed forms and residual bounds, the continuous and
+// Unit tests of the design core: ZOH and expm against closed forms ([P1 (41)] in
+// docs/equations.md), CARE/DARE against hand-derived closed forms and residual bounds, the continuous and
 // discrete sector designs on paper 1's defaults, and the reference-level failure paths.
 // Expected values are independent of the code under test: closed forms derived in the
-// comments (design_test_util.hpp), formulas.md tables, or evaluations at 100 digits.
+// comments (design_test_util.hpp), the tables of docs/equations.md, or evaluations at 100 digits.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -31,7 +31,7 @@ T entry_rel(const T& actual, const T& expected) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// ZOH of the 2nd-order position model (formulas.md item 4), A = [[0,1],[0,-a]], B = [0; b]:
+// ZOH of the 2nd-order position model ([P1 (41)]), A = [[0,1],[0,-a]], B = [0; b]:
 //   Phi - I = [[0, T phi1(x)], [0, -x phi1(x)]],  Gamma = b [T^2 phi2(x); T phi1(x)],  x = a T,
 // with phi1(x) = (1 - e^{-x})/x and phi2(x) = (x - 1 + e^{-x})/x^2 summed as series
 // (test::phi_series), so even the 2e-14-sized Gamma(0) at T = 2.5e-5 has an exact reference.
@@ -68,7 +68,7 @@ TEST(Zoh, PositionModelClosedFormEntrywiseMp50) {
   }
 }
 
-// Paper value (formulas.md item 4): T = 0.01, a = f/J = 0.1 gives Gamma = [0.009130, 1.825637].
+// Paper value ([P1 (41)]): T = 0.01, a = f/J = 0.1 gives Gamma = [0.009130, 1.825637].
 // Tolerance: the table is printed to 4-7 significant digits, so half a unit of its last digit.
 TEST(Zoh, PaperGammaTable) {
   using T = Float128;
@@ -205,8 +205,8 @@ TEST(Riccati, ScalarClosedFormsMp50) {
   }
 }
 
-// Residual requirements of issue 3: at 50 digits <= 1e-45, at float128 <= 1e-30, on paper 1's
-// design data (both Q of formulas.md item 9, and the discrete Q = 100 I at Ts = 0.01). The
+// Residual requirements of the design core: at 50 digits <= 1e-45, at float128 <= 1e-30, on paper 1's
+// design data (both Q of [P1 defaults], and the discrete Q = 100 I at Ts = 0.01). The
 // residual is re-evaluated at 100 digits from the returned P (exactly converted), so it is
 // the true residual of the delivered matrix, not the solver's own estimate.
 template <typename T>
@@ -279,7 +279,7 @@ TEST(Riccati, FailurePathsNameTheField) {
 // generalized eigenvalues of (N, Q) are those of [[v'Q^-1 u, v'Q^-1 v], [u'Q^-1 u, u'Q^-1 v]],
 // i.e. g +- sqrt(h c) with g = u'Q^-1 v, h = v'Q^-1 v, c = u'Q^-1 u, so
 // K0 = (sqrt(h c) - g) / (2 alpha^2 r) (>= 0 by Cauchy-Schwarz). Q is diagonal here, so Q^-1 is
-// exact up to one rounding. Expected also from formulas.md item 2: K0 = 2.61 / 8.56,
+// exact up to one rounding. Expected also from [P1 (40)]: K0 = 2.61 / 8.56,
 // SB/2 = 913.7 / 30.4, K_ok false / true for K = 45.
 template <typename T>
 void check_continuous_paper(const char* q1_text, const char* q2_text, double k0_table, double half_sb_table,
@@ -327,7 +327,7 @@ TEST(SectorDesign, ContinuousPaperDefaults) {
   check_continuous_paper<double>("1", "0.1", 8.56, 30.4, true);
 }
 
-// Discrete design on paper 1's data (formulas.md item 4 numbers, printed to 6-8 digits):
+// Discrete design on paper 1's data ([P1 (47)] numbers, printed to 6-8 digits):
 // P_d = [[10100.289, 50.2905], [50.2905, 100.5514]], S_d = [10, 10.0902], S_d Gamma = 18.5124.
 // Plus the exact structure: S_d = Gamma^T P Phi / sqrt(1 + Gamma^T P Gamma) recomputed here.
 TEST(SectorDesign, DiscretePaperDefaults) {
@@ -352,7 +352,7 @@ TEST(SectorDesign, DiscretePaperDefaults) {
   EXPECT_NEAR(static_cast<double>(sqrt(T(1) + g)), 18.4025, 0.00005);
 }
 
-// Failure paths of the designs (issue 3): uncontrollable pair -> "B", indefinite Q -> "Q",
+// Failure paths of the designs: uncontrollable pair -> "B", indefinite Q -> "Q",
 // r = 1 -> "r", a 2 x 3 A -> "A" (the CLI's exit 2 is tested in design_cli_test.cc).
 TEST(SectorDesign, FailurePathsNameTheField) {
   using T = double;

@@ -1,4 +1,4 @@
-// The command-line contract (architecture.md "Common rules"): subcommands, usage errors (exit 2
+// The command-line contract (docs/cli.md, README.md "Exit codes"): subcommands, usage errors (exit 2
 // with usage), the JSON error object with the field named, the eval service's error recovery.
 #include <gtest/gtest.h>
 

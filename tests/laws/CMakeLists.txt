@@ -1,4 +1,4 @@
-# Laws and observers of both papers (issue 5 part 1): reference vectors, examples, properties.
+# Laws and observers of both papers: reference vectors, examples, properties.
 imsmc_add_test(NAME laws_unit_tests
   SOURCES sector_laws_vectors_test.cc paper2_vectors_test.cc ops_laws_test.cc precision_test.cc
   LABELS unit)

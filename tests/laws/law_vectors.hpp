@@ -1,5 +1,5 @@
 // Test helpers of the laws area: the independent reference vectors
-// (shared/data/reference-vectors.jsonl, a 60-digit mpmath transcription of formulas.md made
+// (tests/data/reference-vectors.jsonl, a 60-digit mpmath transcription of docs/equations.md made
 // outside the project, 2026-12-12) as requests/expectations, paper-1 design records built from
 // their 45-digit design values, and a field-by-field comparison of eval results.
 #ifndef IMSMC_TESTS_LAWS_LAW_VECTORS_HPP
@@ -58,7 +58,7 @@ inline VectorLine design_vector(const std::string& law, const std::string& q11) 
 }
 
 /// Continuous design record from a design vector: P, S, SB, K0, K_min, K_ok as given (45 digits),
-/// Delta = r Q and R = (1 - r) Q per formulas.md item 2; riccati_residual left 0 (not given).
+/// Delta = r Q and R = (1 - r) Q per [P1 (30)]; riccati_residual left 0 (not given).
 template <typename T>
 reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v) {
   reference::ContinuousSectorDesign<T> d;
@@ -76,7 +76,7 @@ reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v)
 }
 
 /// Discrete design record from a design vector: Phi, Gamma, P, S, SGamma as given,
-/// Delta = r Q_d, R = (1 - r) Q_d (item 4).
+/// Delta = r Q_d, R = (1 - r) Q_d ([P1 (47)]).
 template <typename T>
 reference::DiscreteSectorDesign<T> discrete_design_from(const VectorLine& v) {
   reference::DiscreteSectorDesign<T> d;

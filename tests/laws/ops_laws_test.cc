@@ -1,5 +1,5 @@
-// The laws' eval ops (architecture.md `imsmc eval`, field names binding) against the independent
-// reference vectors (shared/data/reference-vectors.jsonl, 60-digit mpmath transcription made
+// The laws' eval ops (docs/cli.md `imsmc eval`, field names binding) against the independent
+// reference vectors (tests/data/reference-vectors.jsonl, 60-digit mpmath transcription made
 // outside the project): every law line is streamed through evaluate_line at 50 digits (the CLI
 // default) and each expected field compared at the line's stated tolerance (relative, max-norm
 // per field; booleans, integers and strings exactly). The sector ops design from the spec

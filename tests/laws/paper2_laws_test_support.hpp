@@ -1,6 +1,6 @@
 // Paper 2 test support: Table 1/2 specs, generators of controller inputs, and an independent
-// transcription of the discrete model of formulas.md item 5 (the plant the block control is
-// designed on), written here from item 5 so the laws' properties do not depend on the motor module.
+// transcription of the discrete model of [P2 (4)] (the plant the block control is
+// designed on), written here from [P2 (4)] so the laws' properties do not depend on the motor module.
 #ifndef IMSMC_TESTS_LAWS_PAPER2_LAWS_TEST_SUPPORT_HPP
 #define IMSMC_TESTS_LAWS_PAPER2_LAWS_TEST_SUPPORT_HPP
 
@@ -43,7 +43,7 @@ auto full_range(G gen) {
 }
 inline rc::Gen<double> uniform(double lo, double hi) { return full_range(gen_real(lo, hi)); }
 
-/// Plant state of the item-5 discrete model.
+/// Plant state of the [P2 (4)] discrete model.
 template <typename T>
 struct Plant2 {
   T omega;

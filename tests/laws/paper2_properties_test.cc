@@ -1,10 +1,10 @@
-// Properties of paper 2's block control and observers (formulas.md items 6-7, issue 5):
+// Properties of paper 2's block control and observers ([P2 steps], [P2 (15)], [P2 (16)-(19)]):
 //  - block control: with the exact |i_{k+1}| and no saturation, z1_{k+2} = K1 z1_{k+1} on the
-//    discrete model of item 5 (the deadbeat u_eq puts i_{k+1} on x2d_{k+1}, so z2_{k+1} = 0);
+//    discrete model of [P2 (4)] (the deadbeat u_eq puts i_{k+1} on x2d_{k+1}, so z2_{k+1} = 0);
 //    ||u|| <= u0 always; u = u_eq whenever ||u_eq|| <= u0;
 //  - observers: |e_psi_{k+1}| = a |e_psi_k|; the current-magnitude error follows (1 - g)^k; with
 //    zero flux error (e_omega, e_L) follows the matrix of (18) and its characteristic
-//    polynomial (19); the Jury region of item 7 agrees with a direct eigenvalue test.
+//    polynomial (19); the Jury region of [P2 (16)-(19)] agrees with a direct eigenvalue test.
 // Exact identities are checked at Mp50 (unit roundoff 2^-167 ~ 5e-51); each tolerance below is a
 // generous multiple of that rounding, scaled by the magnitudes that enter the cancellation.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ using reference::Mp50;
 const Mp50 kRound("1e-44");  // ~2e6 unit roundoffs of Mp50: room for every chain below
 
 // ---------------------------------------------------------------------------------------------
-// Block control: deadbeat on the item-5 model.
+// Block control: deadbeat on the [P2 (4)] model.
 RC_GTEST_PROP(BlockControlProperties, ExactImGivesZ1ContractionByK1, ()) {
   auto spec = table2_spec<Mp50>();
   spec.k1 = Mp50(*uniform(0.05, 0.95));
@@ -122,7 +122,7 @@ void check_saturation() {
 RC_GTEST_PROP(BlockControlProperties, SaturationDouble, ()) { check_saturation<double>(); }
 RC_GTEST_PROP(BlockControlProperties, SaturationMp50, ()) { check_saturation<Mp50>(); }
 
-// Observer mode (item 6 step 5-6): the flux prediction rotates by n_p T w_k, so Psi1 equals the
+// Observer mode ([P2 step 5], [P2 step 6]): the flux prediction rotates by n_p T w_k, so Psi1 equals the
 // observer's psi_hat_{k+1} of (15) when Psi_k = psi_hat_k; the full-state prediction differs from
 // it only by a rotation (same magnitude), which the mode must not change.
 RC_GTEST_PROP(BlockControlProperties, ObserverModePredictsTheObserverFlux, ()) {
@@ -142,12 +142,12 @@ RC_GTEST_PROP(BlockControlProperties, ObserverModePredictsTheObserverFlux, ()) {
   RC_ASSERT(abs(obs_step.psi_next.norm() - full_step.psi_next.norm()) <= kRound * scale);
   RC_ASSERT(obs_step.omega_next == full_step.omega_next);  // step 4 does not depend on the mode
   RC_ASSERT(obs_step.S == full_step.S);                    // nor does step 10
-  // The two modes' flux predictions differ by the dropped torque/load rotation (item 5: ~1e-5 Wb).
+  // The two modes' flux predictions differ by the dropped torque/load rotation ([P2 (15)]: ~1e-5 Wb).
   RC_TAG((obs_step.psi_next - full_step.psi_next).norm() > Mp50("1e-7") ? "modes differ > 1e-7 Wb" : "modes close");
 }
 
 // ---------------------------------------------------------------------------------------------
-// Current-magnitude observer (item 6): with a constant measured current, e_k = Im - Im_hat_k
+// Current-magnitude observer ([P2 Im observer]): with a constant measured current, e_k = Im - Im_hat_k
 // follows (1 - g)^k e_0. Driven through the law's own Im_hat_next.
 RC_GTEST_PROP(ObserverProperties, CurrentMagnitudeErrorFollowsOneMinusGPower, ()) {
   auto spec = table2_spec<Mp50>();
@@ -168,7 +168,7 @@ RC_GTEST_PROP(ObserverProperties, CurrentMagnitudeErrorFollowsOneMinusGPower, ()
   }
 }
 
-// Flux observer error (item 7): with the plant flux propagated with the same G_k,
+// Flux observer error ([P2 (16)-(19)]): with the plant flux propagated with the same G_k,
 // e_psi_{k+1} = a G_k e_psi_k, so |e_psi_{k+1}| = a |e_psi_k|.
 RC_GTEST_PROP(ObserverProperties, FluxErrorContractsByA, ()) {
   const auto spec = table2_spec<Mp50>();
@@ -190,7 +190,7 @@ RC_GTEST_PROP(ObserverProperties, FluxErrorContractsByA, ()) {
   RC_ASSERT(abs(G.determinant() - Mp50(1)) <= kRound);
 }
 
-// Speed/load error with zero flux error (item 7): plant omega_{k+1} = omega_k + c1 i_k^T J psi_k -
+// Speed/load error with zero flux error ([P2 (16)-(19)]): plant omega_{k+1} = omega_k + c1 i_k^T J psi_k -
 // (T/J) TL with a constant TL and psi = psi_hat. Then [e_w; e_L] evolves by the matrix of (18),
 // and every component satisfies e_{k+2} + a1 e_{k+1} + a2 e_k = 0 with a1, a2 of (19).
 RC_GTEST_PROP(ObserverProperties, SpeedLoadErrorFollowsEquation18, ()) {
@@ -237,7 +237,7 @@ RC_GTEST_PROP(ObserverProperties, SpeedLoadErrorFollowsEquation18, ()) {
   }
 }
 
-// Jury region (item 7, closed form) against a direct eigenvalue test of (18) at double; points
+// Jury region ([P2 (16)-(19)], closed form) against a direct eigenvalue test of (18) at double; points
 // within 1e-9 of the stability boundary (spectral radius 1) are discarded, where double rounding
 // may legitimately put the two tests on different sides.
 RC_GTEST_PROP(ObserverProperties, JuryRegionAgreesWithEigenvalues, ()) {
@@ -254,13 +254,13 @@ RC_GTEST_PROP(ObserverProperties, JuryRegionAgreesWithEigenvalues, ()) {
   RC_ASSERT(reference::jury_stable(reference::observer_polynomial(l1, l2, TJ)) == stable);
 }
 
-// Table 2 gains (l1 = 0.5, l2 = -0.5, T/J = 0.1): eigenvalues 0.965891 and -0.465891 (item 7).
+// Table 2 gains (l1 = 0.5, l2 = -0.5, T/J = 0.1): eigenvalues 0.965891 and -0.465891 ([P2 (16)-(19)]).
 TEST(ObserverProperties, Table2Eigenvalues) {
   const Eigen::Matrix2d M = reference::observer_error_matrix(0.5, -0.5, 0.1);
   Eigen::EigenSolver<Eigen::Matrix2d> es(M);
   std::vector<double> re{es.eigenvalues()(0).real(), es.eigenvalues()(1).real()};
   std::sort(re.begin(), re.end());
-  EXPECT_NEAR(re[0], -0.465891, 5e-7);  // formulas.md prints 6 decimals
+  EXPECT_NEAR(re[0], -0.465891, 5e-7);  // [P2 (16)-(19)] prints 6 decimals
   EXPECT_NEAR(re[1], 0.965891, 5e-7);
   EXPECT_TRUE(reference::observer_gains_admissible(0.5, -0.5, 0.1));
   EXPECT_FALSE(reference::observer_gains_admissible(0.5, 0.5, 0.1));     // l2 > 0: P(1) < 0

@@ -1,5 +1,5 @@
-// Block control (formulas.md item 6) and the flux/load observer (item 7) against the independent
-// reference vectors (shared/data/reference-vectors.jsonl, 60-digit mpmath transcription made
+// Block control ([P2 steps]) and the flux/load observer ([P2 (15)]) against the independent
+// reference vectors (tests/data/reference-vectors.jsonl, 60-digit mpmath transcription made
 // outside the project), called directly at Mp50 with the specs parsed from the vectors.
 // Tolerance: the vectors' stated 1e-30. Mp50 carries ~50 digits; the worst amplification in the
 // law is the division by |Psi|^2 (>= 0.1 Wb^2 here) and the (sigma/T) x2d - phi cancellation
@@ -80,7 +80,7 @@ TEST(FluxLoadObserverVectors, MatchEveryVector) {
   }
 }
 
-// formulas.md item 6 settles B-bar_1 = W(Psi_{k+1})^{-1} diag(c1, c2)^{-1}; the paper prints
+// [P2 (10)-(11)] settles B-bar_1 = W(Psi_{k+1})^{-1} diag(c1, c2)^{-1}; the paper prints
 // diag(c1, c2) W(Psi_{k+1})^{-1}. The independent vectors side with the resolution: the printed
 // order, rebuilt here from the law's own intermediates, misses the expected u_eq by far more
 // than any rounding (the two matrices do not commute; c1/c2 = 15.2).

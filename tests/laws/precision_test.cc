@@ -1,5 +1,5 @@
 // Selectable precision: the laws instantiated at double and float128 reproduce the independent
-// reference vectors (shared/data/reference-vectors.jsonl) to their own precision, and the eval
+// reference vectors (tests/data/reference-vectors.jsonl) to their own precision, and the eval
 // ops give the same values at --digits 30 and 80.
 // Tolerances: the laws' worst amplification of rounding on these vectors is below ~1e6 (the
 // division by |Psi|^2 >= 0.1 Wb^2, the (sigma/T)(x2d - phi) cancellation, |u| ~ 1e1 from terms ~ 1e3

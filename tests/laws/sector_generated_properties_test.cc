@@ -1,4 +1,4 @@
-// PR-sector properties on GENERATED designs (issue 5): random controllable (A, B), Q > 0, r, alpha,
+// PR-sector properties on GENERATED designs: random controllable (A, B), Q > 0, r, alpha,
 // K, Ts run through the design core (sector_design.hpp) at Mp50, then through the laws:
 //  - Lyapunov decrease inside the sectors with u = 0 (continuous and discrete),
 //  - with K > K_min, dL/dt <= -(1 - alpha^2 r + 2 alpha^2 r (K - K0)/SB) x^T Q x on the active region,
@@ -158,7 +158,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteActiveStepLandsAtKdDelta, ()) {
   // kRound * (|S||Phi x| + |S||Gamma||u| + K_d delta).
   const Mp50 tol = kRound * (d.S.norm() * ((d.Phi * x).norm() + d.Gamma.norm() * abs(step.u)) + d.spec.Kd * step.delta);
   RC_ASSERT(abs(abs(s_next) - d.spec.Kd * step.delta) <= tol);
-  // and on the side opposite to s_k when S_d Gamma > 0 (item 4: -K_d sign(S_d Gamma) sign(s_k) delta_k).
+  // and on the side opposite to s_k when S_d Gamma > 0 ([P1 (47)]: -K_d sign(S_d Gamma) sign(s_k) delta_k).
   const Mp50 target = -d.spec.Kd * (d.SGamma > 0 ? 1 : -1) * (step.s > 0 ? 1 : -1) * step.delta;
   RC_ASSERT(abs(s_next - target) <= tol);
 }

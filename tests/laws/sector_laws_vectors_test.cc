@@ -1,5 +1,5 @@
-// PR-sector laws (formulas.md items 2-4) against the independent reference vectors
-// (shared/data/reference-vectors.jsonl: 60-digit mpmath transcription made outside the project).
+// PR-sector laws ([P1 (38)], [P1 (39)], [P1 (47)]) against the independent reference vectors
+// (tests/data/reference-vectors.jsonl: 60-digit mpmath transcription made outside the project).
 // The design records are built from the vectors' own 45-digit paper-1 design values, so these
 // tests exercise the laws alone, whatever the state of the design core.
 // Tolerance: the vectors' stated 1e-30 (relative, max-norm per field). The 45-digit design data

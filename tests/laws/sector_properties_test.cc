@@ -1,4 +1,4 @@
-// Properties of the PR-sector laws (formulas.md items 2-4, issue 5):
+// Properties of the PR-sector laws ([P1 (38)], [P1 (39)], [P1 (40)], [P1 (47)]):
 //  - Lyapunov decrease inside the sectors with u = 0 (continuous and discrete),
 //  - with the control active and K > K_min, dL/dt < 0 on the active region (certified design),
 //  - hysteresis logic of sigma (pointwise and as a stateful RapidCheck test),
@@ -68,7 +68,7 @@ Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
 const Mp50 kDataTol("1e-40");
 
 // ---------------------------------------------------------------------------------------------
-// Lyapunov decrease inside the sector, continuous (item 2): for u = 0,
+// Lyapunov decrease inside the sector, continuous ([P1 (30)]): for u = 0,
 // dL/dt = x^T (A^T P + P A) x = s^2 - delta^2 - x^T R x <= -x^T R x on S = {|s| <= delta}.
 void check_continuous_inside(const reference::ContinuousSectorDesign<Mp50>& d, const Vec<Mp50>& x) {
   const auto step = reference::pr_sector_continuous_step(d, x, /*sigma_prev=*/0);
@@ -84,7 +84,7 @@ void check_continuous_inside(const reference::ContinuousSectorDesign<Mp50>& d, c
   const Mp50 scale = (lyap.cwiseAbs().maxCoeff() + (d.P * B * B.transpose() * d.P).cwiseAbs().maxCoeff() +
                       d.spec.Q.cwiseAbs().maxCoeff()) * x.squaredNorm();
   RC_ASSERT(Ldot <= -quad(d.R, x) + kDataTol * scale);
-  // The identity itself (verified numerically in formulas.md item 2).
+  // The identity itself (verified numerically, [P1 (30)]).
   using std::abs;
   RC_ASSERT(abs(Ldot - (step.s * step.s - step.delta * step.delta - quad(d.R, x))) <= kDataTol * scale);
 }
@@ -96,7 +96,7 @@ RC_GTEST_PROP(PrSectorContinuousProperties, LyapunovDecreasesInsideSectorCertifi
   check_continuous_inside(certified_continuous(), *gen_state2());
 }
 
-// Discrete (item 4): for u = 0, Delta L = x^T (Phi^T P_d Phi - P_d) x = s^2 - delta^2 - x^T R_d x.
+// Discrete ([P1 (47)]): for u = 0, Delta L = x^T (Phi^T P_d Phi - P_d) x = s^2 - delta^2 - x^T R_d x.
 RC_GTEST_PROP(PrSectorDiscreteProperties, LyapunovDecreasesInsideSector, ()) {
   const auto& d = paper_discrete();
   const Vec<Mp50> x = *gen_state2();
@@ -114,7 +114,7 @@ RC_GTEST_PROP(PrSectorDiscreteProperties, LyapunovDecreasesInsideSector, ()) {
 
 // ---------------------------------------------------------------------------------------------
 // Active control, K > K_min (certified design Q = diag(1, 0.1), K = 45 > 30.37). Outside S_i with
-// sigma = 1 (item 2's derivation, 2K >= SB, K >= K0, (40) at K0 = K0_min positive semidefinite):
+// sigma = 1 ([P1 (40)] derivation, 2K >= SB, K >= K0, (40) at K0 = K0_min positive semidefinite):
 //   dL/dt <= -(1 - alpha^2 r + 2 alpha^2 r (K - K0)/SB) x^T Q x < 0.
 RC_GTEST_PROP(PrSectorContinuousProperties, ActiveControlDecreasesLyapunovWhenCertified, ()) {
   const auto& d = certified_continuous();
@@ -138,7 +138,7 @@ RC_GTEST_PROP(PrSectorContinuousProperties, ActiveControlDecreasesLyapunovWhenCe
   RC_ASSERT(Ldot <= -rate * xQx + kDataTol * scale);
 }
 
-// While sigma = 1 the law (39) imposes ds/dt = S (A x + B u) = -K s (item 2), on both designs.
+// While sigma = 1 the law (39) imposes ds/dt = S (A x + B u) = -K s ([P1 (39)]), on both designs.
 RC_GTEST_PROP(PrSectorContinuousProperties, ActiveLawImposesSDotEqualsMinusKs, ()) {
   const bool certified = *rc::gen::arbitrary<bool>();
   const auto& d = certified ? certified_continuous() : paper_continuous();
@@ -153,7 +153,7 @@ RC_GTEST_PROP(PrSectorContinuousProperties, ActiveLawImposesSDotEqualsMinusKs, (
 }
 
 // The same property fails for the paper's own design (Q = 100 I, K = 45 < SB/2 = 913.7): the
-// sufficient condition is genuinely needed (item 2). A scan of directions finds dL/dt > 0.
+// sufficient condition is genuinely needed ([P1 (40)]). A scan of directions finds dL/dt > 0.
 TEST(PrSectorContinuousProperties, PaperDesignViolatesActiveDecreaseSomewhere) {
   const auto& d = paper_continuous();
   EXPECT_FALSE(d.K_ok);
@@ -175,7 +175,7 @@ TEST(PrSectorContinuousProperties, PaperDesignViolatesActiveDecreaseSomewhere) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Hysteresis (item 3): sigma = 0 in S_i, 1 outside S, sigma_prev in S_o. Regions are recomputed
+// Hysteresis ([P1 (38)]): sigma = 0 in S_i, 1 outside S, sigma_prev in S_o. Regions are recomputed
 // here from s = S x and delta^2 = r x^T Q x (not the record's Delta); states within 1e-40 of a
 // boundary are discarded, where the two roundings could legitimately disagree.
 SectorRegion expected_region(const reference::ContinuousSectorDesign<Mp50>& d, const Vec<Mp50>& x) {
@@ -220,7 +220,7 @@ RC_GTEST_PROP(PrSectorHysteresis, SigmaFollowsTheRegion, ()) {
 // Stateful: the model is the two-state machine sigma; the system under test is the law fed its
 // own previous sigma (exactly how a controller loop uses it).
 struct HysteresisModel {
-  int sigma = 0;  // sigma(0^-) = 0 (item 3's initial-value convention)
+  int sigma = 0;  // sigma(0^-) = 0 ([P1 (38)] initial-value convention)
 };
 struct HysteresisSut {
   int sigma_prev = 0;
@@ -248,7 +248,7 @@ RC_GTEST_PROP(PrSectorHysteresis, StatefulSequenceMatchesTheTwoStateModel, ()) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Discrete law (item 4): after an active step, s_{k+1} = S_d (Phi x + Gamma u) =
+// Discrete law ([P1 (47)]): after an active step, s_{k+1} = S_d (Phi x + Gamma u) =
 // -K_d sign(S_d Gamma) sign(s_k) delta_k, so |s_{k+1}| = K_d delta_k. Tolerance: u cancels
 // S_d Phi x_k to leave K_d delta_k; the residual is (S_d Gamma - SGamma)/SGamma * |S_d Phi x_k|
 // (45-digit data, <= ~2e-45 relative) plus Mp50 rounding: 1e-40 * (|S_d Phi x_k| + K_d delta_k).
@@ -275,7 +275,7 @@ RC_GTEST_PROP(PrSectorDiscreteProperties, ActiveStepLandsAtKdDeltaWithHysteresis
   const Vec<Mp50> x = *gen_state2();
   const int sigma_prev = *rc::gen::inRange(0, 2);
   const auto step = reference::pr_sector_discrete_step(d, x, sigma_prev);
-  // Hysteresis of item 3 transposed to samples: off in S_i, on outside S_d, held in the band.
+  // Hysteresis of [P1 (38)] transposed to samples: off in S_i, on outside S_d, held in the band.
   using std::abs;
   const Mp50 abs_s = abs(step.s);
   const int expected = abs_s <= *d.spec.alpha * step.delta ? 0 : abs_s > step.delta ? 1 : sigma_prev;
@@ -285,11 +285,11 @@ RC_GTEST_PROP(PrSectorDiscreteProperties, ActiveStepLandsAtKdDeltaWithHysteresis
 }
 
 // The paper's pi-step with the printed discrete law on the exact ZOH model. Expected figures:
-// formulas.md item 4 ("2 % settling about 1.74 s, max |iqs*| = 1.72 A"), and the number of
-// active samples from an independent double-precision Python transcription of item 4 run on the
+// [P1 (47)] ("2 % settling about 1.74 s, max |iqs*| = 1.72 A"), and the number of
+// active samples from an independent double-precision Python transcription of [P1 (47)] run on the
 // same ZOH model (helper "laws", 2026-12-12): 3 active samples, at k = 0, 101, 242, max |u| =
-// 1.71558. (formulas.md's "only 5 active samples" comes from its simulation on the 5th-order
-// plant with current loops, a different plant; reported to the lead.) 300 samples = 3 s.
+// 1.71558. (The "5 active samples" of the preliminary simulation quoted in [P1 (47)] correspond to a
+// horizon of about 5.4 s, not to 3 s.) 300 samples = 3 s.
 TEST(PrSectorDiscreteProperties, PaperStepResponseOnTheZohModel) {
   const auto& d = paper_discrete();
   Vec<Mp50> x(2);
@@ -306,7 +306,7 @@ TEST(PrSectorDiscreteProperties, PaperStepResponseOnTheZohModel) {
       active_steps.push_back(k);
       const Vec<Mp50> x_next = d.Phi * x + d.Gamma * step.u;
       EXPECT_LE(abs(abs(d.S.dot(x_next.transpose())) - d.spec.Kd * step.delta), kDataTol * (1 + step.delta));
-      // Delta L < 0 at every active step (observed in formulas.md item 4's simulation).
+      // Delta L < 0 at every active step (observed in the simulation of [P1 (47)]).
       EXPECT_LT(quad(d.P, x_next) - quad(d.P, x), Mp50(0)) << "k = " << k;
     }
     max_u = std::max(max_u, Mp50(abs(step.u)));
@@ -321,14 +321,14 @@ TEST(PrSectorDiscreteProperties, PaperStepResponseOnTheZohModel) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Sampled continuous law (item 3: sigma evaluated at each controller sample Ts = 0.01 s, u held)
+// Sampled continuous law ([P1 (38)]: sigma evaluated at each controller sample Ts = 0.01 s, u held)
 // on the exact ZOH of the position model: the discrete design vector's Phi, Gamma are the ZOH of
 // the same (A, B) over Ts = 0.01, so x_{k+1} = Phi x_k + Gamma u_k is the plant exactly.
 // pi-step from x0 = (-3.14, 0), 300 samples = 3 s. Expected values: an independent double-precision
-// Python transcription of items 2-3 on the same sampled model (helper "laws", 2026-12-12):
+// Python transcription of [P1 (38)], [P1 (39)] on the same sampled model (helper "laws", 2026-12-12):
 //   Q = 100 I:        sigma switches at k = 0, 2, 153, 161, 232, 240; max |u| = 0.773209
 //   Q = diag(1, 0.1): 19 switches (0, 2, 48, 55, ...), max |u| = 2.326278
-// and formulas.md item 9 ("max |iqs*| = 0.77 A" and "2.33 A"). Issue 5's scenario claims are
+// and [P1 defaults] ("max |iqs*| = 0.77 A" and "2.33 A"). The scenario claims are
 // checked on this model too: |x1| < 1 % of the step within 3 s, u = 0 on some intervals,
 // x^T P x non-increasing, switches isolated (never on consecutive samples: no chattering).
 struct SampledLoop {
@@ -372,7 +372,7 @@ TEST(PrSectorContinuousSampled, PaperDesignStepResponse) {
   const SampledLoop loop = run_sampled_loop(paper_continuous());
   EXPECT_EQ(loop.switches, (std::vector<int>{0, 2, 153, 161, 232, 240}));
   EXPECT_NEAR(static_cast<double>(loop.max_u), 0.773209, 1e-6);  // Python, 6 digits
-  EXPECT_NEAR(static_cast<double>(loop.max_u), 0.77, 0.005);      // formulas.md item 9
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 0.77, 0.005);      // [P1 defaults]
   EXPECT_LT(loop.last_outside_1pct, 299);                         // |x1| < 1 % before 3 s
   EXPECT_GT(loop.zero_u_samples, 100);
   EXPECT_EQ(loop.lyapunov_increases, 0);
@@ -384,7 +384,7 @@ TEST(PrSectorContinuousSampled, CertifiedDesignStepResponse) {
   ASSERT_EQ(loop.switches.size(), 19u);
   EXPECT_EQ(std::vector<int>(loop.switches.begin(), loop.switches.begin() + 4), (std::vector<int>{0, 2, 48, 55}));
   EXPECT_NEAR(static_cast<double>(loop.max_u), 2.326278, 1e-6);  // Python, 7 digits
-  EXPECT_NEAR(static_cast<double>(loop.max_u), 2.33, 0.005);      // formulas.md item 9
+  EXPECT_NEAR(static_cast<double>(loop.max_u), 2.33, 0.005);      // [P1 defaults]
   EXPECT_LT(loop.last_outside_1pct, 299);
   EXPECT_GT(loop.zero_u_samples, 100);
   EXPECT_EQ(loop.lyapunov_increases, 0);

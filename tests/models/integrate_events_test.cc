@@ -29,7 +29,7 @@ Vec<R> vec1(const R& a) {
 
 TEST(Rkf78, HarmonicOscillatorOverOneSampleMeetsOneEMinus30) {
   // x'' = -w^2 x with w = 500 rad/s (the motor's fastest rates) over one 1 ms sample:
-  // closed form x = cos(w t), x' = -w sin(w t). Requirement of issue 4: relative error
+  // closed form x = cos(w t), x' = -w sin(w t). Requirement of the motor module: relative error
   // <= 1e-30 per sample at 50 digits with the default tolerance (1e-33 local).
   const R w(500);
   const R T = dec("0.001");

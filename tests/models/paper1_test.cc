@@ -27,7 +27,7 @@ R dec(const char* s) {
   return imsmc::reference::parse_scalar<R>(s);
 }
 
-/// Paper 2's Table 1 machine with f = 1e-3 N m s/rad (formulas.md item 9).
+/// Paper 2's Table 1 machine with f = 1e-3 N m s/rad ([P1 defaults]).
 template <typename R>
 MotorParams<R> machine(const char* f = "0.001") {
   MotorParams<R> m;
@@ -43,7 +43,7 @@ MotorParams<R> machine(const char* f = "0.001") {
 }
 
 TEST(Paper1PositionModel, MatchesFormulasItem9) {
-  // Kt = np Lm psi_r*/Lr = 2 * 0.377 / 0.4128 = 1.826550..., b = Kt/J = 182.655 (item 9).
+  // Kt = np Lm psi_r*/Lr = 2 * 0.377 / 0.4128 = 1.826550..., b = Kt/J = 182.655 ([P1 defaults]).
   using R = Mp50;
   const auto pm = imsmc::reference::paper1_position_model(machine<R>(), R(1));
   EXPECT_TRUE(imsmc::test::rel_close(R(pm.B(1, 0)), R(R(2) * dec<R>("0.377") / dec<R>("0.4128") / dec<R>("0.01")),
@@ -54,7 +54,7 @@ TEST(Paper1PositionModel, MatchesFormulasItem9) {
 }
 
 TEST(Paper1PositionModel, ClosedFormZohEqualsDesignCoreZoh) {
-  // Two independent computations of the exact ZOH of (6): the closed form of formulas.md item 4
+  // Two independent computations of the exact ZOH of (6): the closed form of [P1 (41)]
   // (scalar series, motor_paper1) and the design core's scaling-and-squaring expm (expm.hpp).
   // Both are accurate to a few tens of u; agreement to 1e-45 relative (u = 5e-51) at Ts = 0.01
   // (a_f Ts = 1e-3, series branch) and Ts = 20 (a_f Ts = 2, direct branch).
@@ -205,7 +205,7 @@ TEST(CrossModel, Paper1DqModelIsPaper2ModelInARotatingFrame) {
   // dimensionless, gamma') and paper 2's alpha-beta model (sigma an inductance, beta, gamma).
   // With f = 0, a vector in the frame at angle theta_s obeys d/dt x_dq = R(-theta_s) dx_ab/dt -
   // omega_s J x_dq, so the flux and current derivatives must agree; the torque differs by the
-  // Park scaling: paper 2's mu carries 3/2 (formulas.md item 1). Terms are <= ~1e4 (i' up to
+  // Park scaling: paper 2's mu carries 3/2 ([P1 (1)]). Terms are <= ~1e4 (i' up to
   // gamma |i| + |u|/sigma), evaluated in a few roundings each: tolerance 1e4 * 64 u.
   using R = Mp50;
   using namespace imsmc::reference;

@@ -177,7 +177,7 @@ TEST(Paper2Discrete, CurrentFedPartIsExactAndPrintedMIsNot) {
             << ")" << std::endl;
   EXPECT_TRUE(imsmc::test::rel_close(r.printed_omega_gap, r.predicted_gap, dec("1e-30"), dec("1e-30"),
                                      "printed-M omega gap"));
-  EXPECT_GT(abs(r.printed_omega_gap), dec("0.05"));  // formulas.md: 0.06..0.11 rad/s per step
+  EXPECT_GT(abs(r.printed_omega_gap), dec("0.05"));  // [P2 (3)]: 0.06..0.11 rad/s per step
 }
 
 TEST(Paper2Discrete, CurrentFedPartExactOnFurtherStates) {
@@ -251,7 +251,7 @@ RC_GTEST_PROP(Paper2Flow, RotatingTheFrameCommutesWithTheFlow, ()) {
 }
 
 RC_GTEST_PROP(Paper2Discrete, SquaredFluxIdentityHolds, ()) {
-  // |Psi+|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.I + (1-a)^2 M^2 |I|^2 (formulas.md item 5): the
+  // |Psi+|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.I + (1-a)^2 M^2 |I|^2 ([P2 (4)]): the
   // rotation R(np dtheta) preserves the norm exactly in real arithmetic. In floating point the
   // computed cos/sin satisfy c^2 + s^2 = 1 + O(u) and each product/sum rounds once, so both
   // sides agree to ~10 u relative to |terms|: tolerance 64 u (u = 2^-167 for Mp50).

@@ -1,7 +1,7 @@
 // motor.* eval ops against the independent reference vectors.
 //
-// Provenance of the expected values: /work/shared/data/reference-vectors.jsonl, computed by a
-// 60-digit mpmath transcription of spec/formulas.md item 5 (derived torque factor, no printed
+// Provenance of the expected values: tests/data/reference-vectors.jsonl, computed by a
+// 60-digit mpmath transcription of [P2 (4)] (derived torque factor, no printed
 // M), independent of this project; each line carries its own relative tolerance (1e-30 for
 // rhs and discrete step, 1e-28 for the integrated flow), applied here per component with the
 // floor 1e-30 (no expected component is smaller than 1e-3, so the floor never decides).

@@ -25,8 +25,8 @@ struct Files {
   }
 };
 
-// Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of formulas.md
-// item 4 (closed form, a_f = 0.1, b = 182.655, T = 0.01), from x0 = (-3.14, 0).
+// Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of
+// [P1 (41)] (closed form, a_f = 0.1, b = 182.655, T = 0.01), from x0 = (-3.14, 0).
 template <typename F>
 std::string discrete_trace(int steps, int corrupt_k = -1) {
   reference::ScopedDigits d(50);

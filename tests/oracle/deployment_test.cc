@@ -26,7 +26,7 @@ using reference::parse_scalar;
 
 Json load(const std::string& name) { return read_json_file(std::string(IMSMC_GENERATED_DIR) + "/" + name); }
 
-// Values of the paper-1 discrete design from ../shared/data/reference-vectors.jsonl (45 digits,
+// Values of the paper-1 discrete design from tests/data/reference-vectors.jsonl (45 digits,
 // an independent 60-digit mpmath transcription). Rounding a 45-digit value and our 50-digit value
 // to double can differ only if the exact value lies within 1e-45 (relative) of a rounding tie.
 const char* kSd1 = "10.0902140374860260758083718206480513945856548";
@@ -122,7 +122,7 @@ TEST(Deployment, BlockControlRecordsCoverTheThreePaper2Cores) {
   EXPECT_EQ(bc.validate(), production::Status::kOk);
   EXPECT_EQ(obs.validate(), production::Status::kOk);
   EXPECT_EQ(motor.validate(), production::Status::kOk);
-  // formulas.md item 6: c1 = 0.270658 (derived, no printed M), c2 = 0.0177838, a = 0.97582984;
+  // [P2 (5)-(8)]: c1 = 0.270658 (derived, no printed M), c2 = 0.0177838, a = 0.97582984;
   // those are printed rounded, so the tolerance is half a unit of the last printed digit.
   EXPECT_NEAR(bc.c1, 0.270658, 5e-7);
   EXPECT_NEAR(1.0 / bc.inv_c2, 0.0177838, 5e-8);

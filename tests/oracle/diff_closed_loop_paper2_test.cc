@@ -1,7 +1,7 @@
-// Closed-loop trajectory comparisons of the paper-2 block control (oracle/src/diff_paper2.cc,
-// issue 7 item 3): the production BlockControl (full-state mode, and observer mode with the
-// production FluxLoadObserver) in the loop on the Float128 paper-2 discrete plant under formulas.md
-// item 8's references and load, every production step judged by the one-step judgement at the
+// Closed-loop trajectory comparisons of the paper-2 block control (oracle/src/diff_paper2.cc):
+// the production BlockControl (full-state mode, and observer mode with the
+// production FluxLoadObserver) in the loop on the Float128 paper-2 discrete plant under the
+// references and load of [P2 scenario], every production step judged by the one-step judgement at the
 // production's exact inputs, and the separation from a free-running Float128 reference loop. The
 // expectations are properties of a correct production and of the campaign's bookkeeping, not
 // pasted numbers.
@@ -39,7 +39,7 @@ TEST_P(Paper2ClosedLoop, ProductionInTheLoopMatchesTheReferenceAtEveryStep) {
   EXPECT_LE(r.max_error_ratio, 1.0);
   EXPECT_GT(r.max_error_ratio, 0.0) << "the production rounds: some error must be visible";
   // The initial transient (flux from ~0.001 Wb) saturates, then the loop leaves saturation:
-  // no trajectory ends trapped (item 8 "Sensitivity"), and the reference loop tracks at 0.5 s.
+  // no trajectory ends trapped ([P2 scenario] "Sensitivity"), and the reference loop tracks at 0.5 s.
   EXPECT_GT(r.counts.at("steps_saturated_reference"), 0u);
   EXPECT_EQ(r.counts.at("trajectories_saturated_at_end"), 0u);
   // The free-running production stays near the reference while the decisions agree: the

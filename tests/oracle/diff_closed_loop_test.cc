@@ -1,4 +1,4 @@
-// Closed-loop trajectory comparisons (oracle/src/diff_pr_sector.cc, issue 7 item 3): the
+// Closed-loop trajectory comparisons (oracle/src/diff_pr_sector.cc): the
 // production PR-sector laws in the loop on the design model, the reference judging every
 // production step at the production's exact state, and the free-running separation. The
 // expectations are properties of a correct production and of the campaign's bookkeeping, not

@@ -1,7 +1,7 @@
 // `imsmc prove`: certificates of the deployed (rounded) paper designs. Paper 1's own continuous
 // configuration is refuted on the gain hypothesis; the certified one, the discrete design and
 // paper 2's Table 2 are proved; an observer gain outside the Jury region is refuted; a bad spec
-// exits 2 (issue 8 tests, through the CLI).
+// exits 2 (through the CLI).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -56,7 +56,7 @@ TEST(Prove, CertifiedDiscreteAndTableTwoAreProvedAtBothScalars) {
 
 TEST(Prove, ObserverGainOutsideTheJuryRegionIsRefuted) {
   Json spec = parse_json_exact(kPaper2BlockControlSpec);
-  spec["l2"] = "0.5";  // l2 >= 0 violates P(1) = -(T/J) l2 > 0 (formulas.md item 7)
+  spec["l2"] = "0.5";  // l2 >= 0 violates P(1) = -(T/J) l2 > 0 ([P2 (16)-(19)])
   const ProveRun r = prove(spec.dump(), "double");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(status_of(r.cert, "observer.jury_19"), "refuted");
@@ -65,7 +65,7 @@ TEST(Prove, ObserverGainOutsideTheJuryRegionIsRefuted) {
   EXPECT_EQ(status_of(prove(spec.dump(), "double").cert, "block_control.k1_range"), "refuted");
 }
 
-// Issue 8: every certificate the tool emits is re-checked by the kernel from the JSON alone
+// Every certificate the tool emits is re-checked by the kernel from the JSON alone
 // (its own exact "inputs", no spec, no reference), proved and refuted ones alike.
 struct RecheckRun {
   int exit_code;

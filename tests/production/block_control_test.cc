@@ -1,5 +1,5 @@
-// Tests of the production block-control core (formulas.md item 6): builder constants against
-// item 5's table, reference vectors with tolerances from the running-error budget, the
+// Tests of the production block-control core ([P2 steps]): builder constants against
+// the [P2 (1)] table, reference vectors with tolerances from the running-error budget, the
 // closed-form deadbeat/K1 identities, ||u|| <= u0, the Im_hat error (1-g)^k, a closed loop on
 // the production discrete motor (SIL), and every bad-input path.
 #include "imsmc/production/block_control.hpp"
@@ -28,7 +28,7 @@ BlockControlGains<T> paper_gains(BlockControlMode mode) {
 }
 
 TEST(BlockControl, BuilderMatchesItem5And6Constants) {
-  // formulas.md items 5-6 print these to 6-8 significant digits; tolerance half a unit of the
+  // [P2 (1)] and [P2 (5)-(8)] print these to 6-8 significant digits; tolerance half a unit of the
   // last printed digit.
   const auto g = paper_gains<double>(BlockControlMode::kFullState);
   EXPECT_NEAR(g.a, 0.97582984, 0.5e-8);
@@ -83,7 +83,7 @@ void check_reference_vectors() {
 TEST(BlockControl, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
 TEST(BlockControl, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
 
-/// Closed form (item 6) on the matching plant: the plant is the item-5 model evaluated in long
+/// Closed form ([P2 steps]) on the matching plant: the plant is the [P2 (4)] model evaluated in long
 /// double with exact constants. One controller step from x_k gives
 ///   i_{k+1} = phi_k + (T/sigma) u_k = x2d_{k+1}                       (deadbeat current)
 ///   z1_{k+2} = K1 z1_{k+1} + [0, (1-a)^2 M^2 (|i_{k+1}|^2 - Im_hat_{k+1}^2)]
@@ -107,7 +107,7 @@ void k1_identity_property() {
   RC_PRE(!is_fault(out.status));
   RC_CLASSIFY(out.saturated, "saturated");
   if (out.saturated) return;  // the identity is about the unsaturated (deadbeat) law
-  // Long-double plant step with u = out.u (item 5).
+  // Long-double plant step with u = out.u ([P2 (4)]).
   const LD tau = LD(ib) * pa - LD(ia) * pb;
   const LD w1 = w + p.c1 * tau - p.T / p.J * TL;
   const LD dth = p.T * w + p.c_theta * tau - TL * p.T * p.T / (2 * p.J);
@@ -142,7 +142,7 @@ void k1_identity_property() {
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorDouble, ()) { k1_identity_property<double>(); }
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorFloat, ()) { k1_identity_property<float>(); }
 
-/// ||u||_2 <= u0 (1 + gamma_4) always (item 6 saturation; budget in block_control.hpp step 16),
+/// ||u||_2 <= u0 (1 + gamma_4) always ([P2 (12)] saturation; budget in block_control.hpp step 16),
 /// and a saturated u is parallel to u_eq.
 template <typename T>
 void saturation_property() {
@@ -201,7 +201,7 @@ void non_finite_input_property() {
 RC_GTEST_PROP(BlockControlProp, NonFiniteInputIsNamedDouble, ()) { non_finite_input_property<double>(); }
 RC_GTEST_PROP(BlockControlProp, NonFiniteInputIsNamedFloat, ()) { non_finite_input_property<float>(); }
 
-/// Im_hat error e_k = |i| - Im_hat_k obeys e_{k+1} = (1-g) e_k (item 6). With g = 1/2 or 3/2,
+/// Im_hat error e_k = |i| - Im_hat_k obeys e_{k+1} = (1-g) e_k ([P2 Im observer]). With g = 1/2 or 3/2,
 /// |i| = 5 (i = (3, 4), sqrt(25) exact) and Im_hat_0 = 0, every value is a short dyadic
 /// fraction, so the floating-point sequence is exact: e_k = 5 (1-g)^k bit for bit.
 template <typename T>
@@ -242,16 +242,17 @@ TEST(BlockControl, ImHatErrorFollowsMinus09PowerK) {
   }
 }
 
-/// Software-in-the-loop: the production discrete motor as plant, paper-2 scenario (item 8):
+/// Software-in-the-loop: the production discrete motor as plant, paper-2 scenario ([P2 scenario]):
 /// omega_r = 70 sin 3t, psi_r = 0.2 (1 - e^{-t/0.01}), load square wave period 2 s from -1.1 Nm,
 /// Psi(0) = (0.001, 0.001). Bounds on t in [2, 4] s:
 ///  * full state: the plant is the controller's own model, so the speed error obeys
 ///    e_{k+1} = k1 e_k + (T/J)(TL_{k+1} - TL_k): the only speed disturbance is the load jump
 ///    the one-step-ahead prediction cannot know, (T/J) * 2.2 Nm = 0.22 rad/s, decaying by
 ///    k1 = 0.9 per sample; bound 0.22 plus 1 % for the flux-channel coupling (Im_hat stands in
-///    for |i_{k+1}|). Flux: item 6 reports max |e_psi2| ~ 0.006-0.007 Wb^2 on the mismatched
+///    for |i_{k+1}|). Flux: the check of [P2 steps] reports max |e_psi2| ~ 0.006-0.007 Wb^2 on the mismatched
 ///    continuous plant; the matching plant must do at least as well.
-///  * observer: item 6 reports max |e_w| ~ 1.5 rad/s (two digits: < 1.55) and |e_psi2| <= 0.013.
+///  * observer: the check of [P2 steps] reports max |e_w| ~ 1.5 rad/s (two digits: < 1.55) and
+///    |e_psi2| <= 0.013.
 template <typename T>
 void closed_loop(BlockControlMode mode, double max_ew, double max_epsi) {
   BlockControl<T> ctl(paper_gains<T>(mode));

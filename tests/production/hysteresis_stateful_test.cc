@@ -1,7 +1,7 @@
-// Stateful RapidCheck test of the production hysteresis (issue 6, item 5), with the reference law
+// Stateful RapidCheck test of the production hysteresis, with the reference law
 // as the model: sequences of sampled states x are fed to
-//   (a) production::PrSectorContinuous (sampled continuous law (39) with its sigma state, item 3)
-//   (b) production::PrSectorDiscrete with the inner-sector hysteresis (item 4, alpha = 0.28)
+//   (a) production::PrSectorContinuous (sampled continuous law (39) with its sigma state, [P1 (38)])
+//   (b) production::PrSectorDiscrete with the inner-sector hysteresis ([P1 (47)], alpha = 0.28)
 // at float and double, each running on its deployment gains (oracle::deployment_records of the
 // paper-1 spec at 50 digits, rounded once to F: what `imsmc design --emit-gains` writes). At every
 // step the reference (reference::pr_sector_*_step at Mp50, with the reference's own design of the
@@ -78,7 +78,7 @@ namespace ref = imsmc::reference;
 using Mp = ref::Mp50;
 constexpr std::size_t kN = 2;
 
-/// Paper-1 discrete spec (formulas.md item 4) with the optional inner-sector hysteresis,
+/// Paper-1 discrete spec ([P1 (47)]) with the optional inner-sector hysteresis,
 /// alpha = 0.28 (the continuous law's alpha; paper 1 gives none for the discrete law).
 constexpr const char* kDiscreteHysteresisSpec =
     R"({"law": "pr_sector_discrete", "A": [["0", "1"], ["0", "-0.1"]], "B": [["0"], ["182.655"]],
@@ -495,7 +495,7 @@ struct UlpNudge : Cmd<F, L> {
   void show(std::ostream& os) const override { os << "UlpNudge(" << show_state(x) << ")"; }
 };
 
-/// reset(): sigma := 0 (item 3 initial-value convention).
+/// reset(): sigma := 0 ([P1 (38)] initial-value convention).
 template <typename F, Law L>
 struct Reset : Cmd<F, L> {
   void apply(Model<F, L>& m) const override { m.sigma = false; }

@@ -1,4 +1,4 @@
-// Explicit instantiation of every production template for both scalars (style.md practice 6):
+// Explicit instantiation of every production template for both scalars:
 // every member of every core and Gains record is compiled, for float and for double.
 #include <gtest/gtest.h>
 

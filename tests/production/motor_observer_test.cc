@@ -1,5 +1,5 @@
-// Tests of the production discrete motor model (formulas.md item 5) and the flux/load observer
-// (item 7): reference vectors with budget tolerances, closed-form identities (|Psi+|^2 formula,
+// Tests of the production discrete motor model ([P2 (4)]) and the flux/load observer
+// ([P2 (15)]): reference vectors with budget tolerances, closed-form identities (|Psi+|^2 formula,
 // e_psi+ = a G e_psi, the (16) load/speed error recursion, the deadbeat observer gains), and
 // every bad-input path.
 #include <gtest/gtest.h>
@@ -55,7 +55,7 @@ TEST(MotorDiscrete, ReferenceVectorsDouble) { motor_reference_vectors<double>();
 TEST(MotorDiscrete, ReferenceVectorsFloat) { motor_reference_vectors<float>(); }
 
 TEST(MotorDiscrete, BuilderMatchesItem5Table) {
-  // formulas.md item 5 table (6-8 digits): half a unit of the last printed digit.
+  // [P2 (1)] table (6-8 digits): half a unit of the last printed digit.
   const auto g = motor_gains<double>();
   EXPECT_NEAR(g.a, 0.97582984, 0.5e-8);
   EXPECT_NEAR(g.T_over_sigma, 0.017955, 0.5e-6);
@@ -201,7 +201,7 @@ TEST(FluxLoadObserver, ErrorDynamicsPaperGainsFloat) { observer_error_dynamics<f
 TEST(FluxLoadObserver, ErrorDynamicsDeadbeatGainsDouble) { observer_error_dynamics<double>(1.0L, -10.0L, 50); }
 
 TEST(FluxLoadObserver, DeadbeatGainsKillSpeedAndLoadErrorInTwoSteps) {
-  // l1 = 1, l2 = -J/T = -10: the error matrix [[-1, -0.1], [10, 1]] is nilpotent (item 7).
+  // l1 = 1, l2 = -J/T = -10: the error matrix [[-1, -0.1], [10, 1]] is nilpotent ([P2 (16)-(19)]).
   // With the flux estimate exact and i = 0 the coupling term vanishes, so after two steps
   // e_w = e_L = 0 up to the rounding of w_hat (budget: gamma_4 (|omega| + |l1 d| + ...)).
   FluxLoadObserver<double> obs(observer_gains<double>(1.0L, -10.0L), FluxLoadEstimate<double>{5.0, -0.3, 0.4, 0.1});
@@ -244,7 +244,7 @@ void observer_bad_inputs() {
   obs.step(T(3), T(1), T(1));
   obs.reset();
   EXPECT_TRUE(unchanged());
-  // Default initial estimate is the paper's (item 8).
+  // Default initial estimate is the paper's ([P2 scenario]).
   FluxLoadObserver<T> paper(observer_gains<T>());
   EXPECT_EQ(paper.estimate().psi_hat_alpha, T(0.001));
   EXPECT_EQ(paper.estimate().omega_hat, T(0));

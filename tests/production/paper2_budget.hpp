@@ -1,4 +1,4 @@
-// Exact paper-2 constants (long double, formulas.md items 5-7) and the production tests' view of
+// Exact paper-2 constants (long double, [P2 (1)], [P2 (5)-(8)], [P2 (15)]) and the production tests' view of
 // the running-error budgets of the block-control, observer and motor cores. The budget rules and
 // evaluators themselves are stated once, in oracle/include/imsmc/oracle/paper2_budget.hpp
 // (templated on the scalar the bounds are computed in); this header only evaluates them in long
@@ -38,7 +38,7 @@ inline Paper2Exact paper2_exact() {
   return p;
 }
 
-/// The paper-2 coefficients in long double (the builder's formulas transcribed from item 5;
+/// The paper-2 coefficients in long double (the builder's formulas transcribed from [P2 (1)];
 /// each within 4 eps_LD of exact, the coefficient slack of oracle/paper2_budget.hpp).
 inline oracle::budget::BasicPaper2Coefficients<LD> paper2_coefficients_ld(LD k1, LD k2, LD u0, LD g, LD l1, LD l2) {
   const Paper2Exact p = paper2_exact();

@@ -1,5 +1,5 @@
-// Tests of the production sampled continuous PR-sector core (formulas.md items 2-3):
-// reference vectors, the closed form ds/dt = -K s when sigma = 1, the item-3 hysteresis and
+// Tests of the production sampled continuous PR-sector core ([P1 (39)], [P1 (38)]):
+// reference vectors, the closed form ds/dt = -K s when sigma = 1, the [P1 (38)] hysteresis and
 // its initial-value convention, a sampled closed loop, and every bad-input path.
 #include "imsmc/production/pr_sector_continuous.hpp"
 
@@ -19,7 +19,7 @@ namespace {
 template <typename T>
 using Core = PrSectorContinuous<T, 2>;
 
-/// Paper-1 continuous design with the certified Q = diag(1, 0.1) (formulas.md items 2, 9),
+/// Paper-1 continuous design with the certified Q = diag(1, 0.1) ([P1 (40)], [P1 defaults]),
 /// S, SB, P from the 45-digit reference "design" record.
 struct ContinuousDesign {
   Matrix<LD, 2> A{{{0.0L, 1.0L}, {0.0L, -0.1L}}};
@@ -111,7 +111,7 @@ void check_reference_vectors() {
 TEST(PrSectorContinuous, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
 TEST(PrSectorContinuous, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
 
-/// Closed form (item 2): with sigma = 1, ds/dt = S(A x + B u) = -K s.
+/// Closed form ([P1 (39)]): with sigma = 1, ds/dt = S(A x + B u) = -K s.
 template <typename T>
 void sliding_rate_property() {
   const ContinuousDesign d = design();
@@ -177,7 +177,7 @@ TEST(PrSectorContinuous, HysteresisAndInitialValueConvention) {
   EXPECT_FALSE(core.sigma());
 }
 
-/// Stateful check of the item-3 hysteresis against an independent model of the rule, over
+/// Stateful check of the [P1 (38)] hysteresis against an independent model of the rule, over
 /// random sample sequences. With S = [1, 0], Delta = diag(0, 1), alpha = 1/4 the core computes
 /// s = x0 and delta = sqrt(fl(x1^2)) = |x1| exactly (IEEE: sqrt of a correctly rounded square
 /// returns |x1| without under/overflow) and alpha delta exactly, so the model can decide the
@@ -219,7 +219,7 @@ void sampled_closed_loop() {
     const auto o = core.step({static_cast<T>(x[0]), static_cast<T>(x[1])});
     ASSERT_EQ(o.status, Status::kOk);
     if (k == 0) {
-      EXPECT_TRUE(o.sigma);  // s0 = -3.14, delta0 = 2.995 (item 3): starts outside
+      EXPECT_TRUE(o.sigma);  // s0 = -3.14, delta0 = 2.995 ([P1 (38)]): starts outside
     }
     switches += (o.sigma != prev) ? 1 : 0;
     prev = o.sigma;
@@ -227,7 +227,7 @@ void sampled_closed_loop() {
                            zoh.Phi[1][1] * x[1] + zoh.Gamma[1] * LD(o.u)};
     x = xn;
   }
-  // 1.5 s: item 9 reports 2 % settling in 0.51-0.54 s for this configuration.
+  // 1.5 s: [P1 defaults] reports 2 % settling in 0.51-0.54 s for this configuration.
   EXPECT_LT(std::fabs(x[0]), 0.02L * 3.14L);
   EXPECT_GT(switches, 0);
 }

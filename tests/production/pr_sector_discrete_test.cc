@@ -1,4 +1,4 @@
-// Tests of the production discrete PR-sector core (formulas.md item 4): reference vectors,
+// Tests of the production discrete PR-sector core ([P1 (47)]): reference vectors,
 // the closed-form one-step property |s_{k+1}| = K_d delta_k, closed-loop Lyapunov decrease,
 // hysteresis transitions and every bad-input path.
 #include "imsmc/production/pr_sector_discrete.hpp"
@@ -95,11 +95,11 @@ TEST(PrSectorDiscrete, BuilderFromRiccatiReproducesSd) {
     const double expected = static_cast<double>(d.S[i]);
     EXPECT_LE(std::fabs(r.gains.S_d[i] - expected), std::nextafter(std::fabs(expected), 1e300) - std::fabs(expected));
   }
-  // S_d Gamma from formulas.md item 4: 18.5123654459997525766 (rounded once from long double).
+  // S_d Gamma from [P1 (47)]: 18.5123654459997525766 (rounded once from long double).
   EXPECT_NEAR(r.gains.S_d_Gamma, 18.5123654459997525766, 4e-15);
 }
 
-/// Closed form (formulas.md item 4): after an active step on the linear plant
+/// Closed form ([P1 (47)]): after an active step on the linear plant
 /// x+ = Phi x + Gamma u, s_{k+1} = -K_d sign(S_d Gamma) sign(s_k) delta_k.
 template <typename T>
 void one_step_property() {
@@ -135,9 +135,9 @@ void one_step_property() {
 RC_GTEST_PROP(PrSectorDiscreteProp, ActiveStepLandsAtKdDeltaDouble, ()) { one_step_property<double>(); }
 RC_GTEST_PROP(PrSectorDiscreteProp, ActiveStepLandsAtKdDeltaFloat, ()) { one_step_property<float>(); }
 
-/// Paper-1 discrete pi-step (item 4): x0 = (-pi, 0); the Lyapunov function L = x^T P_d x
+/// Paper-1 discrete pi-step ([P1 (47)]): x0 = (-pi, 0); the Lyapunov function L = x^T P_d x
 /// decreases at every step (inactive steps: Delta L = s^2 - delta^2 - x^T R_d x < 0; active
-/// steps: verified in formulas.md), and the state converges. Plant in long double.
+/// steps: checked numerically in [P1 (47)]), and the state converges. Plant in long double.
 template <typename T>
 void closed_loop_converges() {
   const DiscreteDesign d = paper1_discrete_design();
@@ -160,7 +160,7 @@ void closed_loop_converges() {
     x = xn;
     L = Ln;
   }
-  // 300 samples = 3 s; formulas.md item 4 reports 2 % settling at ~1.74 s.
+  // 300 samples = 3 s; [P1 (47)] reports 2 % settling at ~1.74 s.
   EXPECT_LT(std::fabs(x[0]), 0.02L * 3.14159L);
   EXPECT_GT(active_steps, 0);
 }
@@ -206,7 +206,7 @@ TEST(PrSectorDiscrete, HysteresisFollowsItem3Rule) {
 }
 
 /// Stateful check of the optional inner-sector hysteresis against an independent model
-/// (item 3 rule; regions decided exactly as explained in the continuous test: s = x0,
+/// ([P1 (38)] rule; regions decided exactly as explained in the continuous test: s = x0,
 /// delta = |x1|, alpha delta = |x1|/4 are exact), over random sequences with resets.
 RC_GTEST_PROP(PrSectorDiscreteProp, HysteresisMatchesItem3Model, ()) {
   Core<double> core(region_gains<double>(true));

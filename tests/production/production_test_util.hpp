@@ -32,7 +32,7 @@ constexpr LD gamma_n(int n) {
 /// Decimal string -> long double (strtold rounds correctly to the 64-bit significand).
 inline LD ld(const nlohmann::json& j) { return std::strtold(j.get<std::string>().c_str(), nullptr); }
 
-/// Every record of /work/shared/data/reference-vectors.jsonl whose request.op equals `op`
+/// Every record of tests/data/reference-vectors.jsonl whose request.op equals `op`
 /// (independent 60-digit mpmath values; comment lines start with '#').
 inline std::vector<nlohmann::json> reference_vectors(const std::string& op) {
   std::ifstream in(std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl");
@@ -54,7 +54,7 @@ inline Matrix<LD, N> ld_matrix(const nlohmann::json& j) {
   return m;
 }
 
-/// Paper-1 discrete design (formulas.md item 4; T = 0.01, Q_d = 100 I, r = 0.91, K_d = 0.012),
+/// Paper-1 discrete design ([P1 (47)]; T = 0.01, Q_d = 100 I, r = 0.91, K_d = 0.012),
 /// values from the reference-vectors "design" record for pr_sector_discrete (45 digits).
 struct DiscreteDesign {
   Matrix<LD, 2> Phi, P;
@@ -134,7 +134,7 @@ Ev<T> sin(Ev<T> a) {
   return {v, a.e + 2 * Ev<T>::u * std::fabs(v)};
 }
 
-/// Paper-2 Table 1 machine (formulas.md item 5).
+/// Paper-2 Table 1 machine ([P2 (1)]).
 inline MotorParameters<LD> paper2_motor() {
   return MotorParameters<LD>{14.0L, 0.4L, 0.377L, 10.1L, 0.4128L, 2.0L, 0.01L};
 }

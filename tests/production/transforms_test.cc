@@ -1,5 +1,5 @@
 // Tests of the Clarke/Park transforms and the paper-1 field-orientation relations
-// (formulas.md item 1, item 9 numbers).
+// ([P1 (2)-(4)], [P1 defaults] numbers).
 #include "imsmc/production/transforms.hpp"
 
 #include <gtest/gtest.h>
@@ -68,7 +68,7 @@ RC_GTEST_PROP(TransformsProp, ParkRoundTripDouble, ()) { park_round_trip<double>
 RC_GTEST_PROP(TransformsProp, ParkRoundTripFloat, ()) { park_round_trip<float>(); }
 
 TEST(FieldOrientation, Item9Numbers) {
-  // Table-1 machine, psi_r* = 1 Wb (item 9): ids* = 1/0.377 = 2.6525 A; Kt = np Lm psi/Lr
+  // Table-1 machine, psi_r* = 1 Wb ([P1 defaults]): ids* = 1/0.377 = 2.6525 A; Kt = np Lm psi/Lr
   // = 1.826550 N m/A so iqs* = Te*/Kt; slip = (Lm Rr/Lr) iqs*/psi.
   auto r = FieldOrientationGains<double>::from_motor(0.377, 0.4128, 10.1, 2.0, 1.0, 0.01);
   ASSERT_EQ(r.status, Status::kOk);

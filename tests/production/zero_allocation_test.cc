@@ -1,4 +1,4 @@
-// "No heap" proof (style.md practice 5): a counting global operator new around many steps of
+// "No heap" proof: a counting global operator new around many steps of
 // every production core, for float and double. The counter counts every allocation made by
 // this test binary while `counting` is set; the cores must add none.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Proof kernel and obligations (issue 8). Labels: every test here is a `proof` test, plus `unit`
+# Proof kernel and obligations. Labels: every test here is a `proof` test, plus `unit`
 # (examples) or `property` (RapidCheck).
 imsmc_add_test(NAME proofs_kernel_tests
   SOURCES kernel_test.cc

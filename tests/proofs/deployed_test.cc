@@ -42,7 +42,7 @@ TEST(ProofDeployed, PositiveLoadGainIsRefutedOnTheJuryConditions) {
 }
 
 TEST(ProofDeployed, ContinuousGainsOfPaper1) {
-  // 45-digit designs of the reference vectors (shared/data/reference-vectors.jsonl):
+  // 45-digit designs of the reference vectors (tests/data/reference-vectors.jsonl):
   // Q = diag(1, 0.1): P and S = B^T P; Q = 100 I likewise.
   struct Case {
     Matrix Q, P;

@@ -232,7 +232,7 @@ TEST(ProofKernel, SchurStabilityFromKnownRoots) {
 }
 
 TEST(ProofKernel, JuryDegree2ConditionsMatchPaper2Table2) {
-  // formulas.md item 7: l1 = 0.5, l2 = -0.5, T/J = 0.1 gives a1 = -0.5, a2 = -0.45,
+  // [P2 (16)-(19)]: l1 = 0.5, l2 = -0.5, T/J = 0.1 gives a1 = -0.5, a2 = -0.45,
   // P(1) = 0.05, P(-1) = 1.05; roots 0.965891 and -0.465891.
   const auto j = check_jury_degree2(q(-1, 2), q(-45, 100));
   EXPECT_TRUE(j.stable());

@@ -1,5 +1,5 @@
 // Property tests of the proof obligations against independent constructions: the observer's
-// admissible (l1, l2) region of formulas.md item 7, and generated continuous PR-sector designs
+// admissible (l1, l2) region of [P2 (16)-(19)], and generated continuous PR-sector designs
 // whose Riccati equation holds exactly by construction, with K_min computed independently.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -29,7 +29,7 @@ namespace {
 using test::gen_small_rational;
 
 RC_GTEST_PROP(ProofObligationProperty, JuryObligationIsTheAdmissibleRegion, ()) {
-  // formulas.md item 7: stable iff -1 < l1 < 3 and -(1 + l1) J/T < l2 < min(0, 2(1 - l1)) J/T.
+  // [P2 (16)-(19)]: stable iff -1 < l1 < 3 and -(1 + l1) J/T < l2 < min(0, 2(1 - l1)) J/T.
   // l1 on a 1/8 grid of [-1.5, 3.5] and m = (T/J) l2 on a 1/8 grid of [-4.5, 0.5]: the
   // region's boundaries (l1 = -1, 1, 3; m = 0, -(1 + l1), 2(1 - l1)) are hit exactly.
   // (rc::gen::inRange scales its range with the size; resize(100) gives the full grid.)

@@ -1,6 +1,6 @@
 // Example tests of the proof obligations (proofs/obligations.hpp): paper 2's Table 2 and its
 // refutations, paper 1's two continuous configurations and its discrete design, built from the
-// independent 45-digit reference vectors (shared/data/reference-vectors.jsonl), and re-checks
+// independent 45-digit reference vectors (tests/data/reference-vectors.jsonl), and re-checks
 // of every emitted witness by the kernel from the JSON alone.
 #include "imsmc/proofs/obligations.hpp"
 
@@ -60,7 +60,7 @@ TEST(ProofObligations, Paper2Table2IsProvedForDoubleAndFloat) {
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
     EXPECT_TRUE(all_proved(results));
   }
-  // formulas.md item 7: a1 = -0.5, a2 = -0.45 exactly for the exact T/J = 1/10.
+  // [P2 (16)-(19)]: a1 = -0.5, a2 = -0.45 exactly for the exact T/J = 1/10.
   const ObligationResult j = prove_observer_jury(dec("0.5"), dec("-0.5"), dec("0.1"));
   EXPECT_EQ(from_json(j.witness["a2"]), dec("-0.45"));
   EXPECT_EQ(from_json(j.witness["P_at_minus_1"]), dec("1.05"));
@@ -68,7 +68,7 @@ TEST(ProofObligations, Paper2Table2IsProvedForDoubleAndFloat) {
 }
 
 TEST(ProofObligations, FluxContractionEnclosureContainsTheTrueValue) {
-  // formulas.md item 5: a = e^{-alpha T} = 0.97582984 (8 digits) for Table 1, T = 1 ms.
+  // [P2 (1)]: a = e^{-alpha T} = 0.97582984 (8 digits) for Table 1, T = 1 ms.
   const Rational x = dec("10.1") / dec("0.4128") * dec("0.001");
   const Enclosure e = exp_neg_enclosure(x);
   EXPECT_LT(e.lower, e.upper);
@@ -101,7 +101,7 @@ TEST(ProofObligations, Paper2RefutationsEachNameTheViolatedCondition) {
     EXPECT_EQ(r.status, Status::kRefuted) << l2;
     EXPECT_FALSE(r.witness["conditions"]["P(1) > 0"].get<bool>());
   }
-  // l1 outside (-1, 3): no l2 at all makes (19) stable (formulas.md item 7's region is empty).
+  // l1 outside (-1, 3): no l2 at all makes (19) stable (the region of [P2 (16)-(19)] is empty).
   for (const char* l1 : {"-1", "-1.5", "3", "3.5", "-20"}) {
     for (const char* l2 : {"-1000", "-100", "-30", "-10", "-1", "-0.5", "-1e-9", "0", "10"}) {
       auto in = base;
@@ -241,8 +241,8 @@ TEST(ProofObligations, Paper1OwnConfigurationIsRefutedOnTheGainHypothesis) {
   const ObligationResult& gain = find(results, "pr_continuous.gain_hypothesis");
   ASSERT_EQ(gain.status, Status::kRefuted) << to_json(gain).dump(2);
   ASSERT_TRUE(gain.witness.contains("counterexample_direction")) << to_json(gain).dump(2);
-  // Re-check the direction independently, from the JSON and the identity form of formulas.md
-  // item 2: dL/dt = -x^T Q x - (1/SB)[x^T N x + (2K - SB) s^2] (exact P, S at 45 digits; the
+  // Re-check the direction independently, from the JSON and the identity form of
+  // [P1 (40)]: dL/dt = -x^T Q x - (1/SB)[x^T N x + (2K - SB) s^2] (exact P, S at 45 digits; the
   // rounding changes the value by ~1e-14 relative, far below its size here).
   const Vector x = vector_from_json(gain.witness["counterexample_direction"]["x"]);
   const Rational s = (rec.S * x)[0];
@@ -255,7 +255,7 @@ TEST(ProofObligations, Paper1OwnConfigurationIsRefutedOnTheGainHypothesis) {
   const Rational reported = from_json(gain.witness["counterexample_direction"]["dL_dt"]);
   EXPECT_LT(abs(reported - dLdt), dLdt * dec("1e-9"));
   // The deployed law itself does not decrease L everywhere outside the inner sector at K = 45
-  // (formulas.md item 2: max dL/dt > 0 on the active region for K = 45): refuted with a state,
+  // ([P1 (40)]: max dL/dt > 0 on the active region for K = 45): refuted with a state,
   // re-checked here with the identity form above.
   const ObligationResult& active = find(results, "pr_continuous.active_decrease");
   ASSERT_EQ(active.status, Status::kRefuted) << to_json(active).dump(2);

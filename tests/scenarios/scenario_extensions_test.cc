@@ -1,5 +1,5 @@
-// Scenario extensions of issue 5: the paper-1 scenarios on the 5th-order dq plant with the PI
-// current loops (formulas.md items 1 (b), 9), load noise for paper 2 (item 8), and the reference
+// Scenario extensions: the paper-1 scenarios on the 5th-order dq plant with the PI
+// current loops ([P1 defaults]), load noise for paper 2 ([P2 scenario]), and the reference
 // laws at Float128 / MpDyn. Expected values come from closed forms (the current loop's
 // first-order response, a Gronwall bound on the rotor-flux error), from the papers' claims, from
 // the statistics of N(0, s^2), or from another precision.
@@ -19,11 +19,11 @@ namespace {
 
 constexpr double kStep = 3.14;  // paper 1's position step [rad]
 
-// Paper 2 Table 1 (formulas.md item 9's proposed machine), written out here as the independent
+// Paper 2 Table 1 (the machine of [P1 defaults]), written out here as the independent
 // source of the constants the bounds below need.
 constexpr double kLm = 0.377, kLr = 0.4128, kRr = 10.1;  // [H], [H], [Ohm]
 constexpr double kTr = kLr / kRr;                         // rotor time constant [s]
-constexpr double kOmegaC = 2.0 * std::numbers::pi * 500.0;  // PI bandwidth [rad/s] (item 1 (b))
+constexpr double kOmegaC = 2.0 * std::numbers::pi * 500.0;  // PI bandwidth [rad/s] ([P1 defaults])
 constexpr double kTs = 0.01;                                // controller period [s]
 
 class DqScenario : public ::testing::TestWithParam<const char*> {};
@@ -118,7 +118,7 @@ TEST_P(DqScenario, FluxErrorWithinTheGronwallBoundOfTheCurrentLoopLag) {
 }
 
 // The mechanics of the dq plant against the design model (6) driven by the SAME held u_k (closed
-// form ZOH of formulas.md item 4 with a_f = f/J, b = Kt/J of the machine). With e_q, eps as
+// form ZOH of [P1 (41)] with a_f = f/J, b = Kt/J of the machine). With e_q, eps as
 // above, T_e - Kt i_qs* = np (Lm/Lr) [(psi_dr - psi_r*) i_qs + psi_r* (i_qs - i_qs*) - psi_qr i_ds],
 // so |T_e - Kt i_qs*| <= np (Lm/Lr) [psi_r* |e_q| + |eps| (U + i_ds*)] with U = max |u| (a
 // first-order lag of a piecewise-constant reference stays within the references' hull). Friction
@@ -213,7 +213,7 @@ TEST(DqScenarioConfig, ScenarioFileSelectsThePlantAndRejectsBadFields) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Paper 2 load noise (formulas.md item 8)
+// Paper 2 load noise ([P2 scenario])
 // ---------------------------------------------------------------------------------------------
 
 ScenarioConfig noisy_full_state(double duration, unsigned long long seed) {

@@ -1,6 +1,7 @@
-// Closed-loop properties of the papers' scenarios (issue 5, "Scenarios" and "Hysteresis logic"):
+// Closed-loop properties of the papers' scenarios (docs/scenarios.md):
 // paper 1 position step, paper 2 full-state tracking, isolated hysteresis switches.
-// Expected values are the papers' claims and the issue's bounds, not numbers from a previous run.
+// Expected values are the papers' claims and the project's stated bounds, not numbers from a
+// previous run.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -104,7 +105,7 @@ TEST(Paper1ContinuousEventLocated, SettlesWithIdleIntervalsNonIncreasingPNormAnd
 
 TEST(Paper1Continuous, SummaryFlagsTheGainCondition) {
   const ScenarioResult bad = run_scenario(builtin_scenario("paper1-continuous"), Impl::kReference, 34);
-  EXPECT_FALSE(bad.summary.at("K_ok").get<bool>());  // K = 45 < SB/2 = 913.7 (formulas.md item 2)
+  EXPECT_FALSE(bad.summary.at("K_ok").get<bool>());  // K = 45 < SB/2 = 913.7 ([P1 (40)])
   EXPECT_TRUE(bad.summary.contains("warning"));
   const ScenarioResult good = run_scenario(builtin_scenario("paper1-continuous-certified"), Impl::kReference, 34);
   EXPECT_TRUE(good.summary.at("K_ok").get<bool>());  // K = 45 > K_min = max(30.4, 8.56)
@@ -135,7 +136,7 @@ TEST(Paper1Hysteresis, SwitchesAreIsolatedOnZeroToThreeSeconds) {
     const auto sigma = r.trace.values("sigma");
     std::size_t switches = 0;
     double last = -1.0, min_gap = std::numeric_limits<double>::infinity();
-    int prev = 0;  // sigma(0-) = 0 (formulas.md item 3)
+    int prev = 0;  // sigma(0-) = 0 ([P1 (38)])
     for (std::size_t k = 0; k < t.size() && t[k] <= 3.0; ++k) {
       const int s = static_cast<int>(sigma[k]);
       if (s != prev) {
@@ -151,8 +152,9 @@ TEST(Paper1Hysteresis, SwitchesAreIsolatedOnZeroToThreeSeconds) {
   }
 }
 
-// Paper 2 full state (issue 5 bounds; paper 2 Figs. 4-7): over t in [2, 4] s the speed error is
-// <= 0.2 rad/s and the squared-flux error <= 0.01 Wb^2, and ||u|| <= u0 = 330 V always. The
+// Paper 2 full state (the project's bounds in docs/scenarios.md; paper 2 Figs. 4-7): over
+// t in [2, 4] s the speed error is <= 0.2 rad/s and the squared-flux error <= 0.01 Wb^2, and
+// ||u|| <= u0 = 330 V always. The
 // saturated u = u0 u_eq/||u_eq|| has norm u0 up to a few roundings (2-norm: sqrt and a division,
 // < 4u relative), hence the 330 (1 + 4u) bound.
 TEST(Paper2FullState, TracksSpeedAndFluxWithinBoundsAndRespectsVoltageLimit) {

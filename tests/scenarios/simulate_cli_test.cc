@@ -1,4 +1,4 @@
-// `imsmc simulate` CLI contract (architecture.md): exit codes, outputs, atomic output directory.
+// `imsmc simulate` CLI contract (docs/scenarios.md): exit codes, outputs, atomic output directory.
 #include <gtest/gtest.h>
 
 #include <filesystem>
