@@ -14,7 +14,7 @@ using Eigen::MatrixXd;
 using Eigen::RowVectorXd;
 using Eigen::VectorXd;
 
-/// Item 4: u = 0 if |s| <= delta, else -(S_d Gamma)^{-1}(S_d Phi x + K_d sign(S_d Gamma s) delta).
+/// [P1 (47)]: u = 0 if |s| <= delta, else -(S_d Gamma)^{-1}(S_d Phi x + K_d sign(S_d Gamma s) delta).
 struct PrSectorDiscrete {
   MatrixXd Phi, Delta;
   VectorXd Gamma;
@@ -30,7 +30,7 @@ struct PrSectorDiscrete {
   }
 };
 
-/// Items 2-3: u = -sigma (SB)^{-1}(S A x + K s) with the hysteresis sigma.
+/// [P1 (39)], [P1 (38)]: u = -sigma (SB)^{-1}(S A x + K s) with the hysteresis sigma.
 struct PrSectorContinuous {
   MatrixXd A, Delta;
   VectorXd B;
@@ -81,7 +81,7 @@ struct Paper2 {
   }
 };
 
-/// Item 5 model step: state (omega, Psi, i, theta) as dynamic vectors.
+/// [P2 (4)] model step: state (omega, Psi, i, theta) as dynamic vectors.
 struct MotorDiscrete {
   Paper2 p;
   struct State {
@@ -103,7 +103,7 @@ struct MotorDiscrete {
   }
 };
 
-/// Item 7 observer step.
+/// [P2 (15)] observer step.
 struct FluxLoadObserver {
   Paper2 p;
   double l1, l2;
@@ -122,7 +122,7 @@ struct FluxLoadObserver {
   }
 };
 
-/// Item 6 per-step algorithm (full state), literally.
+/// [P2 steps] per-step algorithm (full state), literally.
 struct BlockControl {
   Paper2 p;
   double k1, k2, u0, g;

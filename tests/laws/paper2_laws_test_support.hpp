@@ -50,7 +50,7 @@ struct Plant2 {
   reference::AlphaBetaVec<T> psi, i;
 };
 
-/// Item 5: omega+ = omega + c1 tau - (T/J) TL; dth = T omega + (mu/alpha)(T - (1-a)/alpha) tau
+/// [P2 (4)]: omega+ = omega + c1 tau - (T/J) TL; dth = T omega + (mu/alpha)(T - (1-a)/alpha) tau
 /// - TL T^2/(2J); Psi+ = R(np dth)(a Psi + (1-a) M I); I+ = I + T(alpha beta Psi - np beta omega
 /// J Psi - gamma I) + (T/sigma) u, with tau = i_beta psi_alpha - i_alpha psi_beta.
 template <typename T>

@@ -68,7 +68,7 @@ TEST(Paper1PositionModel, ClosedFormZohEqualsDesignCoreZoh) {
     EXPECT_TRUE(imsmc::test::mat_close<R>(closed.Phi, core.Phi, dec<R>("1e-45"), R(1), ts));
     EXPECT_TRUE(imsmc::test::mat_close<R>(closed.Gamma, core.Gamma, dec<R>("1e-45"), R(1), ts));
   }
-  // Item 4's printed numbers at Ts = 0.01: Gamma = [0.009130, 1.825637].
+  // The numbers of [P1 (41)] at Ts = 0.01: Gamma = [0.009130, 1.825637].
   const auto closed = imsmc::reference::paper1_position_zoh_closed_form(m, R(1), dec<R>("0.01"));
   EXPECT_NEAR(static_cast<double>(closed.Gamma(0, 0)), 0.009130, 5e-7);
   EXPECT_NEAR(static_cast<double>(closed.Gamma(1, 0)), 1.825637, 5e-7);

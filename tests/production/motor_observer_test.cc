@@ -64,7 +64,7 @@ TEST(MotorDiscrete, BuilderMatchesItem5Table) {
   EXPECT_EQ(g.np, 2.0);
 }
 
-/// Item 5: |Psi_{k+1}|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.i + (1-a)^2 M^2 |i|^2 exactly.
+/// [P2 (4)]: |Psi_{k+1}|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.i + (1-a)^2 M^2 |i|^2 exactly.
 template <typename T>
 void flux_norm_identity() {
   const Paper2Exact p = paper2_exact();
@@ -154,7 +154,7 @@ void observer_reference_vectors() {
 TEST(FluxLoadObserver, ReferenceVectorsDouble) { observer_reference_vectors<double>(); }
 TEST(FluxLoadObserver, ReferenceVectorsFloat) { observer_reference_vectors<float>(); }
 
-/// Item 7 error dynamics along a trajectory: plant flux psi_{k+1} = G_k (a psi_k + (1-a) M i_k)
+/// [P2 (16)-(19)] error dynamics along a trajectory: plant flux psi_{k+1} = G_k (a psi_k + (1-a) M i_k)
 /// (same G_k, long double), constant load, plant speed omega_{k+1} = omega_k + c1 i^T J psi_k
 /// - (T/J) TL. Per step (exact arithmetic): e_psi+ = a G_k e_psi, so |e_psi+| = a |e_psi|, and
 /// [e_w+; e_L+] = [[-l1, -T/J], [-l2, 1]] [e_w; e_L] + [c1 i^T J e_psi; 0]   (eq. 16).

@@ -14,7 +14,7 @@
 
 namespace imsmc::production::test {
 
-/// Item 5 constants for T = 1 ms and the Table 1 machine, in long double.
+/// [P2 (1)] constants for T = 1 ms and the Table 1 machine, in long double.
 struct Paper2Exact {
   LD T = 0.001L, alpha, sigma, beta, gamma, mu, a, c1, c2, c_theta, J, M, np;
 };
