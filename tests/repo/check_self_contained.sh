@@ -44,6 +44,10 @@ temporary_exempt=(
   docs/testing.md
   tests/CMakeLists.txt
   'tests/support/*'
+  # Moving in from outside: its provenance header names the outside spec and its item numbers;
+  # reword the header (same facts: "a 60-digit mpmath transcription of the resolved equations,
+  # docs/equations.md") and remove this line.
+  tests/data/reference-vectors.jsonl
 )
 
 is_temporarily_exempt() {
