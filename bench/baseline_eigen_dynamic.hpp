@@ -1,6 +1,6 @@
 // Baseline for the per-step benchmarks: the control laws transcribed straightforwardly with
 // dynamic-size Eigen matrices (Eigen::MatrixXd/VectorXd), the way a user would first write them
-// from formulas.md items 4-7: no precomputed rows, an explicit matrix inverse, heap temporaries.
+// from docs/equations.md ([P1 (47)], [P2 steps], [P2 (15)]): no precomputed rows, an explicit matrix inverse, heap temporaries.
 // double only. Not used by any test or by production; it only sets the bar in bench/.
 #ifndef IMSMC_BENCH_BASELINE_EIGEN_DYNAMIC_HPP
 #define IMSMC_BENCH_BASELINE_EIGEN_DYNAMIC_HPP
@@ -14,7 +14,7 @@ using Eigen::MatrixXd;
 using Eigen::RowVectorXd;
 using Eigen::VectorXd;
 
-/// Item 4: u = 0 if |s| <= delta, else -(S_d Gamma)^{-1}(S_d Phi x + K_d sign(S_d Gamma s) delta).
+/// [P1 (47)]: u = 0 if |s| <= delta, else -(S_d Gamma)^{-1}(S_d Phi x + K_d sign(S_d Gamma s) delta).
 struct PrSectorDiscrete {
   MatrixXd Phi, Delta;
   VectorXd Gamma;
@@ -30,7 +30,7 @@ struct PrSectorDiscrete {
   }
 };
 
-/// Items 2-3: u = -sigma (SB)^{-1}(S A x + K s) with the hysteresis sigma.
+/// [P1 (39)], [P1 (38)]: u = -sigma (SB)^{-1}(S A x + K s) with the hysteresis sigma.
 struct PrSectorContinuous {
   MatrixXd A, Delta;
   VectorXd B;
@@ -50,7 +50,7 @@ struct PrSectorContinuous {
   }
 };
 
-/// Paper-2 constants from the motor (item 5).
+/// Paper-2 constants from the motor ([P2 (1)], [P2 (5)-(8)]).
 struct Paper2 {
   double T, alpha, sigma, beta, gamma, mu, a, c1, c2, M, np, J;
   Paper2(double Rs, double Ls, double M_, double Rr, double Lr, double np_, double J_, double T_)
@@ -81,7 +81,7 @@ struct Paper2 {
   }
 };
 
-/// Item 5 model step: state (omega, Psi, i, theta) as dynamic vectors.
+/// [P2 (4)] model step: state (omega, Psi, i, theta) as dynamic vectors.
 struct MotorDiscrete {
   Paper2 p;
   struct State {
@@ -103,7 +103,7 @@ struct MotorDiscrete {
   }
 };
 
-/// Item 7 observer step.
+/// [P2 (15)] observer step.
 struct FluxLoadObserver {
   Paper2 p;
   double l1, l2;
@@ -122,7 +122,7 @@ struct FluxLoadObserver {
   }
 };
 
-/// Item 6 per-step algorithm (full state), literally.
+/// [P2 steps] per-step algorithm (full state), literally.
 struct BlockControl {
   Paper2 p;
   double k1, k2, u0, g;

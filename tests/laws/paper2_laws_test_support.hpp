@@ -1,6 +1,6 @@
 // Paper 2 test support: Table 1/2 specs, generators of controller inputs, and an independent
-// transcription of the discrete model of formulas.md item 5 (the plant the block control is
-// designed on), written here from item 5 so the laws' properties do not depend on the motor module.
+// transcription of the discrete model of [P2 (4)] (the plant the block control is
+// designed on), written here from [P2 (4)] so the laws' properties do not depend on the motor module.
 #ifndef IMSMC_TESTS_LAWS_PAPER2_LAWS_TEST_SUPPORT_HPP
 #define IMSMC_TESTS_LAWS_PAPER2_LAWS_TEST_SUPPORT_HPP
 
@@ -43,14 +43,14 @@ auto full_range(G gen) {
 }
 inline rc::Gen<double> uniform(double lo, double hi) { return full_range(gen_real(lo, hi)); }
 
-/// Plant state of the item-5 discrete model.
+/// Plant state of the [P2 (4)] discrete model.
 template <typename T>
 struct Plant2 {
   T omega;
   reference::AlphaBetaVec<T> psi, i;
 };
 
-/// Item 5: omega+ = omega + c1 tau - (T/J) TL; dth = T omega + (mu/alpha)(T - (1-a)/alpha) tau
+/// [P2 (4)]: omega+ = omega + c1 tau - (T/J) TL; dth = T omega + (mu/alpha)(T - (1-a)/alpha) tau
 /// - TL T^2/(2J); Psi+ = R(np dth)(a Psi + (1-a) M I); I+ = I + T(alpha beta Psi - np beta omega
 /// J Psi - gamma I) + (T/sigma) u, with tau = i_beta psi_alpha - i_alpha psi_beta.
 template <typename T>

@@ -1,5 +1,5 @@
-// Tests of the production discrete motor model (formulas.md item 5) and the flux/load observer
-// (item 7): reference vectors with budget tolerances, closed-form identities (|Psi+|^2 formula,
+// Tests of the production discrete motor model ([P2 (4)]) and the flux/load observer
+// ([P2 (15)]): reference vectors with budget tolerances, closed-form identities (|Psi+|^2 formula,
 // e_psi+ = a G e_psi, the (16) load/speed error recursion, the deadbeat observer gains), and
 // every bad-input path.
 #include <gtest/gtest.h>
@@ -55,7 +55,7 @@ TEST(MotorDiscrete, ReferenceVectorsDouble) { motor_reference_vectors<double>();
 TEST(MotorDiscrete, ReferenceVectorsFloat) { motor_reference_vectors<float>(); }
 
 TEST(MotorDiscrete, BuilderMatchesItem5Table) {
-  // formulas.md item 5 table (6-8 digits): half a unit of the last printed digit.
+  // [P2 (1)] table (6-8 digits): half a unit of the last printed digit.
   const auto g = motor_gains<double>();
   EXPECT_NEAR(g.a, 0.97582984, 0.5e-8);
   EXPECT_NEAR(g.T_over_sigma, 0.017955, 0.5e-6);
@@ -64,7 +64,7 @@ TEST(MotorDiscrete, BuilderMatchesItem5Table) {
   EXPECT_EQ(g.np, 2.0);
 }
 
-/// Item 5: |Psi_{k+1}|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.i + (1-a)^2 M^2 |i|^2 exactly.
+/// [P2 (4)]: |Psi_{k+1}|^2 = a^2 |Psi|^2 + 2a(1-a) M Psi.i + (1-a)^2 M^2 |i|^2 exactly.
 template <typename T>
 void flux_norm_identity() {
   const Paper2Exact p = paper2_exact();
@@ -154,7 +154,7 @@ void observer_reference_vectors() {
 TEST(FluxLoadObserver, ReferenceVectorsDouble) { observer_reference_vectors<double>(); }
 TEST(FluxLoadObserver, ReferenceVectorsFloat) { observer_reference_vectors<float>(); }
 
-/// Item 7 error dynamics along a trajectory: plant flux psi_{k+1} = G_k (a psi_k + (1-a) M i_k)
+/// [P2 (16)-(19)] error dynamics along a trajectory: plant flux psi_{k+1} = G_k (a psi_k + (1-a) M i_k)
 /// (same G_k, long double), constant load, plant speed omega_{k+1} = omega_k + c1 i^T J psi_k
 /// - (T/J) TL. Per step (exact arithmetic): e_psi+ = a G_k e_psi, so |e_psi+| = a |e_psi|, and
 /// [e_w+; e_L+] = [[-l1, -T/J], [-l2, 1]] [e_w; e_L] + [c1 i^T J e_psi; 0]   (eq. 16).
@@ -201,7 +201,7 @@ TEST(FluxLoadObserver, ErrorDynamicsPaperGainsFloat) { observer_error_dynamics<f
 TEST(FluxLoadObserver, ErrorDynamicsDeadbeatGainsDouble) { observer_error_dynamics<double>(1.0L, -10.0L, 50); }
 
 TEST(FluxLoadObserver, DeadbeatGainsKillSpeedAndLoadErrorInTwoSteps) {
-  // l1 = 1, l2 = -J/T = -10: the error matrix [[-1, -0.1], [10, 1]] is nilpotent (item 7).
+  // l1 = 1, l2 = -J/T = -10: the error matrix [[-1, -0.1], [10, 1]] is nilpotent ([P2 (16)-(19)]).
   // With the flux estimate exact and i = 0 the coupling term vanishes, so after two steps
   // e_w = e_L = 0 up to the rounding of w_hat (budget: gamma_4 (|omega| + |l1 d| + ...)).
   FluxLoadObserver<double> obs(observer_gains<double>(1.0L, -10.0L), FluxLoadEstimate<double>{5.0, -0.3, 0.4, 0.1});
@@ -244,7 +244,7 @@ void observer_bad_inputs() {
   obs.step(T(3), T(1), T(1));
   obs.reset();
   EXPECT_TRUE(unchanged());
-  // Default initial estimate is the paper's (item 8).
+  // Default initial estimate is the paper's ([P2 scenario]).
   FluxLoadObserver<T> paper(observer_gains<T>());
   EXPECT_EQ(paper.estimate().psi_hat_alpha, T(0.001));
   EXPECT_EQ(paper.estimate().omega_hat, T(0));
