@@ -2,6 +2,10 @@
 // exit codes and JSON error object (architecture.md "Common rules").
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -49,6 +53,23 @@ int print_help(const CLI::App& app, const std::vector<std::string>& topic) {
   }
   return report_error(kExitInvalidInput, "usage", "help", "unknown subcommand \"" + sanitize_text(topic.front(), 100) +
                                                              "\" (imsmc --help lists them)");
+}
+
+// A non-negative integer within [0, max], read strictly: CLI11 would wrap "-3" to 2^64 - 3 and
+// clamp 2^64 to 2^64 - 1 (an unbounded run), and its range check prints a 309-digit bound.
+CLI::Validator integer_up_to(std::uint64_t max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (digits) {
+          errno = 0;
+          const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+          if (errno == 0 && value <= max) return {};
+        }
+        return "expected an integer from 0 to " + std::to_string(max) + ", got \"" + sanitize_text(text, 40) + "\"";
+      },
+      "INT in [0, " + std::to_string(max) + "]");
 }
 
 void add_digits_option(CLI::App* cmd, unsigned& digits) {
@@ -134,9 +155,11 @@ int main(int argc, char** argv) {
                            "Output directory (a new one, or one imsmc wrote before; see --force)")
       ->capture_default_str();
   evidence_cmd->add_flag("--force", evidence.force, "Replace an existing --out directory that imsmc did not write");
-  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")->check(CLI::NonNegativeNumber)->capture_default_str();
-  // Unsigned options reject a sign: CLI11 would otherwise wrap "-3" to 2^64 - 3.
-  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size (0: default)")->check(CLI::NonNegativeNumber);
+  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")
+      ->check(integer_up_to(std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
+  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size per core (0: the default, 200000)")
+      ->check(integer_up_to(kMaxEvidenceCases));
 
   app.add_subcommand("version", "Tool and library versions (JSON)");
   std::vector<std::string> help_topic;

@@ -66,6 +66,9 @@ struct ProveOptions {
 };
 int run_prove(const ProveOptions& options);
 
+/// The largest `evidence --cases` (per core; the default is 200000, about two minutes).
+inline constexpr std::uint64_t kMaxEvidenceCases = 1000000000;
+
 struct EvidenceOptions {
   std::string out_dir = "evidence";
   std::uint64_t seed = 1;
