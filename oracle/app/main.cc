@@ -1,5 +1,5 @@
 // `imsmc`: the command-line front of the oracle. Parses options, maps errors to the contract's
-// exit codes and JSON error object (architecture.md "Common rules").
+// exit codes and JSON error object (docs/cli.md, "Common rules").
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>

@@ -1,4 +1,4 @@
-// JSON -> validated reference specs (architecture.md spec forms).
+// JSON -> validated reference specs (docs/cli.md, the spec forms of `imsmc design`).
 #include "imsmc/oracle/spec_io.hpp"
 
 #include <algorithm>

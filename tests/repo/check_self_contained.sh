@@ -36,18 +36,7 @@ temporary_exempt=(
   oracle/src/cmd_prove.cc
   proofs/src/certificate_json.cc
   proofs/include/imsmc/proofs/certificate_json.hpp
-  oracle/app/main.cc
-  oracle/src/contract.cc
-  oracle/src/json_io.cc
-  oracle/src/spec_io.cc
   docs/cli.md
-  docs/testing.md
-  tests/CMakeLists.txt
-  'tests/support/*'
-  # Moving in from outside: its provenance header names the outside spec and its item numbers;
-  # reword the header (same facts: "a 60-digit mpmath transcription of the resolved equations,
-  # docs/equations.md") and remove this line.
-  tests/data/reference-vectors.jsonl
 )
 
 is_temporarily_exempt() {
