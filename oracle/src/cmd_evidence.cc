@@ -178,7 +178,7 @@ int run_evidence(const EvidenceOptions& options) {
   fs::create_directories(root / "designs");
   fs::create_directories(root / "gains");
   fs::create_directories(root / "campaign");
-  std::vector<std::string> files;
+  std::vector<std::string> files{kOutputMarker};  // the marker StagedDirectory writes is part of the bundle
   auto put = [&](const std::string& rel, const std::string& text) {
     write_file_atomic(root / rel, text);
     files.push_back(rel);
