@@ -155,6 +155,8 @@ int main(int argc, char** argv) {
                            "Output directory (a new one, or one imsmc wrote before; see --force)")
       ->capture_default_str();
   evidence_cmd->add_flag("--force", evidence.force, "Replace an existing --out directory that imsmc did not write");
+  evidence_cmd->add_option("--verify", evidence.verify_dir,
+                           "Re-hash an existing bundle against its manifest (exit 0 intact, 1 changed/missing/extra)");
   evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")
       ->check(integer_up_to(std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
@@ -193,6 +195,9 @@ int main(int argc, char** argv) {
   // An option given with an empty value is a mistake, not "no file".
   const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &design.emit_gains},
                                                                  {"--emit-header", &design.emit_header}};
+  if (evidence_cmd->get_option("--verify")->count() > 0 && evidence.verify_dir.empty()) {
+    return report_error(kExitInvalidInput, "usage", "--verify", "empty directory name");
+  }
   for (const auto& [option, value] : emitted) {
     if (design_cmd->get_option(option)->count() > 0 && value->empty()) {
       return report_error(kExitInvalidInput, "usage", option, "empty file name");
@@ -208,7 +213,7 @@ int main(int argc, char** argv) {
     if (name == "check") return run_check(check);
     if (name == "diff") return run_diff(diff);
     if (name == "prove") return run_prove(prove);
-    if (name == "evidence") return run_evidence(evidence);
+    if (name == "evidence") return evidence.verify_dir.empty() ? run_evidence(evidence) : run_evidence_verify(evidence.verify_dir);
     if (name == "version") return run_version();
     if (name == "help") return print_help(app, help_topic);
     return report_error(kExitInternal, "internal", "", "unhandled subcommand " + name);

@@ -17,6 +17,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "imsmc/oracle/commands.hpp"
@@ -171,6 +172,11 @@ std::string field_or(const Json& j, const char* key) {
 
 }  // namespace
 
+namespace {
+// One line per stage on stderr, so a long run is never silent (stdout stays the JSON summary).
+void progress(const std::string& stage) { std::cerr << "imsmc evidence: " << stage << std::endl; }
+}  // namespace
+
 int run_evidence(const EvidenceOptions& options) {
   reference::ScopedDigits digits(kDefaultDigits);
   StagedDirectory out(options.out_dir, options.force);  // refuses a bad --out before any work
@@ -185,6 +191,7 @@ int run_evidence(const EvidenceOptions& options) {
   };
 
   Table designs{{"configuration", "law", "key results", "residual"}, {}};
+  progress("design records and deployment gains of " + std::to_string(std::size(kDefaults)) + " configurations");
   for (const DefaultConfig& c : kDefaults) {
     const Json spec = parse_json_exact(c.spec);
     const Json record = design_record(spec, "");
@@ -216,6 +223,7 @@ int run_evidence(const EvidenceOptions& options) {
   Table certificates{{"configuration", "scalar", "proved", "refuted", "unknown", "re-checked", "refuted obligations"}, {}};
   fs::create_directories(root / "certificates");
   bool all_rechecked = true;
+  progress("exact certificates (" + std::to_string(2 * std::size(kDefaults)) + ", each re-checked by the kernel)");
   for (const DefaultConfig& c : kDefaults) {
     for (const char* scalar : {"float", "double"}) {
       const Json cert = prove_certificate(parse_json_exact(c.spec), sha256_hex(c.spec), scalar);
@@ -237,6 +245,7 @@ int run_evidence(const EvidenceOptions& options) {
   }
 
   const std::uint64_t cases = options.cases == 0 ? 200000 : options.cases;
+  progress("differential campaign, " + std::to_string(cases) + " cases per core, seed " + std::to_string(options.seed));
   const CampaignSummary campaign = run_campaign(make_bindings(), "all", cases, options.seed, Shard{0, 1}, 0, {});
   put("campaign/diff.json", campaign.to_json().dump(2) + "\n");
   Table table{{"core", "scalar", "match", "boundary", "mismatch", "max error [ulps]", "max error / tolerance"}, {}};
@@ -247,6 +256,7 @@ int run_evidence(const EvidenceOptions& options) {
   // Every built-in scenario with the reference controller (names of docs/scenarios.md).
   Table scenarios{{"scenario", "impl", "metrics"}, {}};
   std::vector<std::pair<std::string, std::vector<std::string>>> figures;  // scenario -> PNGs
+  progress("scenarios (" + std::to_string(builtin_scenario_names().size()) + ", reference controller)");
   for (const std::string& name : builtin_scenario_names()) {
     const fs::path dir = root / "scenarios" / name;
     fs::create_directories(dir);
@@ -311,6 +321,7 @@ int run_evidence(const EvidenceOptions& options) {
     html << "</p>\n";
   }
   html << "<h2>Traceability</h2>\n" << trace.html() << "</body></html>\n";
+  progress("report and manifest");
   put("report.md", md.str());
   put("report.html", html.str());
 
@@ -329,6 +340,12 @@ int run_evidence(const EvidenceOptions& options) {
   std::cout << Json{{"out", options.out_dir}, {"files", files.size() + 1}, {"mismatches", campaign.any_mismatch()},
                     {"certificates_rechecked", all_rechecked}}.dump()
             << std::endl;
+  const std::string verdict = !all_rechecked          ? "a certificate did not re-check (a defect of the tool)"
+                              : campaign.any_mismatch() ? "the campaign found mismatches (exit 1)"
+                                                        : "no mismatch; every certificate re-checked";
+  progress("bundle written to " + options.out_dir + " (" + std::to_string(files.size() + 1) + " files); read " +
+           options.out_dir + "/report.html; " + verdict + "; check it later with imsmc evidence --verify " +
+           options.out_dir);
   // A certificate the kernel does not re-check is a defect of the tool, not of the design.
   if (!all_rechecked) return kExitInternal;
   return campaign.any_mismatch() ? kExitViolation : kExitOk;

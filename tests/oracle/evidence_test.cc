@@ -67,6 +67,40 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   fs::remove_all(dir);
 }
 
+TEST(Evidence, VerifyDetectsEveryChangedMissingOrExtraFile) {
+  const std::string dir = test::make_temp_dir("evidence");
+  const std::string bundle = dir + "/bundle";
+  ASSERT_EQ(test::run_imsmc({"evidence", "--out", bundle, "--cases", "200"}).exit_code, 0);
+  const auto verify = [&] { return test::run_imsmc({"evidence", "--verify", bundle}); };
+  const auto intact = verify();
+  EXPECT_EQ(intact.exit_code, 0) << intact.out << intact.err;
+  EXPECT_TRUE(Json::parse(intact.out)["intact"].get<bool>());
+  // One byte of one file changed.
+  const std::string report = bundle + "/report.md";
+  const std::string original = test::read_text(report);
+  test::write_text(report, original + " ");
+  auto r = verify();
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(Json::parse(r.out)["changed"], Json::array({"report.md"})) << r.out;
+  test::write_text(report, original);
+  EXPECT_EQ(verify().exit_code, 0) << "restored";
+  // A file removed, a file added.
+  const std::string trace = bundle + "/scenarios/paper1-discrete/trace.csv";
+  const std::string kept = test::read_text(trace);
+  fs::remove(trace);
+  r = verify();
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(Json::parse(r.out)["missing"], Json::array({"scenarios/paper1-discrete/trace.csv"})) << r.out;
+  test::write_text(trace, kept);
+  test::write_text(bundle + "/designs/extra.json", "{}");
+  r = verify();
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(Json::parse(r.out)["extra"], Json::array({"designs/extra.json"})) << r.out;
+  // No manifest: not a bundle.
+  EXPECT_EQ(test::run_imsmc({"evidence", "--verify", dir}).exit_code, 2);
+  fs::remove_all(dir);
+}
+
 TEST(Evidence, FailedRunLeavesNothing) {
   const std::string dir = test::make_temp_dir("evidence");
   // --cases 0 means the default; an unknown option is a usage error before anything is written.

@@ -74,8 +74,12 @@ struct EvidenceOptions {
   std::uint64_t seed = 1;
   std::uint64_t cases = 0;  ///< 0: the default campaign size (about two minutes on 2 cores)
   bool force = false;       ///< --force: replace an existing --out directory imsmc did not write
+  std::string verify_dir;   ///< --verify DIR: re-hash an existing bundle instead of building one
 };
 int run_evidence(const EvidenceOptions& options);
+/// Re-hashes the bundle in `dir` against its manifest.json: 0 intact, 1 a file changed, is
+/// missing or is extra; @throws InputError when there is no readable manifest.
+int run_evidence_verify(const std::string& dir);
 
 /// Version of the tool and of the libraries it was built with, as JSON.
 int run_version();
