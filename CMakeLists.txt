@@ -24,6 +24,9 @@ option(IMSMC_WERROR "Treat warnings on project code as errors" ON)
 option(IMSMC_SLOW_TESTS "Register the long campaigns (CTest label 'slow')" OFF)
 
 include(GNUInstallDirs)
+# find_package(imsmc CONFIG): imsmcConfig.cmake and one export file per component
+# (imsmc-<component>-targets.cmake, installed by each layer), see cmake/imsmcConfig.cmake.in.
+set(IMSMC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
 include(cmake/ImsmcHelpers.cmake)
 
 # --- Dependencies: Debian packages only (scripts/install-deps installs them) ---
@@ -54,14 +57,15 @@ if(IMSMC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# --- Packaging: find_package(imsmc CONFIG) for downstream projects ---
+# --- Packaging: find_package(imsmc CONFIG [COMPONENTS ...]) for downstream projects ---
+# The component export sets are installed by the layers; a production-only consumer needs none
+# of the libraries found above.
 include(CMakePackageConfigHelpers)
-install(EXPORT imsmcTargets NAMESPACE imsmc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
 configure_package_config_file(cmake/imsmcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
+  INSTALL_DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imsmc)
+        DESTINATION ${IMSMC_INSTALL_CMAKEDIR})

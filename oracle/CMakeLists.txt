@@ -16,6 +16,7 @@ add_executable(imsmc app/main.cc)
 target_link_libraries(imsmc PRIVATE imsmc_oracle CLI11::CLI11)
 imsmc_project_warnings(imsmc)
 
-install(TARGETS imsmc_oracle EXPORT imsmcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS imsmc_oracle EXPORT imsmc-oracle-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT imsmc-oracle-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(TARGETS imsmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

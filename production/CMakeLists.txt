@@ -6,7 +6,8 @@ target_include_directories(imsmc_production INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(imsmc_production INTERFACE cxx_std_17)
-install(TARGETS imsmc_production EXPORT imsmcTargets)
+install(TARGETS imsmc_production EXPORT imsmc-production-targets)
+install(EXPORT imsmc-production-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # Firmware toolchains lag: every production header must compile on its own as C++17 with

@@ -11,5 +11,6 @@ target_include_directories(imsmc_proofs PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(imsmc_proofs PUBLIC imsmc_reference imsmc_production Boost::headers)
 imsmc_project_warnings(imsmc_proofs)
-install(TARGETS imsmc_proofs EXPORT imsmcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS imsmc_proofs EXPORT imsmc-proofs-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT imsmc-proofs-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

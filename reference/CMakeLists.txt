@@ -40,6 +40,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   endif()
 endif()
 imsmc_project_warnings(imsmc_reference)
-install(TARGETS imsmc_reference EXPORT imsmcTargets
+install(TARGETS imsmc_reference EXPORT imsmc-reference-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT imsmc-reference-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

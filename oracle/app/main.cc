@@ -8,6 +8,8 @@
 
 #include "imsmc/oracle/commands.hpp"
 #include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace {
@@ -25,6 +27,22 @@ void add_digits_option(CLI::App* cmd, unsigned& digits) {
   cmd->add_option("--digits", digits, "Decimal digits of the reference arithmetic")
       ->check(CLI::Range(kMinDigits, kMaxDigits))
       ->capture_default_str();
+}
+
+// "HEADING:" and one name a line: docs/cli.md "Names" holds the same lists (tests/docs checks).
+std::string name_list(const std::string& heading, const std::vector<std::string>& names) {
+  std::string text = heading + ":";
+  for (const std::string& name : names) text += "\n  " + name;
+  return text;
+}
+
+// The cores `diff --law` accepts, in the registry's order (each core has a float and a double binding).
+std::vector<std::string> diff_core_names() {
+  std::vector<std::string> names;
+  for (const auto& binding : make_bindings()) {
+    if (std::find(names.begin(), names.end(), binding->core()) == names.end()) names.push_back(binding->core());
+  }
+  return names;
 }
 
 }  // namespace
@@ -55,7 +73,10 @@ int main(int argc, char** argv) {
 
   SimulateOptions simulate;
   auto* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
-  simulate_cmd->add_option("SCENARIO", simulate.scenario, "Scenario name or JSON file")->required();
+  simulate_cmd->add_option("SCENARIO", simulate.scenario,
+                           "Scenario file (JSON) or built-in name. " +
+                               name_list("Built-in scenarios", builtin_scenario_names()))
+      ->required();
   simulate_cmd->add_option("--out", simulate.out_dir, "Output directory")->capture_default_str();
   simulate_cmd->add_option("--impl", simulate.impl,
                             "Controller: reference (double), reference_float128, reference_mpdyn (--digits), "
@@ -75,7 +96,12 @@ int main(int argc, char** argv) {
 
   DiffOptions diff;
   auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
-  diff_cmd->add_option("--law", diff.law, "Law or core to compare (or all)")->capture_default_str();
+  // The core names come from the bindings, whose construction designs every law at 50 digits:
+  // they are filled in only when a help text is printed.
+  CLI::Option* law_option = diff_cmd->add_option("--law", diff.law, "all, or one law or core")->capture_default_str();
+  const auto describe_laws = [law_option] {
+    law_option->description("all, or one law or core. " + name_list("Laws and cores", diff_core_names()));
+  };
   diff_cmd->add_option("--cases", diff.cases, "Generated cases per core")->check(CLI::NonNegativeNumber)->capture_default_str();
   diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator")->check(CLI::NonNegativeNumber)->capture_default_str();
   diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign")->capture_default_str();
@@ -113,13 +139,16 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    describe_laws();
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    describe_laws();
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Unknown subcommand or option, missing argument, out-of-range value: usage error.
     const CLI::App* failing = &app;
     for (const CLI::App* sub : app.get_subcommands()) failing = sub;
+    if (failing == diff_cmd) describe_laws();
     std::cerr << failing->help() << std::endl;
     return report_error(kExitInvalidInput, "usage", "", e.what());
   }
