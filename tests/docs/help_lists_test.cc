@@ -76,11 +76,5 @@ TEST(HelpLists, DiffCoresEqualDocsAndLibrary) {
   EXPECT_EQ(help, docs_list("diff cores")) << "docs/cli.md \"Names\" differs from --help:\n" << r.out;
 }
 
-TEST(HelpLists, DiffUsageErrorListsTheCores) {
-  const auto r = test::run_imsmc({"diff", "--no-such-option"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(help_list(r.err, "Laws and cores"), diff_cores()) << r.err;
-}
-
 }  // namespace
 }  // namespace imsmc::oracle

@@ -1,5 +1,5 @@
 // Test helpers of the laws area: the independent reference vectors
-// (shared/data/reference-vectors.jsonl, a 60-digit mpmath transcription of formulas.md made
+// (tests/data/reference-vectors.jsonl, a 60-digit mpmath transcription of docs/equations.md made
 // outside the project, 2026-12-12) as requests/expectations, paper-1 design records built from
 // their 45-digit design values, and a field-by-field comparison of eval results.
 #ifndef IMSMC_TESTS_LAWS_LAW_VECTORS_HPP
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +16,7 @@
 #include "imsmc/reference/design_records.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "support/test_data.hpp"
 
 namespace imsmc::test::laws {
 
@@ -28,22 +29,15 @@ struct VectorLine {
   int line_number = 0;    ///< 1-based line in the file (for messages)
 };
 
-inline std::string vectors_path() { return std::string(IMSMC_SHARED_DIR) + "/data/reference-vectors.jsonl"; }
-
-/// Every vector whose request.op equals `op` (comment lines start with '#').
+/// Every vector whose request.op equals `op` (tests/support/test_data.hpp reads the file).
 inline std::vector<VectorLine> load_vectors(const std::string& op) {
-  std::ifstream in(vectors_path());
-  if (!in) ADD_FAILURE() << "cannot open " << vectors_path();
   std::vector<VectorLine> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    const Json j = oracle::parse_json_exact(line);
+  for (const DataLine& line : reference_vector_lines()) {
+    const Json j = oracle::parse_json_exact(line.text);
     if (j.at("request").at("op") != op) continue;
-    out.push_back({j.at("request"), j.at("expected"), j.at("tolerance").get<std::string>(), number});
+    out.push_back({j.at("request"), j.at("expected"), j.at("tolerance").get<std::string>(), line.number});
   }
+  if (out.empty()) throw std::runtime_error("no reference vector with op " + op);
   return out;
 }
 
@@ -58,7 +52,7 @@ inline VectorLine design_vector(const std::string& law, const std::string& q11) 
 }
 
 /// Continuous design record from a design vector: P, S, SB, K0, K_min, K_ok as given (45 digits),
-/// Delta = r Q and R = (1 - r) Q per formulas.md item 2; riccati_residual left 0 (not given).
+/// Delta = r Q and R = (1 - r) Q per [P1 (30)]; riccati_residual left 0 (not given).
 template <typename T>
 reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v) {
   reference::ContinuousSectorDesign<T> d;
@@ -76,7 +70,7 @@ reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v)
 }
 
 /// Discrete design record from a design vector: Phi, Gamma, P, S, SGamma as given,
-/// Delta = r Q_d, R = (1 - r) Q_d (item 4).
+/// Delta = r Q_d, R = (1 - r) Q_d ([P1 (47)]).
 template <typename T>
 reference::DiscreteSectorDesign<T> discrete_design_from(const VectorLine& v) {
   reference::DiscreteSectorDesign<T> d;

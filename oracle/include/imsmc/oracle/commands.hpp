@@ -36,6 +36,7 @@ struct SimulateOptions {
   std::string out_dir = "out";
   std::string impl = "reference";  ///< reference | double | float
   unsigned digits = 34;
+  bool force = false;  ///< --force: replace an existing --out directory imsmc did not write
 };
 int run_simulate(const SimulateOptions& options);
 
@@ -65,10 +66,14 @@ struct ProveOptions {
 };
 int run_prove(const ProveOptions& options);
 
+/// The largest `evidence --cases` (per core; the default is 200000, about two minutes).
+inline constexpr std::uint64_t kMaxEvidenceCases = 1000000000;
+
 struct EvidenceOptions {
   std::string out_dir = "evidence";
   std::uint64_t seed = 1;
   std::uint64_t cases = 0;  ///< 0: the default campaign size (about two minutes on 2 cores)
+  bool force = false;       ///< --force: replace an existing --out directory imsmc did not write
 };
 int run_evidence(const EvidenceOptions& options);
 
