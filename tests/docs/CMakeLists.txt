@@ -10,6 +10,11 @@ foreach(doc IN LISTS _docs)
   set_tests_properties(docs.${test_id} PROPERTIES LABELS unit TIMEOUT 900
                        ENVIRONMENT "IMSMC_DOC_CASES=64;IMSMC_DOC_TIMEOUT=600")
 endforeach()
+# docs/benchmarks.md runs build/release/bench/imsmc_bench, absent from builds without benchmarks
+# (the asan-ubsan preset).
+if(NOT IMSMC_BUILD_BENCH AND TEST docs.benchmarks_md)
+  set_tests_properties(docs.benchmarks_md PROPERTIES DISABLED TRUE)
+endif()
 
 add_test(NAME docs.runner_selftest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner_selftest.sh $<TARGET_FILE:imsmc> ${PROJECT_SOURCE_DIR})
