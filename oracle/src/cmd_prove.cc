@@ -6,8 +6,11 @@
 // k_i, u0, g, l1, l2, T/J, a) come from oracle/deployment.hpp. Quantities the firmware does not
 // store but the theorems need (P, Phi, Gamma, R) are the reference's values rounded to the same
 // scalar; the gap between the rounded and the exact Phi is covered by a rigorous bound rho.
-// Margins eps of the sector claims: double 1e-6, float 1e-2 (the Riccati identity holds only
-// up to the rounding of the stored coefficients, ~1e-14 resp. ~1e-5 relative).
+// Margins eps of the sector claims: double 1e-6, float 1e-2 (proofs::margin_for_scalar; the
+// Riccati identity holds only up to the rounding of the stored coefficients).
+//
+// Bounded work: every string of the spec (hence every exact number) is at most
+// kMaxSpecLiteralChars long, and the dimension is checked before the reference designs.
 #include <iostream>
 
 #include "imsmc/oracle/commands.hpp"
@@ -18,6 +21,7 @@
 #include "imsmc/oracle/spec_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/proofs/deployed.hpp"
+#include "imsmc/proofs/matrix_exp.hpp"
 #include "imsmc/proofs/obligations.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/sector_design.hpp"
@@ -27,6 +31,9 @@ namespace {
 
 using reference::MpDyn;
 using Rational = proofs::Rational;
+
+// Longest literal a spec entry may hold for `imsmc prove` (50-digit decimals fit with room).
+constexpr std::size_t kMaxSpecLiteralChars = 400;
 
 // The exact value of a reference matrix rounded once to F.
 template <typename F>
@@ -45,7 +52,7 @@ proofs::Matrix spec_matrix(const Json& j) {
   for (std::size_t i = 0; i < j.size(); ++i)
     for (std::size_t k = 0; k < j[i].size(); ++k) {
       const Json& v = j[i][k];
-      out(i, k) = v.is_string() ? proofs::exact_text(v.get<std::string>())
+      out(i, k) = v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), "spec", kMaxSpecLiteralChars)
                                 : Rational(v.get<std::int64_t>());
     }
   return out;
@@ -53,7 +60,8 @@ proofs::Matrix spec_matrix(const Json& j) {
 
 Rational spec_scalar(const Json& spec, const char* key) {
   const Json& v = require(spec, key);
-  return v.is_string() ? proofs::exact_text(v.get<std::string>()) : Rational(v.get<std::int64_t>());
+  return v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), key, kMaxSpecLiteralChars)
+                       : Rational(v.get<std::int64_t>());
 }
 
 struct Proof {
@@ -68,20 +76,21 @@ Proof decide(const Input& in, std::vector<proofs::ObligationResult> (*prove)(con
 
 template <typename F>
 Proof prove_spec(const Json& spec, Law law) {
-  const Rational eps = proofs::exact_text(std::is_same_v<F, float> ? "1e-2" : "1e-6");
+  const Rational eps = proofs::margin_for_scalar(std::is_same_v<F, float> ? "float" : "double");
   const auto records = deployment_records(spec, "");
   if (law == Law::kBlockControl) {
     const auto control = block_control_gains<F>(records.at(0));
     const auto observer = flux_load_observer_gains<F>(records.at(1));
     const Json& motor = require(spec, "motor");
-    const Rational alpha_T =
-        proofs::exact_alpha_T(spec_scalar(motor, "Rr"), spec_scalar(motor, "Lr"), spec_scalar(spec, "T"));
-    return decide(proofs::block_control_input(control, observer, alpha_T), &proofs::prove_block_control);
+    const Rational Rr = spec_scalar(motor, "Rr"), Lr = spec_scalar(motor, "Lr"), T = spec_scalar(spec, "T");
+    proofs::BlockControlCertificateInput in =
+        proofs::block_control_input(control, observer, proofs::exact_alpha_T(Rr, Lr, T));
+    in.Rr = Rr;
+    in.Lr = Lr;
+    in.T = T;
+    return decide(in, &proofs::prove_block_control);
   }
   const Json& A = require(spec, "A");
-  if (A.size() != 2) {
-    throw InputError("not_supported", "A", "imsmc prove handles the paper's n = 2 sector designs so far");
-  }
   const Rational r = spec_scalar(spec, "r");
   const proofs::Matrix Q = spec_matrix(require(spec, "Q"));
   if (law == Law::kPrSectorContinuous) {
@@ -96,15 +105,11 @@ Proof prove_spec(const Json& spec, Law law) {
   proofs::DiscreteSectorCertificateInput in;
   in.Phi = deployed_matrix<F>(design.Phi);
   in.Gamma = deployed_matrix<F>(design.Gamma);
-  // rho >= ||Phi_exact - Phi_deployed||_2: the Frobenius norm of the difference at 50 digits,
-  // raised by 1e-40 for the reference's own error (its ZOH is accurate to ~1e-45).
-  MpDyn gap2 = 0;
-  for (Eigen::Index i = 0; i < design.Phi.rows(); ++i)
-    for (Eigen::Index j = 0; j < design.Phi.cols(); ++j) {
-      const MpDyn d = design.Phi(i, j) - MpDyn(reference::from_rational<F>(reference::to_rational(design.Phi(i, j))));
-      gap2 += d * d;
-    }
-  in.Phi_gap_bound = reference::to_rational(MpDyn(sqrt(gap2) * MpDyn(1.000001))) + proofs::exact_text("1e-40");
+  in.plant = proofs::DiscreteSectorCertificateInput::Plant{spec_matrix(A), spec_matrix(require(spec, "B")),
+                                                           spec_scalar(spec, "Ts"), Q, r};
+  // rho >= ||exp(A Ts) - Phi_deployed||_2 from the rigorous rational enclosure of exp(A Ts):
+  // the same derivation the re-check repeats (paper 1 eq. (41)).
+  in.Phi_gap_bound = proofs::phi_gap_bound(in.plant->A, in.plant->Ts, in.Phi);
   in.P = deployed_matrix<F>(design.P);
   in.S = proofs::Matrix(1, 2);
   in.Delta = proofs::Matrix(2, 2);
@@ -112,15 +117,28 @@ Proof prove_spec(const Json& spec, Law law) {
     in.S(0, i) = proofs::exact(gains.S_d[i], "gains.S_d");
     for (std::size_t j = 0; j < 2; ++j) in.Delta(i, j) = proofs::exact(gains.Delta_d[i][j], "gains.Delta_d");
   }
-  in.R = deployed_matrix<F>(design.R);
+  in.R = (1 - r) * Q;  // R_d = (1 - r) Q exactly (paper 1 sec. 5.1)
   in.eps = eps;
   return decide(in, &proofs::prove_discrete_sector);
+}
+
+// Checked before any validation or design work: a 100-state spec must not cost a Riccati solve
+// to learn that only n = 2 is handled.
+void require_supported_dimension(const Json& spec, Law law) {
+  if (law == Law::kBlockControl) return;
+  const Json* A = optional(spec, "A");
+  if (A != nullptr && A->is_array() && A->size() != 2) {
+    throw InputError("not_supported", "A",
+                     "imsmc prove handles the paper's n = 2 sector designs so far, got n = " + std::to_string(A->size()));
+  }
 }
 
 }  // namespace
 
 Json prove_certificate(const Json& spec, const std::string& spec_sha256, const std::string& scalar) {
+  proofs::require_short_strings(spec, "", kMaxSpecLiteralChars);
   const Law law = read_law(spec);
+  require_supported_dimension(spec, law);
   (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
   const Proof proof = scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
   Json certificate{{"spec_sha256", spec_sha256},
@@ -137,8 +155,15 @@ Json prove_certificate(const Json& spec, const std::string& spec_sha256, const s
 // of the spec, the reference or the search is used.
 Json recheck_report(const Json& certificate) {
   const proofs::RecheckReport report = proofs::recheck_certificate(certificate);
+  Json inputs = Json::array();
+  for (const proofs::InputProblem& p : report.inputs) inputs.push_back({{"field", p.field}, {"message", p.message}});
   return {{"obligations", report.obligations},
           {"failed", report.failed},
+          {"missing", report.missing},
+          {"duplicated", report.duplicated},
+          {"unexpected", report.unexpected},
+          {"inputs_rejected", inputs},
+          {"all_proved", certificate.at("all_proved")},
           {"all_proved_consistent", report.all_proved_consistent},
           {"rechecked", report.ok()}};
 }

@@ -1,8 +1,6 @@
-// Exact JSON form of the certificate inputs and the whole-certificate re-check; see
-// certificate_json.hpp.
+// Exact JSON form of the certificate inputs; see certificate_json.hpp. The whole-certificate
+// re-check is in certificate_recheck.cc.
 #include "imsmc/proofs/certificate_json.hpp"
-
-#include <functional>
 
 #include "imsmc/reference/errors.hpp"
 
@@ -21,23 +19,36 @@ const Json& field_of(const Json& j, const std::string& key) {
 Rational rational_of(const Json& j, const std::string& key) {
   const Json& v = field_of(j, key);
   if (!v.is_string()) throw InputError("not_a_number", "inputs." + key, "expected an exact \"p/q\" string");
-  return exact_text(v.get<std::string>(), "inputs." + key);
+  return bounded_exact_text(v.get<std::string>(), "inputs." + key);
+}
+
+std::optional<Rational> optional_rational_of(const Json& j, const std::string& key) {
+  if (!j.contains(key)) return std::nullopt;
+  return rational_of(j, key);
 }
 
 Matrix matrix_of(const Json& j, const std::string& key) {
   const Json& v = field_of(j, key);
-  std::vector<std::vector<std::string>> rows;
-  if (!v.is_array() || v.empty()) throw InputError("not_a_matrix", "inputs." + key, "expected an array of rows");
-  for (const Json& row : v) {
-    if (!row.is_array()) throw InputError("not_a_matrix", "inputs." + key, "expected an array of rows");
-    std::vector<std::string> entries;
-    for (const Json& e : row) {
-      if (!e.is_string()) throw InputError("not_a_number", "inputs." + key, "expected exact \"p/q\" strings");
-      entries.push_back(e.get<std::string>());
+  const std::string field = "inputs." + key;
+  if (!v.is_array() || v.empty()) throw InputError("not_a_matrix", field, "expected an array of rows");
+  if (v.size() > kMaxCertificateDimension)
+    throw InputError("too_large", field, "at most " + std::to_string(kMaxCertificateDimension) + " rows");
+  const std::size_t cols = v[0].is_array() ? v[0].size() : 0;
+  if (cols == 0 || cols > kMaxCertificateDimension)
+    throw InputError("not_a_matrix", field,
+                     "expected rows of 1 to " + std::to_string(kMaxCertificateDimension) + " entries");
+  Matrix M(v.size(), cols);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string row_field = field + "[" + std::to_string(i) + "]";
+    if (!v[i].is_array() || v[i].size() != cols)
+      throw InputError("ragged_matrix", row_field, "every row needs " + std::to_string(cols) + " entries");
+    for (std::size_t k = 0; k < cols; ++k) {
+      const std::string entry = row_field + "[" + std::to_string(k) + "]";
+      if (!v[i][k].is_string()) throw InputError("not_a_number", entry, "expected an exact \"p/q\" string");
+      M(i, k) = bounded_exact_text(v[i][k].get<std::string>(), entry);
     }
-    rows.push_back(std::move(entries));
   }
-  return exact_matrix(rows, "inputs." + key);
+  return M;
 }
 
 void expect_kind(const Json& j, const char* kind) {
@@ -46,7 +57,56 @@ void expect_kind(const Json& j, const char* kind) {
   }
 }
 
+unsigned bits_of(const BigInt& v) {
+  if (v == 0) return 0;
+  const BigInt magnitude = v < 0 ? BigInt(-v) : v;
+  return static_cast<unsigned>(boost::multiprecision::msb(magnitude)) + 1;
+}
+
 }  // namespace
+
+Rational bounded_exact_text(std::string_view text, const std::string& field, std::size_t max_chars) {
+  if (text.size() > max_chars) {
+    throw InputError("too_long", field,
+                     "an exact number of " + std::to_string(text.size()) + " characters (at most " +
+                         std::to_string(max_chars) + ")");
+  }
+  // An exponent ("1e99999") can make a short literal huge: bound the value's size too.
+  const Rational value = exact_text(text, field);
+  if (bits_of(boost::multiprecision::numerator(value)) > kMaxLiteralBits ||
+      bits_of(boost::multiprecision::denominator(value)) > kMaxLiteralBits) {
+    throw InputError("too_long", field,
+                     "numerator or denominator over " + std::to_string(kMaxLiteralBits) + " bits");
+  }
+  return value;
+}
+
+void require_short_strings(const Json& j, const std::string& path, std::size_t max_chars) {
+  auto too_long = [&](const std::string& where, std::size_t size) {
+    throw InputError("too_long", where.empty() ? "(top level)" : where,
+                     "a string of " + std::to_string(size) + " characters (at most " +
+                         std::to_string(max_chars) + ")");
+  };
+  if (j.is_string()) {
+    const std::size_t size = j.get_ref<const std::string&>().size();
+    if (size > max_chars) too_long(path, size);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      require_short_strings(j[i], path + "[" + std::to_string(i) + "]", max_chars);
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      const std::string where = path.empty() ? key : path + "." + key;
+      if (key.size() > max_chars) too_long(path, key.size());
+      require_short_strings(value, where, max_chars);
+    }
+  }
+}
+
+Rational margin_for_scalar(const std::string& scalar) {
+  if (scalar == "float") return Rational(1, 100);
+  if (scalar == "double") return Rational(1, 1000000);
+  throw InputError("wrong_value", "scalar", "expected \"float\" or \"double\"");
+}
 
 Json inputs_to_json(const BlockControlCertificateInput& in) {
   Json j{{"kind", "block_control"},  {"k1", json_exact(in.k1)},         {"k2", json_exact(in.k2)},
@@ -54,6 +114,9 @@ Json inputs_to_json(const BlockControlCertificateInput& in) {
          {"l2", json_exact(in.l2)},   {"T_over_J", json_exact(in.T_over_J)},
          {"alpha_T", json_exact(in.alpha_T)}};
   if (in.a) j["a"] = json_exact(*in.a);
+  if (in.Rr) j["Rr"] = json_exact(*in.Rr);
+  if (in.Lr) j["Lr"] = json_exact(*in.Lr);
+  if (in.T) j["T"] = json_exact(*in.T);
   return j;
 }
 
@@ -62,19 +125,28 @@ Json inputs_to_json(const ContinuousSectorCertificateInput& in) {
          {"A", json_exact(in.A)},         {"B", json_exact(in.B)},         {"Q", json_exact(in.Q)},
          {"r", json_exact(in.r)},         {"alpha", json_exact(in.alpha)}, {"K", json_exact(in.K)},
          {"P", json_exact(in.P)},         {"S", json_exact(in.S)},         {"Delta", json_exact(in.Delta)},
-         {"R", json_exact(in.R)},         {"eps", json_exact(in.eps)}};
+         {"eps", json_exact(in.eps)}};
   if (in.SB) j["SB"] = json_exact(*in.SB);
   if (in.G) j["G"] = json_exact(*in.G);
   return j;
 }
 
 Json inputs_to_json(const DiscreteSectorCertificateInput& in) {
-  return {{"kind", "pr_sector_discrete"},
-          {"Phi", json_exact(in.Phi)},    {"Gamma", json_exact(in.Gamma)},
-          {"Phi_gap_bound", json_exact(in.Phi_gap_bound)},
-          {"P", json_exact(in.P)},        {"S", json_exact(in.S)},
-          {"Delta", json_exact(in.Delta)}, {"R", json_exact(in.R)},
-          {"eps", json_exact(in.eps)}};
+  Json j{{"kind", "pr_sector_discrete"},
+         {"Phi", json_exact(in.Phi)},    {"Gamma", json_exact(in.Gamma)},
+         {"Phi_gap_bound", json_exact(in.Phi_gap_bound)},
+         {"P", json_exact(in.P)},        {"S", json_exact(in.S)},
+         {"Delta", json_exact(in.Delta)}, {"eps", json_exact(in.eps)}};
+  if (in.plant) {
+    j["A"] = json_exact(in.plant->A);
+    j["B"] = json_exact(in.plant->B);
+    j["Ts"] = json_exact(in.plant->Ts);
+    j["Q"] = json_exact(in.plant->Q);
+    j["r"] = json_exact(in.plant->r);
+  } else {
+    j["R"] = json_exact(in.R);  // without Q and r the re-check cannot form R and rejects it
+  }
+  return j;
 }
 
 BlockControlCertificateInput block_control_inputs_from_json(const Json& j) {
@@ -88,7 +160,10 @@ BlockControlCertificateInput block_control_inputs_from_json(const Json& j) {
   in.l2 = rational_of(j, "l2");
   in.T_over_J = rational_of(j, "T_over_J");
   in.alpha_T = rational_of(j, "alpha_T");
-  if (j.contains("a")) in.a = rational_of(j, "a");
+  in.a = optional_rational_of(j, "a");
+  in.Rr = optional_rational_of(j, "Rr");
+  in.Lr = optional_rational_of(j, "Lr");
+  in.T = optional_rational_of(j, "T");
   return in;
 }
 
@@ -104,9 +179,9 @@ ContinuousSectorCertificateInput continuous_sector_inputs_from_json(const Json& 
   in.P = matrix_of(j, "P");
   in.S = matrix_of(j, "S");
   in.Delta = matrix_of(j, "Delta");
-  in.R = matrix_of(j, "R");
+  in.R = (1 - in.r) * in.Q;
   in.eps = rational_of(j, "eps");
-  if (j.contains("SB")) in.SB = rational_of(j, "SB");
+  in.SB = optional_rational_of(j, "SB");
   if (j.contains("G")) in.G = matrix_of(j, "G");
   return in;
 }
@@ -120,50 +195,11 @@ DiscreteSectorCertificateInput discrete_sector_inputs_from_json(const Json& j) {
   in.P = matrix_of(j, "P");
   in.S = matrix_of(j, "S");
   in.Delta = matrix_of(j, "Delta");
-  in.R = matrix_of(j, "R");
   in.eps = rational_of(j, "eps");
+  in.plant = DiscreteSectorCertificateInput::Plant{matrix_of(j, "A"), matrix_of(j, "B"), rational_of(j, "Ts"),
+                                                   matrix_of(j, "Q"), rational_of(j, "r")};
+  in.R = (1 - in.plant->r) * in.plant->Q;
   return in;
-}
-
-RecheckReport recheck_certificate(const Json& certificate) {
-  if (!certificate.is_object() || !certificate.contains("inputs")) {
-    throw InputError("missing_field", "inputs", "the certificate carries no inputs to re-check against");
-  }
-  if (!certificate.contains("obligations") || !certificate["obligations"].is_array()) {
-    throw InputError("missing_field", "obligations", "the certificate has no obligations array");
-  }
-  if (!certificate.contains("all_proved") || !certificate["all_proved"].is_boolean()) {
-    throw InputError("missing_field", "all_proved", "the certificate has no boolean all_proved");
-  }
-  const Json& inputs = certificate["inputs"];
-  const std::string kind = field_of(inputs, "kind").is_string() ? inputs["kind"].get<std::string>() : "";
-  // Inputs are parsed once, before any obligation, so that a malformed field is an input error
-  // rather than a silent "does not re-check".
-  std::function<bool(const Json&)> check_one;
-  if (kind == "block_control") {
-    check_one = [in = block_control_inputs_from_json(inputs)](const Json& o) { return recheck(in, o); };
-  } else if (kind == "pr_sector_continuous") {
-    check_one = [in = continuous_sector_inputs_from_json(inputs)](const Json& o) { return recheck(in, o); };
-  } else if (kind == "pr_sector_discrete") {
-    check_one = [in = discrete_sector_inputs_from_json(inputs)](const Json& o) { return recheck(in, o); };
-  } else {
-    throw InputError("wrong_kind", "inputs.kind",
-                     "expected block_control, pr_sector_continuous or pr_sector_discrete");
-  }
-  RecheckReport report;
-  bool every_proved = true;
-  for (const Json& o : certificate["obligations"]) {
-    ++report.obligations;
-    const bool proved = o.is_object() && o.contains("status") && o["status"] == "proved";
-    every_proved = every_proved && proved;
-    if (!check_one(o)) {
-      report.failed.push_back(o.is_object() && o.contains("id") && o["id"].is_string()
-                                  ? o["id"].get<std::string>()
-                                  : "(obligation without id)");
-    }
-  }
-  report.all_proved_consistent = certificate["all_proved"].get<bool>() == every_proved;
-  return report;
 }
 
 }  // namespace imsmc::proofs

@@ -210,6 +210,11 @@ std::vector<ObligationResult> prove_block_control(const BlockControlCertificateI
       "a = exp(-alpha T) < 1, so the flux-observer error |e_{k+1}| = a |e_k| contracts"
       " (and |a_deployed| < 1 for the stored coefficient)",
       "paper 2 eq. (17); formulas.md item 7");
+  if (in.alpha_T > kMaxAlphaT) {
+    throw InputError("out_of_range", "alpha_T",
+                     "alpha T = (Rr/Lr) T must be at most " + std::to_string(kMaxAlphaT) +
+                         " (a sampled motor model has alpha T far below 1)");
+  }
   a.witness["alpha_T"] = json_exact(in.alpha_T);
   bool ok = in.alpha_T > 0;
   if (!ok) {
@@ -354,8 +359,6 @@ ObligationResult prove_sector_decrease(const std::string& id, const std::string&
 // ---------------------------------------------------------------------------------------------
 // Paper 1, continuous sector
 
-namespace {
-
 void validate(const ContinuousSectorCertificateInput& in) {
   const std::size_t n = in.A.rows();
   if (n == 0) throw InputError("dimension_mismatch", "A", "empty plant matrix");
@@ -371,6 +374,8 @@ void validate(const ContinuousSectorCertificateInput& in) {
   if (!(in.alpha > 0 && in.alpha < 1))
     throw InputError("out_of_range", "alpha", "needs 0 < alpha < 1");
 }
+
+namespace {
 
 // A state outside the inner sector, (S x)^2 > alpha^2 x^T Delta x, where the closed-loop
 // derivative of L = x^T P x under (39) with sigma = 1 is positive:
@@ -412,9 +417,9 @@ ConeForms continuous_sector_forms(const ContinuousSectorCertificateInput& in) {
           cone_matrix(in.S, symmetric_part(in.Delta))};
 }
 
-Rational deployed_SB(const ContinuousSectorCertificateInput& in) {
-  return in.SB ? *in.SB : (in.S * in.B)(0, 0);
-}
+// The plant's S B with the deployed S: what the gain hypothesis and the law (39) divide by.
+// The firmware's stored SB is a rounding of it and is never used in a proof.
+Rational deployed_SB(const ContinuousSectorCertificateInput& in) { return (in.S * in.B)(0, 0); }
 
 // @pre a stored G, or SB != 0.
 ConeForms active_forms(const ContinuousSectorCertificateInput& in, Matrix& G) {
@@ -579,7 +584,7 @@ ConeForms discrete_sector_forms(const DiscreteSectorCertificateInput& in) {
 
 }  // namespace
 
-std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertificateInput& in) {
+void validate(const DiscreteSectorCertificateInput& in) {
   const std::size_t n = in.Phi.rows();
   if (n == 0) throw InputError("dimension_mismatch", "Phi", "empty model matrix");
   require_shape(in.Phi, n, n, "Phi");
@@ -591,6 +596,11 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   require_margin(in.eps);
   if (in.Phi_gap_bound < 0)
     throw InputError("out_of_range", "Phi_gap_bound", "a norm bound must be >= 0");
+}
+
+std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertificateInput& in) {
+  validate(in);
+  const std::size_t n = in.Phi.rows();
 
   std::vector<ObligationResult> out;
   out.push_back(prove_positive_definite("pr_discrete.P_positive_definite", "P_d",
@@ -632,6 +642,20 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
 // ---------------------------------------------------------------------------------------------
 // Re-checking emitted obligations from their JSON with the kernel alone
 
+std::vector<std::string> obligation_ids(const std::string& law) {
+  if (law == "block_control")
+    return {"block_control.k1_range", "block_control.k2_range", "block_control.u0_positive",
+            "observer.g_range",       "observer.flux_contraction", "observer.jury_19"};
+  if (law == "pr_sector_continuous")
+    return {"pr_continuous.P_positive_definite", "pr_continuous.Delta_psd_nonzero",
+            "pr_continuous.R_psd",               "pr_continuous.gain_hypothesis",
+            "pr_continuous.sector_decrease",     "pr_continuous.active_decrease"};
+  if (law == "pr_sector_discrete")
+    return {"pr_discrete.P_positive_definite", "pr_discrete.Delta_psd_nonzero", "pr_discrete.R_psd",
+            "pr_discrete.S_Gamma_nonzero", "pr_discrete.sector_decrease"};
+  return {};
+}
+
 namespace {
 
 Vector vector_of(const nlohmann::json& j) {
@@ -641,7 +665,8 @@ Vector vector_of(const nlohmann::json& j) {
 }
 
 bool same_verdict(const ObligationResult& fresh, const nlohmann::json& o) {
-  return o.at("status") == to_string(fresh.status) && o.at("witness") == fresh.witness;
+  return o.at("status") == to_string(fresh.status) && o.at("witness") == fresh.witness &&
+         o.at("claim") == fresh.claim;
 }
 
 bool recheck_cone(const ConeForms& f, const Rational& eps, const nlohmann::json& o) {
@@ -672,7 +697,8 @@ bool guarded(Check check) {
 bool recheck(const BlockControlCertificateInput& in, const nlohmann::json& obligation) {
   return guarded([&] {
     for (const ObligationResult& fresh : prove_block_control(in))  // no search involved
-      if (obligation.at("id") == fresh.id) return same_verdict(fresh, obligation);
+      if (obligation.at("id") == fresh.id)
+        return same_verdict(fresh, obligation) && obligation.at("equation") == fresh.equation;
     return false;
   });
 }
@@ -716,6 +742,7 @@ bool recheck(const ContinuousSectorCertificateInput& in, const nlohmann::json& o
 
 bool recheck(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) {
   return guarded([&] {
+    validate(in);
     const std::string id = o.at("id");
     if (id == "pr_discrete.sector_decrease")
       return recheck_cone(discrete_sector_forms(in), in.eps, o);

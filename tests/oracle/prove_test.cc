@@ -4,6 +4,7 @@
 // exits 2 (issue 8 tests, through the CLI).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 
 #include "imsmc/oracle/json_io.hpp"
@@ -145,6 +146,186 @@ TEST(Prove, MalformedCertificateExits2NamingTheField) {
   EXPECT_EQ(r.report["error"]["field"], "inputs.l2");
   c.erase("inputs");
   EXPECT_EQ(recheck_through_cli(c).report["error"]["field"], "inputs");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Findings of the black-box campaign: a re-check must derive the complete obligation set and
+// every derived input itself, and reject oversized inputs before any work.
+
+Json obligation_ids_of(const Json& cert, const char* status = nullptr) {
+  Json ids = Json::array();
+  for (const Json& o : cert["obligations"])
+    if (status == nullptr || o["status"] == status) ids.push_back(o["id"]);
+  return ids;
+}
+
+bool names_field(const Json& report, const std::string& field) {
+  for (const Json& p : report["inputs_rejected"])
+    if (p["field"] == field) return true;
+  return false;
+}
+
+TEST(ProveRecheck, DeletingTheRefutedObligationsOfPaperOneIsCaught) {
+  Json c = prove(kPaper1ContinuousSpec, "double").cert;
+  const Json refuted = obligation_ids_of(c, "refuted");
+  ASSERT_EQ(refuted.size(), 2u) << c.dump(1);
+  Json kept = Json::array();
+  for (const Json& o : c["obligations"])
+    if (o["status"] == "proved") kept.push_back(o);
+  c["obligations"] = kept;
+  c["all_proved"] = true;
+  const RecheckRun r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 1) << r.report.dump();
+  EXPECT_EQ(r.report["missing"], refuted);
+  EXPECT_FALSE(r.report["all_proved_consistent"].get<bool>());
+}
+
+TEST(ProveRecheck, EverySingleDeletionFromAnAllProvedCertificateIsCaught) {
+  for (const char* spec : {kPaper1ContinuousCertifiedSpec, kPaper1DiscreteSpec, kPaper2BlockControlSpec}) {
+    const Json cert = prove(spec, "double").cert;
+    ASSERT_TRUE(cert["all_proved"].get<bool>());
+    for (std::size_t i = 0; i < cert["obligations"].size(); ++i) {
+      Json c = cert;
+      c["obligations"].erase(i);
+      const RecheckRun r = recheck_through_cli(c);
+      EXPECT_EQ(r.exit_code, 1) << cert["obligations"][i]["id"];
+      EXPECT_EQ(r.report["missing"], Json::array({cert["obligations"][i]["id"]}));
+    }
+  }
+}
+
+TEST(ProveRecheck, AnObligationRenamedToAnothersIdIsCaught) {
+  Json c = prove(kPaper1DiscreteSpec, "double").cert;
+  const Json first = c["obligations"][0]["id"], second = c["obligations"][1]["id"];
+  c["obligations"][0]["id"] = second;
+  const RecheckRun r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["duplicated"], Json::array({second}));
+  EXPECT_EQ(r.report["missing"], Json::array({first}));
+  c["obligations"][0]["id"] = "pr_discrete.made_up";
+  EXPECT_EQ(recheck_through_cli(c).report["unexpected"], Json::array({"pr_discrete.made_up"}));
+}
+
+TEST(ProveRecheck, APhiGapBoundBelowTheRederivedOneIsCaught) {
+  const Json cert = prove(kPaper1DiscreteSpec, "double").cert;
+  const proofs::Rational rho = proofs::exact_text(cert["inputs"]["Phi_gap_bound"].get<std::string>());
+  for (const std::string& bound : {std::string("-1"), std::string("0"), proofs::to_string(rho / 2)}) {
+    Json c = cert;
+    c["inputs"]["Phi_gap_bound"] = bound;
+    for (Json& o : c["obligations"])  // keep the witness consistent with the carried bound
+      if (o["id"] == "pr_discrete.sector_decrease") o["witness"]["rho"] = bound;
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1) << bound;
+    EXPECT_TRUE(names_field(r.report, "inputs.Phi_gap_bound")) << r.report.dump();
+  }
+  Json c = cert;  // the plant the bound is re-derived from must be carried
+  c["inputs"].erase("Ts");
+  const RecheckRun r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.report["error"]["field"], "inputs.Ts");
+}
+
+TEST(ProveRecheck, AStoredSBThatIsNotSBIsCaught) {
+  Json c = prove(kPaper1ContinuousCertifiedSpec, "double").cert;
+  const proofs::Rational SB = proofs::exact_text(c["inputs"]["SB"].get<std::string>());
+  c["inputs"]["SB"] = proofs::to_string(SB * 2);
+  const RecheckRun r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(names_field(r.report, "inputs.SB")) << r.report.dump();
+}
+
+TEST(ProveRecheck, RelabelledOrMissingLawAndScalarAreCaught) {
+  const Json cert = prove(kPaper1DiscreteSpec, "double").cert;
+  {
+    Json c = cert;
+    c["law"] = "pr_sector_continuous";
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(names_field(r.report, "law")) << r.report.dump();
+  }
+  {  // a double design relabelled float: its margin and its coefficients are not a float's
+    Json c = cert;
+    c["scalar"] = "float";
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(names_field(r.report, "inputs.eps")) << r.report.dump();
+    EXPECT_TRUE(names_field(r.report, "inputs.P")) << r.report.dump();
+  }
+  for (const char* field : {"law", "scalar"}) {
+    Json c = cert;
+    c.erase(field);
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 2) << field;
+    EXPECT_EQ(r.report["error"]["field"], field);
+  }
+  Json c = cert;
+  c["scalar"] = "half";
+  EXPECT_EQ(recheck_through_cli(c).report["error"]["field"], "scalar");
+}
+
+TEST(ProveRecheck, AlphaTIsRecomputedAndBounded) {
+  const Json cert = prove(kPaper2BlockControlSpec, "double").cert;
+  {  // a carried alpha_T that is not (Rr/Lr) T: named, and no enclosure is attempted
+    Json c = cert;
+    c["inputs"]["alpha_T"] = "1e400";
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(names_field(r.report, "inputs.alpha_T")) << r.report.dump();
+  }
+  {  // a primary input making alpha T huge is out of range, before any work
+    Json c = cert;
+    c["inputs"]["T"] = "1e400";
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.report["error"]["field"], "inputs.alpha_T");
+  }
+}
+
+TEST(ProveRecheck, OversizedNumbersExit2NamingTheField) {
+  Json c = prove(kPaper1DiscreteSpec, "double").cert;
+  c["inputs"]["P"][0][1] = "1" + std::string(3000, '0');
+  RecheckRun r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.report["error"]["field"], "inputs.P[0][1]");
+  c["inputs"]["P"][0][1] = "1e99999";  // short text, huge value
+  r = recheck_through_cli(c);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.report["error"]["field"], "inputs.P[0][1]");
+}
+
+TEST(ProveSpec, HugeLiteralsAndLargeDesignsExit2Quickly) {
+  for (const std::size_t digits : {30000u, 100000u}) {
+    Json spec = parse_json_exact(kPaper2BlockControlSpec);
+    spec["k1"] = "0." + std::string(digits, '9');
+    const auto start = std::chrono::steady_clock::now();
+    const ProveRun r = prove(spec.dump(), "double");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 2) << digits;
+    EXPECT_EQ(r.cert["error"]["field"], "k1");
+    EXPECT_LT(seconds, 3.0) << digits;  // was 7 s and > 20 s
+  }
+  Json spec = parse_json_exact(kPaper1ContinuousSpec);
+  const std::size_t n = 100;
+  Json A = Json::array(), B = Json::array(), Q = Json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    Json row = Json::array(), qrow = Json::array();
+    for (std::size_t j = 0; j < n; ++j) {
+      row.push_back(j == i + 1 ? "1" : "0");
+      qrow.push_back(i == j ? "1" : "0");
+    }
+    A.push_back(row);
+    Q.push_back(qrow);
+    B.push_back(Json::array({i + 1 == n ? "1" : "0"}));
+  }
+  spec["A"] = A;
+  spec["B"] = B;
+  spec["Q"] = Q;
+  const auto start = std::chrono::steady_clock::now();
+  const ProveRun r = prove(spec.dump(), "double");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.cert["error"]["code"], "not_supported");
+  EXPECT_EQ(r.cert["error"]["field"], "A");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3.0);  // was 8.5 s
 }
 
 TEST(Prove, SpecAndRecheckAreExclusive) {

@@ -20,3 +20,7 @@ imsmc_add_test(NAME proofs_deployed_tests
   SOURCES deployed_test.cc
   LIBS imsmc_proofs
   LABELS proof unit)
+imsmc_add_test(NAME proofs_certificate_soundness_tests
+  SOURCES certificate_soundness_property_test.cc
+  LIBS imsmc_oracle imsmc_proofs
+  LABELS proof property)

@@ -62,11 +62,19 @@ struct BlockControlCertificateInput {
   Rational T_over_J; ///< coefficient T/J [s/(kg m^2)] as the observer uses it, eq. (15)
   Rational alpha_T;  ///< alpha T = (Rr/Lr) T, exact from the spec (dimensionless)
   std::optional<Rational> a;  ///< the deployed a ~ exp(-alpha T), when the firmware stores it
+  /// The spec's Rr [Ohm], Lr [H] and T [s] alpha_T was formed from, carried by certificates so
+  /// that the re-check recomputes alpha_T = (Rr/Lr) T instead of trusting it.
+  std::optional<Rational> Rr, Lr, T;
 };
+
+/// Largest alpha T the flux-contraction enclosure accepts (a sampled motor model has
+/// alpha T = (Rr/Lr) T far below 1; the bound keeps the Taylor enclosure cheap).
+inline constexpr int kMaxAlphaT = 16;
 
 /// Obligations (ids): block_control.k1_range, block_control.k2_range, block_control.u0_positive,
 /// observer.g_range, observer.flux_contraction (a = exp(-alpha T) < 1, rigorous enclosure; plus
 /// 0 <= a_deployed < 1 when `a` is given), observer.jury_19.
+/// @throws InputError("out_of_range", "alpha_T", ...) for alpha_T > kMaxAlphaT.
 std::vector<ObligationResult> prove_block_control(const BlockControlCertificateInput& in);
 
 /// Jury conditions of (19) for P(z) = z^2 + (l1 - 1) z - l1 - (T/J) l2 alone.
@@ -108,9 +116,11 @@ struct ContinuousSectorCertificateInput {
   Matrix S;        ///< switching row (34) as deployed, 1 x n
   Matrix Delta;    ///< sector matrix (35)-(36) as deployed
   Matrix R;        ///< decrease weight as deployed
-  std::optional<Rational> SB;  ///< the deployed SB if the firmware stores it; else S B
+  /// The SB the firmware stores (a rounding of S B), carried for readers. No obligation uses
+  /// it: the gain hypothesis needs the plant's S B, formed exactly from S and B.
+  std::optional<Rational> SB;
   /// The deployed feedback row G of u = -sigma G x (1 x n), when the firmware stores it
-  /// (production folds K into G = (S A + K S)/SB); else formed exactly from S, A, K, SB.
+  /// (production folds K into G = (S A + K S)/SB); else formed exactly from S, A, K, S B.
   std::optional<Matrix> G;
   Rational eps;    ///< margin of the sector claim, 0 <= eps < 1 (the Riccati identity no
                    ///< longer holds exactly after rounding)
@@ -147,9 +157,23 @@ struct DiscreteSectorCertificateInput {
   Matrix P;      ///< P_d (deployed DARE solution (47))
   Matrix S;      ///< S_d as deployed, 1 x n
   Matrix Delta;  ///< Delta_d as deployed
-  Matrix R;      ///< R_d as deployed
+  Matrix R;      ///< R_d = (1 - r) Q
   Rational eps;  ///< margin, 0 <= eps < 1
+  /// The exact spec values Phi, rho and R_d derive from (paper 1 eq. (41), sec. 5.1), carried
+  /// by certificates so that the re-check re-derives rho from exp(A Ts) and R_d = (1 - r) Q.
+  struct Plant {
+    Matrix A, B;  ///< n x n, n x 1
+    Rational Ts;  ///< sampling period [s]
+    Matrix Q;     ///< n x n
+    Rational r;   ///< 0 < r < 1
+  };
+  std::optional<Plant> plant;
 };
+
+/// Shapes and ranges of the inputs (what the prove_* functions check first).
+/// @throws InputError naming the field ("P", "eps", ...).
+void validate(const ContinuousSectorCertificateInput& in);
+void validate(const DiscreteSectorCertificateInput& in);
 
 /// Obligations (ids): pr_discrete.P_positive_definite, pr_discrete.Delta_psd_nonzero,
 /// pr_discrete.R_psd, pr_discrete.S_Gamma_nonzero, pr_discrete.sector_decrease. The sector claim
@@ -161,6 +185,10 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
 
 // ---------------------------------------------------------------------------------------------
 // Re-checking a certificate
+
+/// The complete obligation set of a law ("block_control", "pr_sector_continuous",
+/// "pr_sector_discrete"), in the order prove_* emits it; empty for any other name.
+std::vector<std::string> obligation_ids(const std::string& law);
 
 /// Re-checks one emitted obligation (its JSON {"id", "status", "witness", ...}) against the
 /// exact inputs with the kernel alone: a "proved" cone claim's tau, or the gain hypothesis's K0,
