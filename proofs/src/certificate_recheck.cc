@@ -50,10 +50,11 @@ void check_representable(const Json& inputs, const std::string& kind, const std:
   for (const std::string& key : deployed.at(kind)) {
     if (!inputs.contains(key)) continue;
     const Json& v = inputs[key];
-    std::vector<const Json*> entries;
+    std::vector<const Json*> entries;  // a scalar, or the entries of a matrix
     if (v.is_string()) entries.push_back(&v);
-    for (const Json& row : v.is_array() ? v : Json::array())
-      for (const Json& e : row) entries.push_back(&e);
+    if (v.is_array())
+      for (const Json& row : v)
+        for (const Json& e : row) entries.push_back(&e);
     for (const Json* e : entries) {
       if (!representable(bounded_exact_text(e->get<std::string>(), "inputs." + key), scalar == "float")) {
         report.inputs.push_back({"inputs." + key, "a deployed value that is not a " + scalar + ": " + e->get<std::string>()});
