@@ -24,3 +24,7 @@ imsmc_add_test(NAME proofs_certificate_soundness_tests
   SOURCES certificate_soundness_property_test.cc
   LIBS imsmc_oracle imsmc_proofs
   LABELS proof property)
+imsmc_add_test(NAME proofs_matrix_exp_tests
+  SOURCES matrix_exp_test.cc
+  LIBS imsmc_proofs
+  LABELS proof unit)
