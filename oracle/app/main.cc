@@ -243,7 +243,10 @@ int main(int argc, char** argv) {
     if (name == "prove") return run_prove(prove);
     if (name == "evidence") return evidence.verify_dir.empty() ? run_evidence(evidence) : run_evidence_verify(evidence.verify_dir);
     if (name == "version") return run_version();
-    if (name == "help") return print_help(app, help_topic);
+    if (name == "help") {
+      if (!help_topic.empty() && help_topic.front() == "diff") describe_laws();  // as for diff --help
+      return print_help(app, help_topic);
+    }
     return report_error(kExitInternal, "internal", "", "unhandled subcommand " + name);
   } catch (const imsmc::InputError& e) {
     return report_error(kExitInvalidInput, e.code(), e.field(), e.message());

@@ -11,8 +11,8 @@ fail() { echo "runner_selftest: $*" >&2; exit 1; }
 [[ $status -eq 1 ]] || fail "runner exit $status, expected 1 (some blocks fail)"
 mapfile -t got < <(echo "$out" | sed -nE 's/^[^:]+:[0-9]+: block [0-9]+: ([A-Za-z]+).*/\1/p')
 [[ "${got[*]}" == "${expected[*]}" ]] || fail "verdicts '${got[*]}', expected '${expected[*]}'"
-echo "$out" | grep -q "skip (needs a network; equivalent: the block above)" || fail "skip reason not printed"
-echo "$out" | grep -q "missing: absent.json" || fail "missing file not named"
+grep -q "skip (needs a network; equivalent: the block above)" <<<"$out" || fail "skip reason not printed"
+grep -q "missing: absent.json" <<<"$out" || fail "missing file not named"
 grep -qF "directive before a \`\`\`text block" <<< "$out" || fail "directive before text not reported"
 grep -q "10 blocks, 6 failed" <<< "$out" || fail "wrong totals"
 echo "runner_selftest: all ${#expected[@]} verdicts as expected"
