@@ -67,11 +67,15 @@ int main(int argc, char** argv) {
   CheckOptions check;
   auto* check_cmd = app.add_subcommand("check", "Back-to-back check of an external controller trace");
   check_cmd->add_option("--spec", check.spec_path, "Spec file (JSON)")->required();
-  check_cmd->add_option("--trace", check.trace_path, "Trace file (CSV)")->required();
+  check_cmd->add_option("--trace", check.trace_path, "Trace file (CSV; - reads standard input)")->required();
   check_cmd->add_option("--scalar", check.scalar, "Scalar of the traced controller")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
   check_cmd->add_option("--report", check.report_path, "Write the report (JSON) to this file");
+  check_cmd->add_option("--junit", check.junit_path, "Write the verdict as JUnit XML to this file");
+  check_cmd->add_option("--threads", check.threads, "Worker threads (0: all hardware threads)")
+      ->check(CLI::Range(0u, 1024u))
+      ->capture_default_str();
 
   DiffOptions diff;
   auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");

@@ -14,11 +14,13 @@
 // branch the external code took (the branch whose reference value its u is closer to).
 #include "imsmc/oracle/check_paper2.hpp"
 
+#include <algorithm>
+#include <exception>
+#include <thread>
+
 #include "imsmc/oracle/compare.hpp"
-#include "imsmc/oracle/diff.hpp"
 #include "imsmc/oracle/diff_paper2.hpp"
 #include "imsmc/oracle/spec_io.hpp"
-#include "imsmc/oracle/trace_csv.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/observers.hpp"
@@ -27,6 +29,7 @@ namespace imsmc::oracle {
 namespace {
 
 constexpr const char* kBasis = "4 x paper2_budget running error of the production sequence + 2^-100(1+|y|)";
+constexpr std::size_t kBatchRows = 4096;
 
 template <typename F>
 OutputCheck external_check(const char* name, F y_hat, const Ref& y_ref, const budget::Er<F>& ev) {
@@ -34,16 +37,15 @@ OutputCheck external_check(const char* name, F y_hat, const Ref& y_ref, const bu
   return check_output<F>(name, y_hat, y_ref, tol, kBasis);
 }
 
-template <typename F>
-void record(Paper2TraceTally& t, const Trace& trace, std::size_t row, const std::vector<OutputCheck>& checks,
-            Verdict v, const std::string& field_override, const Json& extra) {
+double worst_ulps(const std::vector<OutputCheck>& checks) {
   double worst = 0;
   for (const OutputCheck& c : checks) worst = std::max(worst, c.error_ulps);
-  t.max_error_ulps = std::max(t.max_error_ulps, worst);
-  if (v == Verdict::kMatch) ++t.match;
-  if (v == Verdict::kBoundary) ++t.boundary;
-  if (v != Verdict::kMismatch) return;
-  if (t.mismatch++ > 0) return;
+  return worst;
+}
+
+/// The report entry of a mismatching row: the first output out of tolerance, every output.
+template <typename F>
+Json mismatch_entry(const TraceRow& row, const std::vector<OutputCheck>& checks, const Json& extra) {
   const OutputCheck* bad = &checks.front();
   for (const OutputCheck& c : checks) {
     if (!c.ok) {
@@ -51,50 +53,75 @@ void record(Paper2TraceTally& t, const Trace& trace, std::size_t row, const std:
       break;
     }
   }
-  Json j{{"k", trace.rows[row][trace.column("k")]},
-         {"line", trace.line_of_row[row]},
-         {"field", field_override.empty() ? bad->name : field_override},
+  Json j{{"k", row.k},
+         {"line", row.line},
+         {"field", bad->name},
          {"external", reference::to_hex(static_cast<F>(bad->production))},
          {"reference", reference::to_hex(static_cast<F>(bad->reference))},
          {"reference_decimal", reference::to_decimal(bad->reference, 25)},
          {"tolerance", reference::to_decimal(bad->tolerance_abs, 4)},
+         {"tolerance_kind", "absolute"},
          {"tolerance_basis", kBasis}};
   Json outputs = Json::object();
   for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
   j["outputs"] = outputs;
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
-  t.first_mismatch = j;
+  return j;
 }
 
+const std::vector<std::string> kBlockControlColumns = {
+    "k",      "omega",    "psi_alpha", "psi_beta", "i_alpha",  "i_beta",  "theta",   "TL",     "Im_hat",
+    "omega_r0", "omega_r1", "omega_r2", "psi_r0",  "psi_r1",   "psi_r2",  "u_alpha", "u_beta"};
+const std::vector<std::string> kObserverColumns = {
+    "k",          "omega",       "i_alpha",       "i_beta",        "u_alpha",           "u_beta",
+    "omega_hat",  "TL_hat",      "psi_hat_alpha", "psi_hat_beta",  "omega_hat_next",    "TL_hat_next",
+    "psi_hat_alpha_next", "psi_hat_beta_next"};
+
+/// Column indices by name, resolved once.
+struct Columns {
+  const TraceReader& reader;
+  std::vector<std::size_t> index;
+  Columns(const TraceReader& r, const std::vector<std::string>& names) : reader(r) {
+    r.require(names);
+    for (const std::string& n : names) index.push_back(r.column(n));
+  }
+  template <typename F>
+  F value(const TraceRow& row, std::size_t i) const {
+    return cell_value<F>(reader, row, index[i]);
+  }
+};
+
 template <typename F>
-void check_block_control(const Json& spec_json, const std::string& path, Paper2TraceTally& tally) {
-  const Trace t = read_trace_csv(path, {"k", "omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta", "TL",
-                                        "Im_hat", "omega_r0", "omega_r1", "omega_r2", "psi_r0", "psi_r1", "psi_r2",
-                                        "u_alpha", "u_beta"});
-  const auto spec = read_block_control_spec<Ref>(spec_json);
-  const auto constants = reference::paper2_constants(spec.motor, spec.T_s);
-  const budget::Paper2Coefficients k = paper2_coefficients(spec_json);
-  const bool observer = spec.mode == reference::BlockControlMode::kObserver;
-  auto col = [&](const char* n) { return t.column(n); };
-  for (std::size_t row = 0; row < t.rows.size(); ++row) {
-    auto val = [&](const char* n) { return Ref(trace_value<F>(t, row, col(n))); };
+class BlockControlJudge {
+ public:
+  BlockControlJudge(const Json& spec_json, const TraceReader& reader)
+      : cols_(reader, kBlockControlColumns),
+        spec_(read_block_control_spec<Ref>(spec_json)),
+        constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
+        coefficients_(paper2_coefficients(spec_json)),
+        observer_(spec_.mode == reference::BlockControlMode::kObserver) {}
+
+  RowJudgement operator()(const TraceRow& row, Json* detail) const {
+    // Columns in kBlockControlColumns order: 0 k, 1 omega, 2 psi_alpha, 3 psi_beta, 4 i_alpha,
+    // 5 i_beta, 6 theta, 7 TL, 8 Im_hat, 9-11 omega_r0..2, 12-14 psi_r0..2, 15 u_alpha, 16 u_beta.
+    auto val = [&](std::size_t i) { return Ref(cols_.value<F>(row, i)); };
     budget::BlockControlPoint p;
-    p.omega = val("omega"), p.psi_alpha = val("psi_alpha"), p.psi_beta = val("psi_beta");
-    p.i_alpha = val("i_alpha"), p.i_beta = val("i_beta"), p.TL = val("TL"), p.im_hat = val("Im_hat");
-    p.omega_r = {val("omega_r0"), val("omega_r1"), val("omega_r2")};
-    p.psi_r = {val("psi_r0"), val("psi_r1"), val("psi_r2")};
-    (void)trace_value<F>(t, row, col("theta"));  // validated; the law does not use the angle
-    const F ua = trace_value<F>(t, row, col("u_alpha")), ub = trace_value<F>(t, row, col("u_beta"));
+    p.omega = val(1), p.psi_alpha = val(2), p.psi_beta = val(3);
+    p.i_alpha = val(4), p.i_beta = val(5), p.TL = val(7), p.im_hat = val(8);
+    p.omega_r = {val(9), val(10), val(11)};
+    p.psi_r = {val(12), val(13), val(14)};
+    (void)val(6);  // validated; the law does not use the angle
+    const F ua = cols_.value<F>(row, 15), ub = cols_.value<F>(row, 16);
     // |Psi_k| = 0 or a predicted |Psi_{k+1}| = 0 is where the law is undefined: the reference
     // throws InputError("singular_flux"); name the row.
     reference::BlockControlStep<Ref> r;
     try {
-      r = reference_block_control_step(spec, constants, p);
+      r = reference_block_control_step(spec_, constants_, p);
     } catch (const InputError& e) {
-      throw InputError("singular_flux", t.field(row, col("psi_alpha")), e.what());
+      throw InputError("singular_flux", cols_.reader.field(row, cols_.index[2]), e.what());
     }
-    const auto ev = budget::block_control_budget<F>(k, observer, p);
-    const Ref u0 = spec.u0;
+    const auto ev = budget::block_control_budget<F>(coefficients_, observer_, p);
+    const Ref u0 = spec_.u0;
     const Ref sens = 4 * (ev.ueq_norm.e + Ref(gamma_n<F>(2)) * u0);
     const std::array<Ref, 2> u_sat{u0 * r.u_eq(0) / r.u_eq_norm, u0 * r.u_eq(1) / r.u_eq_norm};
     const std::array<Ref, 2> u_lin{r.u_eq(0), r.u_eq(1)};
@@ -108,58 +135,158 @@ void check_block_control(const Json& spec_json, const std::string& path, Paper2T
                                              external_check<F>("u_beta", ub, y[1], e[1])};
     const bool ok = checks[0].ok && checks[1].ok;
     const Verdict v = classify(ok, near, /*same_branch=*/true);  // the branch is judged through u
-    record<F>(tally, t, row, checks, v, "",
-              Json{{"mode", observer ? "observer" : "full_state"},
-                   {"decision", DecisionMargin{"saturated: ||u_eq|| - u0", r.margin_saturation, sens}.to_json()},
-                   {"reference_saturated", r.saturated}});
+    if (detail != nullptr) {
+      *detail = mismatch_entry<F>(
+          row, checks,
+          Json{{"core", "block_control"},
+               {"mode", observer_ ? "observer" : "full_state"},
+               {"decision", DecisionMargin{"saturated: ||u_eq|| - u0", r.margin_saturation, sens}.to_json()},
+               {"reference_saturated", r.saturated}});
+    }
+    return {v, worst_ulps(checks)};
   }
-}
+
+ private:
+  Columns cols_;
+  reference::BlockControlSpec<Ref> spec_;
+  reference::Paper2Constants<Ref> constants_;
+  budget::Paper2Coefficients coefficients_;
+  bool observer_;
+};
 
 template <typename F>
-void check_observer(const Json& spec_json, const std::string& path, Paper2TraceTally& tally) {
-  const Trace t = read_trace_csv(path, {"k", "omega", "i_alpha", "i_beta", "u_alpha", "u_beta", "omega_hat", "TL_hat",
-                                        "psi_hat_alpha", "psi_hat_beta", "omega_hat_next", "TL_hat_next",
-                                        "psi_hat_alpha_next", "psi_hat_beta_next"});
-  const auto spec = read_block_control_spec<Ref>(spec_json);
-  const auto constants = reference::paper2_constants(spec.motor, spec.T_s);
-  const budget::Paper2Coefficients k = paper2_coefficients(spec_json);
-  for (std::size_t row = 0; row < t.rows.size(); ++row) {
-    auto val = [&](const char* n) { return trace_value<F>(t, row, t.column(n)); };
-    const F w = val("omega"), ia = val("i_alpha"), ib = val("i_beta"), wh = val("omega_hat"), tl = val("TL_hat"),
-            pa = val("psi_hat_alpha"), pb = val("psi_hat_beta");
-    (void)val("u_alpha"), (void)val("u_beta");  // validated; (15) does not use the voltage
+class ObserverJudge {
+ public:
+  ObserverJudge(const Json& spec_json, const TraceReader& reader)
+      : cols_(reader, kObserverColumns),
+        spec_(read_block_control_spec<Ref>(spec_json)),
+        constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
+        coefficients_(paper2_coefficients(spec_json)) {}
+
+  RowJudgement operator()(const TraceRow& row, Json* detail) const {
+    // Columns in kObserverColumns order: 1 omega, 2 i_alpha, 3 i_beta, 4-5 u, 6 omega_hat,
+    // 7 TL_hat, 8-9 psi_hat, 10-13 the *_next outputs.
+    auto val = [&](std::size_t i) { return cols_.value<F>(row, i); };
+    const F w = val(1), ia = val(2), ib = val(3), wh = val(6), tl = val(7), pa = val(8), pb = val(9);
+    (void)val(4), (void)val(5);  // validated; [P2 (15)] does not use the voltage
     reference::AlphaBetaVec<Ref> i;
     i << Ref(ia), Ref(ib);
     reference::FluxLoadEstimate<Ref> est{Ref(wh), Ref(tl), {}};
     est.psi_hat << Ref(pa), Ref(pb);
-    const auto r = reference::flux_load_observer_step(spec, constants, Ref(w), i, est);
-    const auto ev = budget::observer_budget<F>(k, Ref(w), Ref(ia), Ref(ib), Ref(wh), Ref(tl), Ref(pa), Ref(pb));
-    const std::vector<OutputCheck> checks = {
-        external_check<F>("omega_hat_next", val("omega_hat_next"), r.omega_hat, ev[0]),
-        external_check<F>("TL_hat_next", val("TL_hat_next"), r.TL_hat, ev[1]),
-        external_check<F>("psi_hat_alpha_next", val("psi_hat_alpha_next"), r.psi_hat(0), ev[2]),
-        external_check<F>("psi_hat_beta_next", val("psi_hat_beta_next"), r.psi_hat(1), ev[3])};
+    const auto r = reference::flux_load_observer_step(spec_, constants_, Ref(w), i, est);
+    const auto ev =
+        budget::observer_budget<F>(coefficients_, Ref(w), Ref(ia), Ref(ib), Ref(wh), Ref(tl), Ref(pa), Ref(pb));
+    const std::vector<OutputCheck> checks = {external_check<F>("omega_hat_next", val(10), r.omega_hat, ev[0]),
+                                             external_check<F>("TL_hat_next", val(11), r.TL_hat, ev[1]),
+                                             external_check<F>("psi_hat_alpha_next", val(12), r.psi_hat(0), ev[2]),
+                                             external_check<F>("psi_hat_beta_next", val(13), r.psi_hat(1), ev[3])};
     bool ok = true;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
-    record<F>(tally, t, row, checks, ok ? Verdict::kMatch : Verdict::kMismatch, "", Json::object());
+    if (detail != nullptr) *detail = mismatch_entry<F>(row, checks, Json{{"core", "flux_load_observer"}});
+    return {ok ? Verdict::kMatch : Verdict::kMismatch, worst_ulps(checks)};
   }
+
+ private:
+  Columns cols_;
+  reference::BlockControlSpec<Ref> spec_;
+  reference::Paper2Constants<Ref> constants_;
+  budget::Paper2Coefficients coefficients_;
+};
+
+/// Both cores on one row: the worse verdict; a mismatch is reported on the core that failed
+/// (the block control first).
+RowJudge both(RowJudge controller, RowJudge observer) {
+  return [controller, observer](const TraceRow& row, Json* detail) {
+    const RowJudgement a = controller(row, nullptr), b = observer(row, nullptr);
+    const RowJudgement worst{std::max(a.verdict, b.verdict), std::max(a.error_ulps, b.error_ulps)};
+    if (detail != nullptr) (a.verdict == Verdict::kMismatch ? controller : observer)(row, detail);
+    return worst;
+  };
+}
+
+template <typename F>
+RowJudge paper2_judge(const Json& spec, const TraceReader& reader, bool controller, bool observer) {
+  if (controller && observer) {
+    return both(BlockControlJudge<F>(spec, reader), ObserverJudge<F>(spec, reader));
+  }
+  if (observer) return ObserverJudge<F>(spec, reader);
+  return BlockControlJudge<F>(spec, reader);
+}
+
+void merge(TraceTally& tally, const RowJudgement& j) {
+  tally.max_error_ulps = std::max(tally.max_error_ulps, j.error_ulps);
+  if (j.verdict == Verdict::kMatch) ++tally.match;
+  if (j.verdict == Verdict::kBoundary) ++tally.boundary;
+  if (j.verdict == Verdict::kMismatch) ++tally.mismatch;
 }
 
 }  // namespace
 
-Paper2TraceTally check_paper2_trace(const Json& spec, const std::string& trace_path, const std::string& scalar) {
-  const Trace header = read_trace_csv(trace_path, {"k"});
-  bool observer_trace = false;
-  for (const std::string& c : header.columns) observer_trace = observer_trace || c == "omega_hat";
-  Paper2TraceTally tally;
-  tally.trace_kind = observer_trace ? "flux_load_observer" : "block_control";
-  const bool single = scalar == "float";
-  if (observer_trace) {
-    single ? check_observer<float>(spec, trace_path, tally) : check_observer<double>(spec, trace_path, tally);
-  } else {
-    single ? check_block_control<float>(spec, trace_path, tally) : check_block_control<double>(spec, trace_path, tally);
+void judge_rows(TraceReader& reader, const RowJudge& judge, unsigned threads, TraceTally& tally) {
+  const unsigned n = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<TraceRow> batch(kBatchRows);
+  std::vector<RowJudgement> results(kBatchRows);
+  std::vector<std::exception_ptr> errors(kBatchRows);
+  for (;;) {
+    std::size_t count = 0;
+    std::exception_ptr read_error;
+    try {
+      while (count < kBatchRows && reader.next(batch[count])) ++count;
+    } catch (...) {
+      read_error = std::current_exception();  // thrown after the rows before it are judged
+    }
+    auto work = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        try {
+          errors[i] = nullptr;
+          results[i] = judge(batch[i], nullptr);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    };
+    const std::size_t workers = std::min<std::size_t>(n, (count + 255) / 256);
+    if (workers <= 1) {
+      work(0, count);
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, count * w / workers, count * (w + 1) / workers);
+      work(0, count / workers);
+      for (std::thread& t : pool) t.join();
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      if (errors[i]) std::rethrow_exception(errors[i]);
+      merge(tally, results[i]);
+      if (results[i].verdict == Verdict::kMismatch && tally.mismatches.size() < kListedMismatches) {
+        Json entry;
+        (void)judge(batch[i], &entry);
+        tally.mismatches.push_back(std::move(entry));
+      }
+    }
+    if (read_error) std::rethrow_exception(read_error);
+    if (count < kBatchRows) return;
   }
-  return tally;
+}
+
+TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads) {
+  const bool observer = reader.has_column("omega_hat");
+  const bool controller = !observer || reader.has_column("omega_r0");
+  TraceCheck out;
+  out.trace_kind = controller && observer ? "block_control+flux_load_observer"
+                   : observer             ? "flux_load_observer"
+                                          : "block_control";
+  if (controller) out.used_columns = kBlockControlColumns;
+  if (observer) {
+    for (const std::string& c : kObserverColumns) {
+      if (std::find(out.used_columns.begin(), out.used_columns.end(), c) == out.used_columns.end()) {
+        out.used_columns.push_back(c);
+      }
+    }
+  }
+  const RowJudge judge = scalar == "float" ? paper2_judge<float>(spec, reader, controller, observer)
+                                           : paper2_judge<double>(spec, reader, controller, observer);
+  judge_rows(reader, judge, threads, out.tally);
+  return out;
 }
 
 }  // namespace imsmc::oracle

@@ -1,5 +1,6 @@
 // `imsmc simulate SCENARIO [--out DIR] [--impl reference|double|float] [--digits N]`
-// (architecture.md): runs a paper scenario or a scenario file and writes trace.csv, summary.json,
+// runs a paper scenario or a scenario file and writes trace.csv, spec.json (the spec of the
+// controller, for `imsmc check --spec DIR/spec.json --trace DIR/trace.csv`), summary.json,
 // plots.gp and the PNG figures into DIR, atomically (a failed run leaves no DIR behind).
 #include <chrono>
 #include <iostream>
@@ -16,15 +17,19 @@ ScenarioOutputs write_scenario_outputs(const std::filesystem::path& dir, const S
                                        std::optional<double> run_time_s) {
   ScenarioOutputs out;
   write_file_atomic(dir / "trace.csv", trace_csv(result.trace));
+  const bool has_controller = config.kind != ScenarioKind::kPaper2OpenLoop;
+  if (has_controller) write_file_atomic(dir / "spec.json", config.spec.dump(2) + "\n");
   out.plots = write_plots(dir, config, result);
   out.summary = result.summary;
   if (run_time_s) out.summary["run_time_s"] = *run_time_s;
   out.summary["digits"] = digits;
   out.summary["trace"] = {{"file", "trace.csv"}, {"rows", result.trace.rows.size()}, {"columns", result.trace.columns}};
   out.summary["plots"] = {{"written", out.plots.written}, {"files", out.plots.files}, {"script", "plots.gp"}};
+  if (has_controller) out.summary["spec_file"] = "spec.json";
   if (!out.plots.written) out.summary["plots"]["skipped"] = out.plots.reason;
   write_file_atomic(dir / "summary.json", out.summary.dump(2) + "\n");
   out.files = {"trace.csv", "plots.gp"};
+  if (has_controller) out.files.push_back("spec.json");
   if (std::filesystem::exists(dir / "plots.log")) out.files.push_back("plots.log");  // gnuplot failed
   if (out.plots.written) out.files.insert(out.files.end(), out.plots.files.begin(), out.plots.files.end());
   out.files.push_back("summary.json");

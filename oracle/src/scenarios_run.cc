@@ -43,6 +43,23 @@ void check_status(production::Status st, double t) {
   }
 }
 
+/// A value as the controller under `impl` saw it (the float cores round their double inputs
+/// once): the columns `imsmc check` reads carry these, so that a trace replays exactly.
+double as_seen(Impl impl, double v) { return impl == Impl::kFloat ? static_cast<double>(static_cast<float>(v)) : v; }
+
+/// The columns of a trace that `imsmc check` reads (bare names, no units), appended after the
+/// plotted columns: paper 1 k, x1, x2, [sigma_prev, sigma (already there)], u.
+void add_paper1_check_columns(ScenarioTrace& tr, bool continuous) {
+  for (const char* c : {"k", "x1", "x2", "u"}) tr.columns.push_back(c);
+  if (continuous) tr.columns.push_back("sigma_prev");
+}
+
+void add_paper1_check_values(std::vector<double>& row, Impl impl, std::size_t k, const Vec<double>& x, double u,
+                             bool continuous, int sigma_prev) {
+  for (double v : {static_cast<double>(k), as_seen(impl, x(0)), as_seen(impl, x(1)), u}) row.push_back(v);
+  if (continuous) row.push_back(sigma_prev);
+}
+
 /// Samples covering [0, duration): round(duration / period).
 std::size_t sample_count(double duration, double period, const std::string& field) {
   const double n = std::round(duration / period);
@@ -366,6 +383,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     // sigma(0-) = 0: on at t = 0 iff |s0| > delta0 (item 3 convention).
     const double s0 = (S * x)(0, 0), d0 = std::sqrt((x.transpose() * Delta * x)(0, 0));
     int mode = std::abs(s0) > d0 ? 1 : 0;
+    int event_sigma_prev = 0;
     for (std::size_t k = 0; k < n_samples; ++k) {
       const double t = static_cast<double>(k) * Ts;
       const double sv = (S * x)(0, 0), dv = std::sqrt((x.transpose() * Delta * x)(0, 0));
@@ -374,6 +392,8 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
       const double L = (x.transpose() * P * x)(0, 0);
       res.trace.rows.push_back({t, x(0) + c.position_step, x(0), x(1), u, sv, dv, double(mode), double(region),
                                 region != 2 ? 1.0 : 0.0, L});
+      add_paper1_check_values(res.trace.rows.back(), impl, k, x, u, continuous, event_sigma_prev);
+      event_sigma_prev = mode;
       const auto h = reference::integrate_hybrid(sys, x, mode, t, t + Ts, opts);
       x = h.x;
       mode = h.mode;
@@ -390,6 +410,8 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
       res.trace.columns.push_back(col);
     }
   }
+  add_paper1_check_columns(res.trace, continuous);
+  int sigma_prev = 0;  // the continuous law's hysteresis state before sample k
   double max_sample_current_error = 0.0, max_torque_error = 0.0;
   for (std::size_t k = 0; k < (event_located ? 0 : n_samples); ++k) {
     const double t = static_cast<double>(k) * Ts;
@@ -410,6 +432,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
                            m.omega_m, v.v_ds, v.v_qs}) {
         row.push_back(value);
       }
+      add_paper1_check_values(row, impl, k, x, o.u, continuous, sigma_prev);
       if (k > 0) {
         max_sample_current_error = std::max(max_sample_current_error, std::abs(m.i_qs - res.trace.rows[k - 1][4]));
         const double Kt = reference::paper1_torque_constant(drive->motor(), c.psi_r_ref);
@@ -417,8 +440,10 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
       }
       drive->advance(o.u);
     } else {
+      add_paper1_check_values(res.trace.rows.back(), impl, k, x, o.u, continuous, sigma_prev);
       x = z.Phi * x + z.Gamma * o.u;
     }
+    sigma_prev = o.sigma;
     if (!std::isfinite(x(0)) || !std::isfinite(x(1))) throw NumericalError("paper 1 plant state not finite");
   }
   Json s;
@@ -701,6 +726,19 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
                        "omega_hat [rad/s]",
                        "psi_hat_alpha [Wb]",
                        "psi_hat_beta [Wb]"};
+  // The columns `imsmc check` reads, as the controller (and the observer) saw them: in observer
+  // mode psi_alpha, psi_beta and TL are the estimates the block control was fed.
+  for (const char* col : {"k", "omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta", "TL", "Im_hat",
+                          "omega_r0", "omega_r1", "omega_r2", "psi_r0", "psi_r1", "psi_r2", "u_alpha", "u_beta"}) {
+    res.trace.columns.push_back(col);
+  }
+  if (observer) {
+    for (const char* col : {"omega_hat", "TL_hat", "psi_hat_alpha", "psi_hat_beta", "omega_hat_next", "TL_hat_next",
+                            "psi_hat_alpha_next", "psi_hat_beta_next"}) {
+      res.trace.columns.push_back(col);
+    }
+  }
+  auto seen = [impl](double v) { return as_seen(impl, v); };
   reference::MotorState2<double> x{0.0, c.psi0[0], c.psi0[1], 0.0, 0.0, 0.0};
   const bool noisy = c.load_noise_std > 0.0;
   StandardNormalSource noise(c.seed);
@@ -739,6 +777,19 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
                               est_k.omega_hat,
                               est_k.psi_hat(0),
                               est_k.psi_hat(1)});
+    std::vector<double>& row = res.trace.rows.back();
+    const auto psi_in = observer ? est_k.psi_hat : reference::AlphaBetaVec<double>(x.psi_alpha, x.psi_beta);
+    for (double v : {static_cast<double>(k), seen(x.omega), seen(psi_in(0)), seen(psi_in(1)), seen(x.i_alpha),
+                     seen(x.i_beta), seen(x.theta), seen(observer ? est_k.TL_hat : TL), seen(im_hat),
+                     seen(refs.omega_r(t)), seen(refs.omega_r(t + T)), seen(refs.omega_r(t + 2 * T)), seen(refs.psi_r(t)),
+                     seen(refs.psi_r(t + T)), seen(refs.psi_r(t + 2 * T)), o.u_alpha, o.u_beta}) {
+      row.push_back(v);
+    }
+    if (observer) {
+      for (double v : {seen(est_k.omega_hat), seen(est_k.TL_hat), seen(est_k.psi_hat(0)), seen(est_k.psi_hat(1))}) {
+        row.push_back(v);
+      }
+    }
     max_u = std::max(max_u, un);
     if (o.saturated) ++saturated;
     max_ew_all = std::max(max_ew_all, std::abs(ew));
@@ -749,6 +800,11 @@ ScenarioResult run_paper2(const ScenarioConfig& c, Impl impl, unsigned digits) {
       max_epsi_est = std::max(max_epsi_est, std::hypot(x.psi_alpha - est_k.psi_hat(0), x.psi_beta - est_k.psi_hat(1)));
     }
     observe(x);
+    if (observer) {
+      for (double v : {seen(est.omega_hat), seen(est.TL_hat), seen(est.psi_hat(0)), seen(est.psi_hat(1))}) {
+        res.trace.rows.back().push_back(v);
+      }
+    }
     im_hat = o.Im_hat_next;
     x = reference::paper2_continuous_flow(spec.motor, T, x, {o.u_alpha, o.u_beta}, TL);
     if (!std::isfinite(x.omega) || !std::isfinite(x.i_alpha)) throw NumericalError("paper 2 plant state not finite");

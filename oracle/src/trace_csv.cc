@@ -1,8 +1,10 @@
-// CSV traces for `imsmc check`: strict shape checks with the line named.
+// CSV traces for `imsmc check`: a streaming reader with strict shape checks, the line named.
 #include "imsmc/oracle/trace_csv.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cctype>
+#include <charconv>
+#include <cmath>
 
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
@@ -10,96 +12,282 @@
 namespace imsmc::oracle {
 namespace {
 
-std::vector<std::string> split_row(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  for (char c : line) {
-    if (c == ',') {
-      cells.push_back(cell);
-      cell.clear();
-    } else if (c != ' ' && c != '\t') {
-      cell += c;
-    }
+constexpr std::size_t kBufferBytes = 1 << 16;
+
+/// Length of the valid UTF-8 sequence starting at s[i] (2..4), or 0 if it is not one.
+std::size_t utf8_sequence(std::string_view s, std::size_t i) {
+  const auto b = [&](std::size_t j) { return static_cast<unsigned char>(s[j]); };
+  const unsigned char c = b(i);
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  if (n == 0 || i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t j = 2; j < n; ++j) {
+    if (b(i + j) < 0x80 || b(i + j) > 0xBF) return 0;
   }
-  cells.push_back(cell);
-  return cells;
+  return n;
+}
+
+std::string hex_byte(unsigned char c) {
+  static const char* digits = "0123456789ABCDEF";
+  return std::string("\\x") + digits[c >> 4] + digits[c & 15];
+}
+
+std::string quoted(std::string_view cell) {
+  return "\"" + printable(cell.substr(0, 64)) + (cell.size() > 64 ? "...\"" : "\"");
+}
+
+/// Correctly rounded std::from_chars for the literals parse_scalar accepts; nullopt-like false
+/// when the text needs the exact parser (other spellings, overflow, errors).
+template <typename F>
+bool fast_parse(std::string_view s, F& out) {
+  std::size_t pos = 0;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) pos = 1;
+  auto fmt = std::chars_format::general;
+  if (s.size() - pos >= 2 && s[pos] == '0' && (s[pos + 1] == 'x' || s[pos + 1] == 'X')) {
+    pos += 2;
+    fmt = std::chars_format::hex;
+  }
+  if (pos >= s.size() || !(std::isdigit(static_cast<unsigned char>(s[pos])) || s[pos] == '.')) return false;
+  F v{};
+  const auto [end, ec] = std::from_chars(s.data() + pos, s.data() + s.size(), v, fmt);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return false;
+  out = negative ? -v : v;
+  return true;
 }
 
 }  // namespace
 
-std::size_t Trace::column(const std::string& name) const {
-  const auto it = std::find(columns.begin(), columns.end(), name);
-  if (it == columns.end()) throw InputError("missing_column", path, "no column \"" + name + "\"");
-  return static_cast<std::size_t>(it - columns.begin());
-}
-
-std::string Trace::field(std::size_t row, std::size_t col) const {
-  return path + ":" + std::to_string(line_of_row[row]) + ":" + columns[col];
-}
-
-Trace read_trace_csv(const std::string& path, const std::vector<std::string>& required) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("io_error", path, "cannot open trace for reading");
-  Trace t;
-  t.path = path;
-  std::string line;
-  std::size_t line_number = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    std::vector<std::string> cells = split_row(line);
-    if (!have_header) {
-      t.columns = std::move(cells);
-      for (std::size_t i = 0; i < t.columns.size(); ++i) {
-        if (t.columns[i].empty()) {
-          throw InputError("empty_cell", path + ":" + std::to_string(line_number),
-                           "header has an empty column name at position " + std::to_string(i + 1));
-        }
-        if (std::find(t.columns.begin(), t.columns.begin() + static_cast<long>(i), t.columns[i]) !=
-            t.columns.begin() + static_cast<long>(i)) {
-          throw InputError("duplicate_column", path + ":" + std::to_string(line_number),
-                           "column \"" + t.columns[i] + "\" appears twice in the header");
-        }
-      }
-      for (const std::string& name : required) {
-        if (std::find(t.columns.begin(), t.columns.end(), name) == t.columns.end()) {
-          std::string expected;
-          for (const std::string& r : required) expected += (expected.empty() ? "" : ",") + r;
-          throw InputError("missing_column", path + ":" + std::to_string(line_number),
-                           "header lacks column \"" + name + "\" (expected: " + expected + ")");
-        }
-      }
-      have_header = true;
-      continue;
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (const std::size_t n = c >= 0x80 ? utf8_sequence(text, i) : 0; n > 0) {
+      out.append(text.substr(i, n));
+      i += n;
+    } else {
+      out += hex_byte(c);
+      ++i;
     }
-    if (cells.size() != t.columns.size()) {
-      throw InputError("ragged_row", path + ":" + std::to_string(line_number),
-                       "row has " + std::to_string(cells.size()) + " cells, the header has " +
-                           std::to_string(t.columns.size()));
-    }
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      if (cells[i].empty()) {
-        throw InputError("empty_cell", path + ":" + std::to_string(line_number) + ":" + t.columns[i],
-                         "empty cell");
-      }
-    }
-    t.rows.push_back(std::move(cells));
-    t.line_of_row.push_back(line_number);
   }
-  if (in.bad()) throw InputError("io_error", path, "read failed");
-  if (!have_header) throw InputError("empty_trace", path, "the trace is empty (no header row)");
-  if (t.rows.empty()) throw InputError("empty_trace", path, "the trace has a header but no data rows");
-  return t;
+  return out;
+}
+
+TraceReader::TraceReader(const std::string& path) : buffer_(new char[kBufferBytes]) {
+  if (path == "-") {
+    name_ = "<stdin>";
+    file_ = stdin;
+  } else {
+    name_ = printable(path);
+    file_ = std::fopen(path.c_str(), "rb");
+    owns_file_ = true;
+    if (file_ == nullptr) throw InputError("io_error", name_, "cannot open trace for reading");
+  }
+  if (!read_line(/*header=*/true)) throw InputError("empty_trace", name_, "the trace is empty (no header row)");
+  header_line_ = line_;
+  for (std::size_t i = 0; i < scratch_.spans.size(); ++i) {
+    std::string column(scratch_.cell(i));
+    if (column.empty()) fail("empty_cell", i, "header has an empty column name at position " + std::to_string(i + 1));
+    if (std::find(columns_.begin(), columns_.end(), column) != columns_.end()) {
+      fail("duplicate_column", i, "column \"" + column + "\" appears twice in the header");
+    }
+    columns_.push_back(std::move(column));
+  }
+  require({"k"});
+  k_col_ = column("k");
+}
+
+TraceReader::~TraceReader() {
+  if (owns_file_ && file_ != nullptr) std::fclose(file_);
+}
+
+bool TraceReader::has_column(const std::string& column) const {
+  return std::find(columns_.begin(), columns_.end(), column) != columns_.end();
+}
+
+void TraceReader::require(const std::vector<std::string>& needed) const {
+  for (const std::string& c : needed) {
+    if (has_column(c)) continue;
+    std::string expected;
+    for (const std::string& r : needed) expected += (expected.empty() ? "" : ",") + r;
+    throw InputError("missing_column", name_ + ":" + std::to_string(header_line_),
+                     "header lacks column \"" + c + "\" (expected: " + expected + ")");
+  }
+}
+
+std::size_t TraceReader::column(const std::string& column) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), column);
+  if (it == columns_.end()) require({column});
+  return static_cast<std::size_t>(it - columns_.begin());
+}
+
+std::vector<std::string> TraceReader::ignored_columns(const std::vector<std::string>& used) const {
+  std::vector<std::string> ignored;
+  for (const std::string& c : columns_) {
+    if (std::find(used.begin(), used.end(), c) == used.end()) ignored.push_back(c);
+  }
+  return ignored;
+}
+
+std::string TraceReader::field(const TraceRow& row, std::size_t col) const {
+  return name_ + ":" + std::to_string(row.line) + ":" + columns_[col];
+}
+
+void TraceReader::fail(const std::string& code, std::size_t col, const std::string& message) const {
+  std::string where = name_ + ":" + std::to_string(line_);
+  if (col < columns_.size()) where += ":" + columns_[col];
+  throw InputError(code, where, message);
+}
+
+// Checks the bytes of one cell: printable ASCII or valid UTF-8, no control byte.
+void TraceReader::check_bytes(std::size_t col, std::string_view cell) const {
+  for (std::size_t j = 0; j < cell.size();) {
+    const auto c = static_cast<unsigned char>(cell[j]);
+    if (c >= 0x20 && c < 0x7F) {
+      ++j;
+    } else if (c < 0x80 || c == 0x7F) {
+      fail("invalid_character", col, "control byte 0" + hex_byte(c).substr(1) + " in cell " + quoted(cell));
+    } else if (const std::size_t n = utf8_sequence(cell, j); n > 0) {
+      j += n;
+    } else {
+      fail("invalid_utf8", col, "byte 0" + hex_byte(c).substr(1) + " is not valid UTF-8 in cell " + quoted(cell));
+    }
+  }
+}
+
+bool TraceReader::fill_buffer() {
+  if (eof_) return false;
+  buffer_end_ = std::fread(buffer_.get(), 1, kBufferBytes, file_);
+  buffer_pos_ = 0;
+  if (buffer_end_ > 0) return true;
+  if (std::ferror(file_)) throw InputError("io_error", name_, "read failed");
+  eof_ = true;
+  return false;
+}
+
+// Reads one non-blank, non-comment line into scratch_ as cells (blanks around a cell dropped,
+// blanks inside kept, a CR before the line end dropped). A long cell is rejected as soon as it passes the cap, without reading the
+// rest of the line, and a row is cut off as soon as it has more cells than the header.
+bool TraceReader::read_line(bool header) {
+  const std::size_t max_cells = header ? kMaxTraceColumns : columns_.size();
+  TraceRow& r = scratch_;
+  for (;;) {
+    r.text.clear();
+    r.spans.clear();
+    std::size_t cell_start = 0, raw_cell_bytes = 0;
+    bool any = false, comment = false, content = false, pending_cr = false;
+    std::string pending_blanks;  // blanks inside a cell, kept when a non-blank follows
+    for (;;) {
+      if (buffer_pos_ == buffer_end_ && !fill_buffer()) break;
+      const char c = buffer_[buffer_pos_++];
+      any = true;
+      if (c == '\n') break;
+      if (comment) continue;
+      if (c == '\r') {
+        pending_cr = true;
+        continue;
+      }
+      if (c == ' ' || c == '\t') {
+        if (++raw_cell_bytes > kMaxTraceCellBytes) {
+          ++line_;
+          fail("cell_too_long", header ? columns_.size() : r.spans.size(),
+               "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
+        }
+        if (r.text.size() > cell_start) pending_blanks += c;  // kept only if the cell goes on
+        continue;
+      }
+      if (!content && c == '#') {
+        comment = true;
+        continue;
+      }
+      content = true;
+      if (pending_cr) r.text += '\r', pending_cr = false;  // a CR inside a line is a control byte
+      if (c == ',') {
+        pending_blanks.clear();
+        r.spans.emplace_back(static_cast<std::uint32_t>(cell_start),
+                             static_cast<std::uint32_t>(r.text.size() - cell_start));
+        cell_start = r.text.size();
+        raw_cell_bytes = 0;
+        if (r.spans.size() >= max_cells) {
+          ++line_;
+          fail("ragged_row", columns_.size(),
+               header ? "header has more than " + std::to_string(max_cells) + " columns"
+                      : "row has more cells than the header's " + std::to_string(max_cells));
+        }
+        continue;
+      }
+      if (++raw_cell_bytes > kMaxTraceCellBytes) {
+        ++line_;
+        fail("cell_too_long", header ? columns_.size() : r.spans.size(),
+             "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
+      }
+      r.text += pending_blanks;
+      pending_blanks.clear();
+      r.text += c;
+    }
+    if (!any) return false;
+    ++line_;
+    if (comment || !content) continue;
+    r.spans.emplace_back(static_cast<std::uint32_t>(cell_start), static_cast<std::uint32_t>(r.text.size() - cell_start));
+    r.line = line_;
+    for (std::size_t i = 0; i < r.spans.size(); ++i) check_bytes(header ? columns_.size() : i, r.cell(i));
+    return true;
+  }
+}
+
+bool TraceReader::next(TraceRow& row) {
+  if (!read_line(/*header=*/false)) {
+    if (rows_ == 0) throw InputError("empty_trace", name_, "the trace has a header but no data rows");
+    return false;
+  }
+  TraceRow& r = scratch_;
+  if (r.spans.size() != columns_.size()) {
+    fail("ragged_row", columns_.size(),
+         "row has " + std::to_string(r.spans.size()) + " cells, the header has " + std::to_string(columns_.size()));
+  }
+  for (std::size_t i = 0; i < r.spans.size(); ++i) {
+    const std::string_view cell = r.cell(i);
+    if (cell.empty()) fail("empty_cell", i, "empty cell");
+  }
+  const std::string_view k = r.cell(k_col_);
+  if (k.size() > kMaxSampleIndexDigits ||
+      !std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    fail("not_an_index", k_col_,
+         "k must be a non-negative decimal integer of at most " + std::to_string(kMaxSampleIndexDigits) +
+             " digits, got " + quoted(k));
+  }
+  std::uint64_t value = 0;
+  std::from_chars(k.data(), k.data() + k.size(), value);
+  if (rows_ > 0 && value <= last_k_) {
+    fail("index_not_increasing", k_col_,
+         "k = " + std::to_string(value) + " does not increase on the previous row's k = " + std::to_string(last_k_));
+  }
+  r.k = last_k_ = value;
+  ++rows_;
+  std::swap(row, r);
+  return true;
 }
 
 template <typename F>
-F trace_value(const Trace& trace, std::size_t row, std::size_t col) {
-  return reference::parse_scalar<F>(trace.rows[row][col], trace.field(row, col));
+F cell_value(const TraceReader& reader, const TraceRow& row, std::size_t col) {
+  const std::string_view text = row.cell(col);
+  F v{};
+  if (fast_parse(text, v)) return v;
+  if (!std::all_of(text.begin(), text.end(), [](char c) { return c > 0x20 && c < 0x7F; })) {
+    throw InputError("not_a_number", reader.field(row, col),
+                     "expected a finite decimal or hex-float literal, got " + quoted(text));
+  }
+  return reference::parse_scalar<F>(text, reader.field(row, col));
 }
 
-template float trace_value<float>(const Trace&, std::size_t, std::size_t);
-template double trace_value<double>(const Trace&, std::size_t, std::size_t);
+template float cell_value<float>(const TraceReader&, const TraceRow&, std::size_t);
+template double cell_value<double>(const TraceReader&, const TraceRow&, std::size_t);
 
 }  // namespace imsmc::oracle

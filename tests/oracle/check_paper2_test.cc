@@ -134,7 +134,7 @@ TEST(CheckPaper2, ACorruptedSampleIsReportedWithItsKAndField) {
       const Json rep = parse_json_exact(test::read_text(f.dir + "/report.json"));
       EXPECT_EQ(rep.at("mismatch").get<int>(), 1) << rep.dump(1);
       const Json& m = rep.at("first_mismatch");
-      EXPECT_EQ(m.at("k").get<std::string>(), "77");
+      EXPECT_EQ(m.at("k").get<int>(), 77);
       EXPECT_EQ(m.at("field").get<std::string>(), field);
       EXPECT_TRUE(m.contains("external") && m.contains("reference") && m.contains("tolerance"));
     }

@@ -3,7 +3,11 @@
 // is reported with its k and both values, and malformed traces exit 2 naming the line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -27,8 +31,10 @@ struct Files {
 
 // Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of formulas.md
 // item 4 (closed form, a_f = 0.1, b = 182.655, T = 0.01), from x0 = (-3.14, 0).
+// `corrupt_every` > 0 multiplies u by 1 + 2^-20 on every sample k % corrupt_every == 0 with
+// u != 0 and lists those k in `corrupted`.
 template <typename F>
-std::string discrete_trace(int steps, int corrupt_k = -1) {
+std::string discrete_trace(int steps, int corrupt_k = -1, int corrupt_every = 0, std::vector<int>* corrupted = nullptr) {
   reference::ScopedDigits d(50);
   const auto records = deployment_records(parse_json_exact(kPaper1DiscreteSpec), "");
   production::PrSectorDiscrete<F, 2> law(discrete_sector_gains<F, 2>(records[0]));
@@ -42,6 +48,10 @@ std::string discrete_trace(int steps, int corrupt_k = -1) {
     const std::array<F, 2> x{static_cast<F>(x1), static_cast<F>(x2)};
     F u = law.step(x).u;
     if (k == corrupt_k) u = std::nextafter(u, F(1e9)) * F(1.001);
+    if (corrupt_every > 0 && k % corrupt_every == 0 && u != F(0)) {
+      u *= F(1) + std::ldexp(F(1), -20);
+      corrupted->push_back(k);
+    }
     csv << k << "," << reference::to_hex(x[0]) << "," << reference::to_hex(x[1]) << "," << reference::to_hex(u) << "\n";
     const double nx1 = x[0] + phi01 * x[1] + g0 * u, nx2 = phi11 * x[1] + g1 * u;
     x1 = nx1, x2 = nx2;
@@ -72,7 +82,7 @@ TEST(Check, CorruptedSampleIsReportedWithItsIndex) {
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   const Json report = Json::parse(r.out);
   EXPECT_GE(report["mismatch"].get<int>(), 1);
-  EXPECT_EQ(report["first_mismatch"]["k"], "0");
+  EXPECT_EQ(report["first_mismatch"]["k"], 0);
   EXPECT_EQ(report["first_mismatch"]["field"], "u");
   EXPECT_TRUE(report["first_mismatch"].contains("tolerance"));
   EXPECT_EQ(report["first_mismatch"]["external"].get<std::string>().substr(0, 2), "0x");
@@ -99,6 +109,134 @@ TEST(Check, MalformedTracesExit2NamingTheLine) {
     EXPECT_NE(out["error"]["field"].get<std::string>().find(c.where), std::string::npos) << out.dump();
     EXPECT_FALSE(std::filesystem::exists(f.dir + "/r.json")) << "no report on invalid input";
   }
+}
+
+// Item: the sample index is read and checked through the real binary.
+TEST(Check, BadSampleIndicesExit2NamingTheCell) {
+  Files f;
+  const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
+  const std::string good = discrete_trace<double>(4);  // rows k = 0..3 on lines 2..5
+  auto with_k = [&](int line, const std::string& k) {  // replaces the k cell of a line
+    std::string t = good;
+    std::size_t at = 0;
+    for (int l = 1; l < line; ++l) at = t.find('\n', at) + 1;
+    t.replace(at, t.find(',', at) - at, k);
+    return t;
+  };
+  struct Case {
+    std::string csv;
+    const char* code;
+    int line;
+  } cases[] = {{with_k(3, "abc"), "not_an_index", 3},
+               {with_k(3, "nan"), "not_an_index", 3},
+               {with_k(3, "1.5"), "not_an_index", 3},
+               {with_k(3, "-1"), "not_an_index", 3},
+               {with_k(3, std::string("1\0", 2)), "invalid_character", 3},
+               {with_k(3, "99999999999999999999"), "not_an_index", 3},
+               {with_k(3, "0"), "index_not_increasing", 3},   // duplicate
+               {with_k(3, "5"), "index_not_increasing", 4}};  // shuffled: 0, 5, 2
+  for (const Case& c : cases) {
+    const std::string trace = f.put("bad.csv", c.csv);
+    const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace});
+    EXPECT_EQ(r.exit_code, 2) << c.code << "\n" << r.out << r.err;
+    const Json out = Json::parse(r.out);
+    EXPECT_EQ(out["error"]["code"], c.code);
+    EXPECT_EQ(out["error"]["field"], trace + ":" + std::to_string(c.line) + ":k");
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // Gaps are allowed: k = 0, 1, 7, 30.
+  const std::string gapped = f.put("gapped.csv", with_k(5, "30").replace(good.find("\n2,") + 1, 1, "7"));
+  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", gapped});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(Json::parse(r.out)["rows"], 4);
+}
+
+TEST(Check, UndecodableAndHugeCellsExit2Cleanly) {
+  Files f;
+  const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
+  std::string csv = discrete_trace<double>(3);
+  csv.insert(csv.find("\n1,") + 3, "\xFF");  // line 3, start of x1
+  const std::string trace = f.put("ff.csv", csv);
+  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  const Json out = Json::parse(r.out);
+  EXPECT_EQ(out["error"]["code"], "invalid_utf8");
+  EXPECT_EQ(out["error"]["field"], trace + ":3:x1");
+  EXPECT_NE(out["error"]["message"].get<std::string>().find("\\xFF"), std::string::npos) << r.out;
+
+  std::string huge = discrete_trace<double>(3);
+  huge.insert(huge.find("\n1,") + 3, std::string(5 << 20, '7'));
+  const auto start = std::chrono::steady_clock::now();
+  const auto h = test::run_imsmc({"check", "--spec", spec, "--trace", f.put("huge.csv", huge)});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(h.exit_code, 2) << h.out << h.err;
+  EXPECT_EQ(Json::parse(h.out)["error"]["code"], "cell_too_long");
+}
+
+// Every mismatch is counted; the first 20 are listed in file order with k, line, field, both
+// values, the tolerance, its kind and basis. u is off by a relative 2^-20 on every 7th active
+// sample: far beyond the double tolerance (a few ulps of the printed formula's terms).
+TEST(Check, EveryMismatchIsCountedAndTheFirst20Listed) {
+  Files f;
+  const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
+  std::vector<int> corrupted;
+  const std::string trace = f.put("t.csv", discrete_trace<double>(300, -1, 7, &corrupted));
+  ASSERT_GT(corrupted.size(), 20u);
+  const std::string junit = f.dir + "/junit.xml";
+  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--junit", junit, "--threads", "2"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const Json report = Json::parse(r.out);
+  EXPECT_EQ(report["mismatch"], corrupted.size());
+  ASSERT_EQ(report["mismatches"].size(), 20u);
+  EXPECT_EQ(report["mismatches_listed"], 20);
+  for (std::size_t i = 0; i < 20; ++i) {
+    const Json& m = report["mismatches"][i];
+    EXPECT_EQ(m["k"], corrupted[i]);
+    EXPECT_EQ(m["line"], corrupted[i] + 2);
+    EXPECT_EQ(m["field"], "u");
+    EXPECT_EQ(m["tolerance_kind"], "absolute");
+    EXPECT_FALSE(m["tolerance_basis"].get<std::string>().empty());
+    // external = reference (1 + 2^-20) up to the rounding of both: a relative gap of ~2^-20.
+    const double ext = reference::parse_scalar<double>(m["external"].get<std::string>(), "external");
+    const double ref = reference::parse_scalar<double>(m["reference"].get<std::string>(), "reference");
+    EXPECT_NEAR(ext / ref - 1, std::ldexp(1.0, -20), 1e-12) << m.dump();
+  }
+  EXPECT_EQ(report["first_mismatch"], report["mismatches"][0]);
+  // The same verdict whatever the thread count.
+  const auto one = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--threads", "1"});
+  EXPECT_EQ(Json::parse(one.out), report);
+  // JUnit: one failing testcase per listed mismatch plus the failing summary.
+  const std::string xml = test::read_text(junit);
+  EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
+  EXPECT_NE(xml.find("tests=\"21\" failures=\"21\""), std::string::npos) << xml.substr(0, 400);
+  EXPECT_NE(xml.find("name=\"summary\""), std::string::npos);
+}
+
+TEST(Check, ReadsTheTraceFromStdinAndWritesWellFormedJunit) {
+  Files f;
+  const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
+  // An ignored column whose name needs XML escaping ends up in the report only.
+  std::istringstream lines(discrete_trace<double>(50));
+  std::string csv;
+  for (std::string line; std::getline(lines, line);) csv += line + (csv.empty() ? ",<n&\"'>\n" : ",x\n");
+  const std::string junit = f.dir + "/j&.xml";
+  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", "-", "--junit", junit}, csv);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const Json report = Json::parse(r.out);
+  EXPECT_EQ(report["trace"], "<stdin>");
+  EXPECT_EQ(report["rows"], 50);
+  EXPECT_EQ(report["ignored_columns"], Json::array({"<n&\"'>"}));
+  const std::string xml = test::read_text(junit);
+  EXPECT_NE(xml.find("tests=\"1\" failures=\"0\""), std::string::npos) << xml;
+  EXPECT_EQ(xml.find("<stdin>"), std::string::npos) << "escaped: " << xml;
+  EXPECT_NE(xml.find("&lt;stdin&gt;"), std::string::npos) << xml;
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("xmllint --noout '" + junit + "'").c_str()), 0) << xml;
+  }
+  // A malformed trace on stdin names <stdin> and its line.
+  const auto bad = test::run_imsmc({"check", "--spec", spec, "--trace", "-"}, "k,x1,x2,u\n0,1,2,3\n0,1,2,3\n");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(Json::parse(bad.out)["error"]["field"], "<stdin>:3:k");
 }
 
 }  // namespace

@@ -1,28 +1,69 @@
-// Back-to-back checking of external paper-2 controllers (`imsmc check`, issue 7 item 4):
-// block_control traces (either mode, from the spec's `mode`) and flux_load_observer traces.
+// Back-to-back checking of external controllers from recorded traces (`imsmc check`): the
+// row-judging engine shared by every law (streaming, multi-threaded, deterministic), and the
+// paper-2 checks: block_control traces (either mode, from the spec's `mode`) and
+// flux_load_observer traces.
 #ifndef IMSMC_ORACLE_CHECK_PAPER2_HPP
 #define IMSMC_ORACLE_CHECK_PAPER2_HPP
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
+#include "imsmc/oracle/diff.hpp"
 #include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/trace_csv.hpp"
 
 namespace imsmc::oracle {
 
-/// Counts of a checked trace; `first_mismatch` has k, line, field, both values (hex), tolerance.
-struct Paper2TraceTally {
-  std::uint64_t match = 0, boundary = 0, mismatch = 0;
-  double max_error_ulps = 0;
-  Json first_mismatch = nullptr;
-  std::string trace_kind;  ///< "block_control" or "flux_load_observer"
+/// How many mismatching rows a report lists (all of them are counted).
+inline constexpr std::size_t kListedMismatches = 20;
+
+/// The judgement of one trace row.
+struct RowJudgement {
+  Verdict verdict = Verdict::kMatch;
+  double error_ulps = 0;  ///< worst output error of the row, in ulps of the declared scalar
 };
 
-/// Checks a trace recorded from an external block controller or flux/load observer against the
-/// reference at Float128. The kind is told by the header: a trace with an `omega_hat` column is a
-/// flux_load_observer trace, otherwise a block_control trace (columns of issue 7).
+/// Judges one row (thread-safe: called concurrently on different rows). When `detail` is not
+/// null the row is a mismatch and the judge writes its report entry there: k, line, field,
+/// external and reference values (hex), tolerance, tolerance_kind, tolerance_basis.
+/// May throw InputError for a malformed cell (exit 2).
+using RowJudge = std::function<RowJudgement(const TraceRow& row, Json* detail)>;
+
+/// Counts of a checked trace and the first kListedMismatches mismatch entries, in file order.
+struct TraceTally {
+  std::uint64_t match = 0, boundary = 0, mismatch = 0;
+  double max_error_ulps = 0;
+  std::vector<Json> mismatches;
+};
+
+/// Streams the rows of `reader` through `judge` in batches on `threads` threads (0: every
+/// hardware thread), merging the judgements in file order: the tally, and which error is thrown
+/// for a malformed trace (the first in file order), are the same for every thread count.
+/// Memory is bounded by one batch of rows.
+void judge_rows(TraceReader& reader, const RowJudge& judge, unsigned threads, TraceTally& tally);
+
+/// Result of a trace check.
+struct TraceCheck {
+  TraceTally tally;
+  /// The core(s) the trace records: the spec's law for paper 1; paper 2 "block_control",
+  /// "flux_load_observer" or "block_control+flux_load_observer" (told by the header).
+  std::string trace_kind;
+  std::vector<std::string> used_columns;  ///< the columns the check reads
+};
+
+/// Checks a trace recorded from an external block controller and/or flux/load observer against
+/// the reference at Float128. The cores are told by the header: a trace with an `omega_hat`
+/// column records the flux_load_observer; a trace without one, or with an `omega_r0` column too,
+/// records the block_control (both: each row is judged for both cores).
 /// `scalar` is "float" or "double". @throws InputError for a malformed trace (exit 2).
-Paper2TraceTally check_paper2_trace(const Json& spec, const std::string& trace_path, const std::string& scalar);
+TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads);
+
+/// Checks the trace of `reader` against the spec's law (oracle/src/cmd_check.cc; paper 2 through
+/// check_paper2_trace): what `imsmc check` reports. `scalar` is "float" or "double".
+/// @throws InputError for a malformed spec or trace (exit 2).
+TraceCheck check_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads);
 
 }  // namespace imsmc::oracle
 

@@ -41,9 +41,11 @@ int run_simulate(const SimulateOptions& options);
 
 struct CheckOptions {
   std::string spec_path;
-  std::string trace_path;
+  std::string trace_path;  ///< "-": standard input
   std::string scalar = "double";
   std::string report_path;  ///< empty: report on stdout only
+  std::string junit_path;   ///< --junit FILE: the verdict as JUnit XML (empty: none)
+  unsigned threads = 0;     ///< 0: all hardware threads (the report does not depend on it)
 };
 int run_check(const CheckOptions& options);
 
