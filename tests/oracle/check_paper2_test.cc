@@ -4,6 +4,8 @@
 // field, and malformed traces exit 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -161,6 +163,60 @@ TEST(CheckPaper2, MalformedTracesExit2) {
     const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace});
     EXPECT_EQ(r.exit_code, 2) << code << "\n" << r.out << r.err;
     EXPECT_NE((r.out + r.err).find(code), std::string::npos) << r.out << r.err;
+  }
+}
+
+// Every mismatch is counted; the first 20 are listed in file order with k, line, field, both
+// values, the tolerance, its kind and basis. u_alpha is off by a relative 2^-20 on every 7th
+// sample: far beyond the double tolerance (a few running-error bounds of the formula).
+TEST(CheckPaper2, EveryMismatchIsCountedAndTheFirst20Listed) {
+  Files f;
+  const std::string spec = f.put("full.json", kPaper2BlockControlSpec);
+  std::istringstream lines(traces_of("double", false, 300).block_control);
+  std::string csv, line;
+  std::getline(lines, line);
+  csv = line + "\n";
+  std::vector<int> corrupted;
+  for (int k = 0; std::getline(lines, line); ++k) {
+    if (k % 7 == 0) {  // u_alpha is the second-to-last cell
+      const std::size_t last = line.rfind(','), prev = line.rfind(',', last - 1);
+      const double ua = reference::parse_scalar<double>(line.substr(prev + 1, last - prev - 1), "u_alpha");
+      line.replace(prev + 1, last - prev - 1, reference::to_hex(ua * (1 + std::ldexp(1.0, -20))));
+      corrupted.push_back(k);
+    }
+    csv += line + "\n";
+  }
+  const std::string trace = f.put("t.csv", csv);
+  const std::string junit = f.dir + "/junit.xml";
+  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--junit", junit, "--threads", "2"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const Json report = Json::parse(r.out);
+  EXPECT_EQ(report["mismatch"], corrupted.size());
+  ASSERT_EQ(report["mismatches"].size(), 20u);
+  EXPECT_EQ(report["mismatches_listed"], 20);
+  for (std::size_t i = 0; i < 20; ++i) {
+    const Json& m = report["mismatches"][i];
+    EXPECT_EQ(m["k"], corrupted[i]);
+    EXPECT_EQ(m["line"], corrupted[i] + 2);
+    EXPECT_EQ(m["field"], "u_alpha");
+    EXPECT_EQ(m["tolerance_kind"], "absolute");
+    EXPECT_FALSE(m["tolerance_basis"].get<std::string>().empty());
+    // external = reference (1 + 2^-20) up to the rounding of both: a relative gap of ~2^-20.
+    const double ext = reference::parse_scalar<double>(m["external"].get<std::string>(), "external");
+    const double ref = reference::parse_scalar<double>(m["reference"].get<std::string>(), "reference");
+    EXPECT_NEAR(ext / ref - 1, std::ldexp(1.0, -20), 1e-12) << m.dump();
+  }
+  EXPECT_EQ(report["first_mismatch"], report["mismatches"][0]);
+  // The same verdict whatever the thread count.
+  const auto one = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--threads", "1"});
+  EXPECT_EQ(Json::parse(one.out), report);
+  // JUnit: one failing testcase per listed mismatch plus the failing summary.
+  const std::string xml = test::read_text(junit);
+  EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
+  EXPECT_NE(xml.find("tests=\"21\" failures=\"21\""), std::string::npos) << xml.substr(0, 400);
+  EXPECT_NE(xml.find("name=\"summary\""), std::string::npos);
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("xmllint --noout '" + junit + "'").c_str()), 0) << xml;
   }
 }
 

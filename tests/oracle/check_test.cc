@@ -31,10 +31,8 @@ struct Files {
 
 // Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of formulas.md
 // item 4 (closed form, a_f = 0.1, b = 182.655, T = 0.01), from x0 = (-3.14, 0).
-// `corrupt_every` > 0 multiplies u by 1 + 2^-20 on every sample k % corrupt_every == 0 with
-// u != 0 and lists those k in `corrupted`.
 template <typename F>
-std::string discrete_trace(int steps, int corrupt_k = -1, int corrupt_every = 0, std::vector<int>* corrupted = nullptr) {
+std::string discrete_trace(int steps, int corrupt_k = -1) {
   reference::ScopedDigits d(50);
   const auto records = deployment_records(parse_json_exact(kPaper1DiscreteSpec), "");
   production::PrSectorDiscrete<F, 2> law(discrete_sector_gains<F, 2>(records[0]));
@@ -48,10 +46,6 @@ std::string discrete_trace(int steps, int corrupt_k = -1, int corrupt_every = 0,
     const std::array<F, 2> x{static_cast<F>(x1), static_cast<F>(x2)};
     F u = law.step(x).u;
     if (k == corrupt_k) u = std::nextafter(u, F(1e9)) * F(1.001);
-    if (corrupt_every > 0 && k % corrupt_every == 0 && u != F(0)) {
-      u *= F(1) + std::ldexp(F(1), -20);
-      corrupted->push_back(k);
-    }
     csv << k << "," << reference::to_hex(x[0]) << "," << reference::to_hex(x[1]) << "," << reference::to_hex(u) << "\n";
     const double nx1 = x[0] + phi01 * x[1] + g0 * u, nx2 = phi11 * x[1] + g1 * u;
     x1 = nx1, x2 = nx2;
@@ -171,45 +165,6 @@ TEST(Check, UndecodableAndHugeCellsExit2Cleanly) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   EXPECT_EQ(h.exit_code, 2) << h.out << h.err;
   EXPECT_EQ(Json::parse(h.out)["error"]["code"], "cell_too_long");
-}
-
-// Every mismatch is counted; the first 20 are listed in file order with k, line, field, both
-// values, the tolerance, its kind and basis. u is off by a relative 2^-20 on every 7th active
-// sample: far beyond the double tolerance (a few ulps of the printed formula's terms).
-TEST(Check, EveryMismatchIsCountedAndTheFirst20Listed) {
-  Files f;
-  const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
-  std::vector<int> corrupted;
-  const std::string trace = f.put("t.csv", discrete_trace<double>(300, -1, 7, &corrupted));
-  ASSERT_GT(corrupted.size(), 20u);
-  const std::string junit = f.dir + "/junit.xml";
-  const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--junit", junit, "--threads", "2"});
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  const Json report = Json::parse(r.out);
-  EXPECT_EQ(report["mismatch"], corrupted.size());
-  ASSERT_EQ(report["mismatches"].size(), 20u);
-  EXPECT_EQ(report["mismatches_listed"], 20);
-  for (std::size_t i = 0; i < 20; ++i) {
-    const Json& m = report["mismatches"][i];
-    EXPECT_EQ(m["k"], corrupted[i]);
-    EXPECT_EQ(m["line"], corrupted[i] + 2);
-    EXPECT_EQ(m["field"], "u");
-    EXPECT_EQ(m["tolerance_kind"], "absolute");
-    EXPECT_FALSE(m["tolerance_basis"].get<std::string>().empty());
-    // external = reference (1 + 2^-20) up to the rounding of both: a relative gap of ~2^-20.
-    const double ext = reference::parse_scalar<double>(m["external"].get<std::string>(), "external");
-    const double ref = reference::parse_scalar<double>(m["reference"].get<std::string>(), "reference");
-    EXPECT_NEAR(ext / ref - 1, std::ldexp(1.0, -20), 1e-12) << m.dump();
-  }
-  EXPECT_EQ(report["first_mismatch"], report["mismatches"][0]);
-  // The same verdict whatever the thread count.
-  const auto one = test::run_imsmc({"check", "--spec", spec, "--trace", trace, "--threads", "1"});
-  EXPECT_EQ(Json::parse(one.out), report);
-  // JUnit: one failing testcase per listed mismatch plus the failing summary.
-  const std::string xml = test::read_text(junit);
-  EXPECT_EQ(xml.rfind("<?xml", 0), 0u);
-  EXPECT_NE(xml.find("tests=\"21\" failures=\"21\""), std::string::npos) << xml.substr(0, 400);
-  EXPECT_NE(xml.find("name=\"summary\""), std::string::npos);
 }
 
 TEST(Check, ReadsTheTraceFromStdinAndWritesWellFormedJunit) {

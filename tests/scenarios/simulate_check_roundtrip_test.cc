@@ -53,8 +53,6 @@ void round_trip(const std::string& dir, const std::string& label, const std::str
 
 bool has_controller(const std::string& name) { return name != "paper2-open-loop"; }
 
-double number(const json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
-
 #ifndef IMSMC_ROUNDTRIP_FULL_LENGTH
 // Every built-in scenario with a controller, shortened by a scenario file (paper 1: 0.5 s =
 // 50 samples of 10 ms; paper 2: 0.5 s = 500 samples of 1 ms) so that the default run stays fast.
@@ -70,6 +68,8 @@ TEST(SimulateCheckRoundTrip, EveryScenarioWithAControllerReplaysUnderCheck) {
   fs::remove_all(dir);
 }
 #else
+double number(const json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
+
 // The built-in scenarios at their full length (label slow).
 TEST(SimulateCheckRoundTripSlow, FullLengthScenariosReplayUnderCheck) {
   const std::string dir = make_temp_dir("sim-check-full");
