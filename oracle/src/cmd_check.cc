@@ -1,6 +1,6 @@
 // `imsmc check --spec SPEC --trace TRACE.csv|- [--scalar double|float] [--report FILE] [--junit FILE]
 // [--threads N]`:
-// back-to-back check of an external controller from a recorded trace (issue 7, item 4).
+// back-to-back check of an external controller from a recorded trace (docs/cli.md).
 //
 // Each row holds the inputs the external controller saw and the outputs it produced, in the
 // declared scalar. The reference recomputes every output at those exact inputs. Tolerances assume

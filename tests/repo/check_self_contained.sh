@@ -25,17 +25,9 @@ self=tests/repo/check_self_contained.sh
 # remaining hits are still printed (as "exempt"), but do not fail the test. Empty this list
 # once they are swept; do not add to it.
 temporary_exempt=(
-  oracle/src/cmd_check.cc
-  oracle/src/check_paper2.cc
-  oracle/include/imsmc/oracle/check_paper2.hpp
-  oracle/src/trace_csv.cc
-  oracle/include/imsmc/oracle/trace_csv.hpp
   oracle/src/cmd_diff.cc
   oracle/src/diff.cc
   oracle/include/imsmc/oracle/diff.hpp
-  oracle/src/cmd_prove.cc
-  proofs/src/certificate_json.cc
-  proofs/include/imsmc/proofs/certificate_json.hpp
   docs/cli.md
 )
 
