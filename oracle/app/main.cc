@@ -74,14 +74,18 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--report", check.report_path, "Write the report (JSON) to this file");
 
   DiffOptions diff;
+  // Numbers are taken as text and validated by run_diff (exit 2, one line): CLI11 would clamp
+  // an out-of-range --cases to 2^64 - 1 and print the usage with the error.
   auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
-  diff_cmd->add_option("--law", diff.law, "Law or core to compare (or all)")->capture_default_str();
-  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core")->check(CLI::NonNegativeNumber)->capture_default_str();
-  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator")->check(CLI::NonNegativeNumber)->capture_default_str();
-  diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign")->capture_default_str();
+  diff_cmd->add_option("--law", diff.law, "Law or core to compare, or all (default all)");
+  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core, 1 to 10^12 (default 10000)");
+  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator (default 1)");
+  diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign (default 0/1)");
   diff_cmd->add_option("--out", diff.out_path, "Summary file (JSON)");
   diff_cmd->add_option("--merge", diff.merge, "Merge shard summaries instead of running");
-  diff_cmd->add_option("--threads", diff.threads, "Worker threads (0: all cores)");
+  diff_cmd->add_flag("--allow-partial", diff.allow_partial,
+                     "With --merge: merge an incomplete shard set (marked partial, missing_shards listed)");
+  diff_cmd->add_option("--threads", diff.threads, "Worker threads, 0 to 1024 (default 0: all cores)");
 
   ProveOptions prove;
   auto* prove_cmd = app.add_subcommand("prove", "Exact-rational certificate for a deployed design");

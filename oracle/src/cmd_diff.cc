@@ -1,7 +1,12 @@
 // `imsmc diff`: differential campaign of production against reference, or --merge of shards.
+// Every option and the output location are checked before any work, so a typo costs nothing.
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "imsmc/oracle/commands.hpp"
@@ -10,30 +15,89 @@
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uint64_t kMaxThreads = 1024;
+
+// `text` (empty: `fallback`) as an integer in [lo, hi]; `range` says which in the message.
+std::uint64_t bounded_option(const std::string& text, const char* field, std::uint64_t fallback, std::uint64_t lo,
+                             std::uint64_t hi, const std::string& range) {
+  if (text.empty()) return fallback;
+  const auto v = parse_decimal(text);
+  if (!v || *v < lo || *v > hi) throw InputError("out_of_range", field, "expected " + range + ", got " + quote_input(text));
+  return *v;
+}
+
+// The summary is written atomically at the end (a sibling temporary, renamed): make sure now,
+// with a probe file in the same directory, that this will be possible.
+void check_output_location(const std::string& path) {
+  const fs::path out(path);
+  std::error_code ec;
+  if (out.filename().empty() || fs::is_directory(out, ec)) {
+    throw InputError("io_error", path, "names a directory; --out takes a file name");
+  }
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw InputError("io_error", path, "directory " + dir.string() + " does not exist");
+  const fs::path probe = dir / ("." + out.filename().string() + ".probe-" + std::to_string(getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) {
+    throw InputError("io_error", path, "cannot create files in " + dir.string() + ": " + std::strerror(errno));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+CampaignSummary merge_files(const DiffOptions& options) {
+  const std::pair<const char*, const std::string*> run_only[] = {{"--law", &options.law},
+                                                                   {"--cases", &options.cases},
+                                                                   {"--seed", &options.seed},
+                                                                   {"--shard", &options.shard},
+                                                                   {"--threads", &options.threads}};
+  for (const auto& [field, value] : run_only) {
+    if (!value->empty()) throw InputError("usage", field, "applies to a campaign run, not to --merge (the shards record it)");
+  }
+  std::vector<CampaignSummary> parts;
+  for (const std::string& path : options.merge) parts.push_back(CampaignSummary::from_json(read_summary_file(path), path));
+  CampaignSummary merged = merge_summaries(parts, options.merge, options.allow_partial);
+  if (merged.partial()) {
+    std::cerr << "imsmc diff: partial merge: " << merged.missing_shards.size() << " of "
+              << merged.shards.front().count << " shards missing (listed in missing_shards)" << std::endl;
+  }
+  return merged;
+}
+
+CampaignSummary run_shard(const DiffOptions& options) {
+  if (options.allow_partial) throw InputError("usage", "--allow-partial", "applies only to --merge");
+  const std::uint64_t cases = bounded_option(options.cases, "--cases", 10000, 1, kMaxDiffCases,
+                                             "a number of cases per core from 1 to 10^12 (1000000000000)");
+  const std::uint64_t seed = bounded_option(options.seed, "--seed", 1, 0, UINT64_MAX, "an integer from 0 to 2^64 - 1");
+  const unsigned threads = static_cast<unsigned>(
+      bounded_option(options.threads, "--threads", 0, 0, kMaxThreads, "0 (all cores) to 1024 worker threads"));
+  const Shard shard = parse_shard(options.shard.empty() ? "0/1" : options.shard);
+  const std::string law = options.law.empty() ? "all" : options.law;
+  const auto bindings = make_bindings();
+  (void)select_bindings(bindings, law);  // an unknown law is refused before the banner
+  if (!options.out_path.empty()) check_output_location(options.out_path);
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto progress = [tty](std::uint64_t done, std::uint64_t total) {
+    if (!tty) return;
+    std::fprintf(stderr, "\rimsmc diff: %llu / %llu cases", static_cast<unsigned long long>(done),
+                 static_cast<unsigned long long>(total));
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+  std::cerr << "imsmc diff: law " << law << ", seed " << seed << ", " << cases << " cases per core, shard "
+            << shard.index << "/" << shard.count << std::endl;
+  return run_campaign(bindings, law, cases, seed, shard, threads, progress);
+}
+
+}  // namespace
 
 int run_diff(const DiffOptions& options) {
-  CampaignSummary summary;
-  if (!options.merge.empty()) {
-    std::vector<CampaignSummary> parts;
-    for (std::size_t i = 0; i < options.merge.size(); ++i) {
-      parts.push_back(CampaignSummary::from_json(read_json_file(options.merge[i]), options.merge[i]));
-    }
-    summary = merge_summaries(parts);
-  } else {
-    if (options.cases == 0) throw InputError("out_of_range", "--cases", "must be at least 1");
-    const Shard shard = parse_shard(options.shard);
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    auto progress = [tty](std::uint64_t done, std::uint64_t total) {
-      if (!tty) return;
-      std::fprintf(stderr, "\rimsmc diff: %llu / %llu cases", static_cast<unsigned long long>(done),
-                   static_cast<unsigned long long>(total));
-      if (done == total) std::fprintf(stderr, "\n");
-    };
-    std::cerr << "imsmc diff: seed " << options.seed << ", " << options.cases << " cases per core, shard "
-              << shard.index << "/" << shard.count << std::endl;
-    summary = run_campaign(make_bindings(), options.law, options.cases, options.seed, shard, options.threads,
-                           progress);
-  }
+  if (!options.merge.empty() && !options.out_path.empty()) check_output_location(options.out_path);
+  const CampaignSummary summary = options.merge.empty() ? run_shard(options) : merge_files(options);
   const std::string text = summary.to_json().dump(2) + "\n";
   if (!options.out_path.empty()) write_file_atomic(options.out_path, text);
   std::cout << text;

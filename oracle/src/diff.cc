@@ -1,11 +1,13 @@
-// Campaign driver: sharding, threads, deterministic accumulation, merging.
+// Campaign driver: sharding, threads, deterministic accumulation (summaries and merges: diff_summary.cc).
 #include "imsmc/oracle/diff.hpp"
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <mutex>
 #include <thread>
 
+#include "imsmc/oracle/commands.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {
@@ -46,6 +48,8 @@ void absorb(CoreSummary& s, std::uint64_t index, const SampleVerdict& v) {
   }
 }
 
+}  // namespace
+
 void absorb_summary(CoreSummary& into, const CoreSummary& from) {
   into.match += from.match;
   into.boundary += from.boundary;
@@ -65,8 +69,6 @@ void absorb_summary(CoreSummary& into, const CoreSummary& from) {
     into.worst_input = from.worst_input;
   }
 }
-
-}  // namespace
 
 std::uint64_t cases_for(std::uint64_t cases, std::uint64_t samples_per_case) {
   if (samples_per_case <= 1) return cases;
@@ -169,90 +171,30 @@ double CaseRng::uniform(double lo, double hi) {
 
 std::uint64_t CaseRng::below(std::uint64_t n) { return n == 0 ? 0 : next() % n; }
 
+std::optional<std::uint64_t> parse_decimal(std::string_view text) {
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::string quote_input(std::string_view text) {
+  return "\"" + std::string(text.substr(0, 40)) + (text.size() > 40 ? "...\"" : "\"");
+}
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  Shard s;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used = 0;
-    s.index = std::stoull(text.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("junk");
-    const std::string rest = text.substr(slash + 1);
-    s.count = std::stoull(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument("junk");
-  } catch (const std::exception&) {
-    throw InputError("out_of_range", "--shard", "expected I/N with integers, got \"" + text + "\"");
+  const auto index = parse_decimal(std::string_view(text).substr(0, slash));
+  const auto count = slash == std::string::npos ? std::nullopt : parse_decimal(std::string_view(text).substr(slash + 1));
+  if (!index || !count) throw InputError("out_of_range", "--shard", "expected I/N with integers, got " + quote_input(text));
+  if (*count == 0 || *index >= *count || *count > kMaxShards) {
+    throw InputError("out_of_range", "--shard", "expected 0 <= I < N <= 1000000, got " + quote_input(text));
   }
-  if (s.count == 0 || s.index >= s.count) {
-    throw InputError("out_of_range", "--shard", "expected 0 <= I < N, got \"" + text + "\"");
-  }
-  return s;
+  return Shard{*index, *count};
 }
 
-bool CampaignSummary::any_mismatch() const {
-  return std::any_of(results.begin(), results.end(), [](const CoreSummary& r) { return r.mismatch > 0; });
-}
-
-Json CampaignSummary::to_json() const {
-  Json shard_list = Json::array();
-  for (const Shard& s : shards) shard_list.push_back(std::to_string(s.index) + "/" + std::to_string(s.count));
-  Json out{{"cases", cases}, {"seed", seed}, {"shards", shard_list}, {"results", Json::array()}};
-  for (const CoreSummary& r : results) {
-    Json j{{"core", r.core},         {"scalar", r.scalar},
-           {"match", r.match},       {"boundary", r.boundary},
-           {"mismatch", r.mismatch}, {"max_error_ulps", r.max_error_ulps},
-           {"max_error_over_tolerance", r.max_error_ratio},
-           {"worst_input", r.worst_input}};
-    if (r.worst_index != UINT64_MAX) j["worst_case"] = r.worst_index;
-    if (r.mismatch > 0) j["first_mismatch"] = r.first_mismatch;
-    if (r.first_mismatch_index != UINT64_MAX) j["first_mismatch_case"] = r.first_mismatch_index;
-    j["cases_run"] = r.cases_run;
-    if (r.samples_per_case != 1) j["samples_per_case"] = r.samples_per_case;
-    if (!r.counts.empty()) j["counts"] = r.counts;
-    if (!r.maxima.empty()) j["maxima"] = r.maxima;
-    out["results"].push_back(std::move(j));
-  }
-  return out;
-}
-
-CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& field) {
-  CampaignSummary s;
-  try {
-    s.cases = j.at("cases").get<std::uint64_t>();
-    s.seed = j.at("seed").get<std::uint64_t>();
-    for (const Json& sh : j.at("shards")) s.shards.push_back(parse_shard(sh.get<std::string>()));
-    for (const Json& r : j.at("results")) {
-      CoreSummary c;
-      c.core = r.at("core").get<std::string>();
-      c.scalar = r.at("scalar").get<std::string>();
-      c.match = r.at("match").get<std::uint64_t>();
-      c.boundary = r.at("boundary").get<std::uint64_t>();
-      c.mismatch = r.at("mismatch").get<std::uint64_t>();
-      const Json& e = r.at("max_error_ulps");
-      c.max_error_ulps = e.is_string() ? std::stod(e.get<std::string>()) : e.get<double>();
-      c.max_error_ratio = r.value("max_error_over_tolerance", 0.0);
-      c.worst_input = r.value("worst_input", Json(nullptr));
-      c.worst_index = r.value("worst_case", UINT64_MAX);
-      c.first_mismatch = r.value("first_mismatch", Json(nullptr));
-      c.first_mismatch_index = r.value("first_mismatch_case", UINT64_MAX);
-      c.cases_run = r.at("cases_run").get<std::uint64_t>();
-      c.samples_per_case = r.value("samples_per_case", std::uint64_t{1});
-      c.counts = r.value("counts", std::map<std::string, std::uint64_t>{});
-      c.maxima = r.value("maxima", std::map<std::string, double>{});
-      s.results.push_back(std::move(c));
-    }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError("wrong_type", field, std::string("not a diff summary: ") + e.what());
-  }
-  return s;
-}
-
-CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
-                             const std::string& law, std::uint64_t cases, std::uint64_t seed,
-                             Shard shard, unsigned threads,
-                             const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+std::vector<const CoreBinding*> select_bindings(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
+                                                const std::string& law) {
   std::vector<const CoreBinding*> selected;
   for (const auto& b : bindings) {
     if (law == "all" || b->core() == law) selected.push_back(b.get());
@@ -264,16 +206,22 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
     }
     throw InputError("out_of_range", "--law", "unknown law or core \"" + law + "\" (known: all, " + names + ")");
   }
+  return selected;
+}
+
+CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
+                             const std::string& law, std::uint64_t cases, std::uint64_t seed,
+                             Shard shard, unsigned threads,
+                             const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  const std::vector<const CoreBinding*> selected = select_bindings(bindings, law);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   CampaignSummary summary;
+  summary.tool_version = tool_version();
+  summary.law = law;
   summary.cases = cases;
   summary.seed = seed;
   summary.shards = {shard};
-  // Case indices of this shard: shard.index, shard.index + count, ... below the binding's cases.
-  auto mine_of = [&](const CoreBinding* b) {
-    const std::uint64_t n = cases_for(cases, b->samples_per_case());
-    return n > shard.index ? (n - shard.index + shard.count - 1) / shard.count : 0;
-  };
+  auto mine_of = [&](const CoreBinding* b) { return shard_size(cases_for(cases, b->samples_per_case()), shard); };
   std::uint64_t total = 0;
   for (const CoreBinding* b : selected) total += mine_of(b);
   std::atomic<std::uint64_t> done{0};
@@ -310,49 +258,6 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
   }
   if (progress) progress(total, total);
   return summary;
-}
-
-CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts) {
-  if (parts.empty()) throw InputError("missing_field", "--merge", "nothing to merge");
-  CampaignSummary merged;
-  merged.cases = parts[0].cases;
-  merged.seed = parts[0].seed;
-  std::uint64_t count = parts[0].shards.empty() ? 1 : parts[0].shards[0].count;
-  std::vector<bool> seen(count, false);
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    const CampaignSummary& part = parts[p];
-    const std::string field = "--merge[" + std::to_string(p) + "]";
-    if (part.cases != merged.cases || part.seed != merged.seed) {
-      throw InputError("incompatible_summaries", field, "cases/seed differ from the first summary");
-    }
-    for (const Shard& s : part.shards) {
-      if (s.count != count) throw InputError("incompatible_summaries", field, "shard counts differ");
-      if (seen[s.index]) {
-        throw InputError("incompatible_summaries", field,
-                         "shard " + std::to_string(s.index) + "/" + std::to_string(count) + " appears twice");
-      }
-      seen[s.index] = true;
-      merged.shards.push_back(s);
-    }
-    for (const CoreSummary& r : part.results) {
-      auto it = std::find_if(merged.results.begin(), merged.results.end(), [&](const CoreSummary& m) {
-        return m.core == r.core && m.scalar == r.scalar;
-      });
-      if (it == merged.results.end()) {
-        CoreSummary fresh;
-        fresh.core = r.core;
-        fresh.scalar = r.scalar;
-        fresh.samples_per_case = r.samples_per_case;
-        merged.results.push_back(fresh);
-        it = merged.results.end() - 1;
-      }
-      absorb_summary(*it, r);
-      it->cases_run += r.cases_run;
-    }
-  }
-  std::sort(merged.shards.begin(), merged.shards.end(),
-            [](const Shard& a, const Shard& b) { return a.index < b.index; });
-  return merged;
 }
 
 }  // namespace imsmc::oracle

@@ -46,3 +46,4 @@ imsmc_add_test(NAME diff_closed_loop_tests SOURCES diff_closed_loop_test.cc LABE
 imsmc_add_test(NAME prove_tests SOURCES prove_test.cc LABELS proof)
 imsmc_add_test(NAME check_paper2_tests SOURCES check_paper2_test.cc LABELS differential)
 imsmc_add_test(NAME diff_closed_loop_paper2_tests SOURCES diff_closed_loop_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME diff_cli_tests SOURCES diff_cli_test.cc LABELS differential)

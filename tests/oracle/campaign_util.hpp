@@ -21,7 +21,7 @@ inline CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t ca
 }
 
 /// `shards` shard summaries, each round-tripped through JSON as jobs on other machines would
-/// hand them over, merge to exactly the unsharded summary.
+/// hand them over, merge to exactly the unsharded summary (all but the shard list).
 inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr<CoreBinding>()>& make,
                                              std::uint64_t cases, std::uint64_t seed, std::uint64_t shards = 3) {
   const Json whole = campaign(make(), cases, seed).to_json();
@@ -29,7 +29,12 @@ inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr
   for (std::uint64_t k = 0; k < shards; ++k) {
     parts.push_back(CampaignSummary::from_json(campaign(make(), cases, seed, Shard{k, shards}).to_json(), "p"));
   }
-  EXPECT_EQ(merge_summaries(parts).to_json()["results"], whole["results"]);
+  Json merged = merge_summaries(parts).to_json();
+  EXPECT_EQ(merged["shards"].size(), shards);
+  merged.erase("shards");
+  Json expected = whole;
+  expected.erase("shards");
+  EXPECT_EQ(merged.dump(), expected.dump());
 }
 
 }  // namespace imsmc::oracle::test

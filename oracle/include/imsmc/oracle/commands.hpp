@@ -47,14 +47,21 @@ struct CheckOptions {
 };
 int run_check(const CheckOptions& options);
 
+/// Most cases per core of one `imsmc diff` campaign (10^12: far beyond a day of one machine, so
+/// a typo is refused instead of running for ever; shard anything larger).
+inline constexpr std::uint64_t kMaxDiffCases = 1000000000000ULL;
+
+/// `imsmc diff` options as given on the command line (empty: not given, the default applies);
+/// run_diff validates them all before any work (exit 2).
 struct DiffOptions {
-  std::string law = "all";
-  std::uint64_t cases = 10000;
-  std::uint64_t seed = 1;
-  std::string shard = "0/1";  ///< I/N
+  std::string law;      ///< "all" (default) or a core name
+  std::string cases;    ///< 1..kMaxDiffCases, default 10000
+  std::string seed;     ///< 0..2^64-1, default 1
+  std::string shard;    ///< I/N, default 0/1
+  std::string threads;  ///< 0..1024, default 0: all hardware threads
   std::string out_path;
   std::vector<std::string> merge;  ///< --merge A.json B.json ...
-  unsigned threads = 0;            ///< 0: all hardware threads
+  bool allow_partial = false;      ///< --allow-partial: merge an incomplete shard set
 };
 int run_diff(const DiffOptions& options);
 

@@ -1,4 +1,4 @@
-// Differential campaigns (issue 7): generic drivers that do not know which law they run.
+// Differential campaigns: generic drivers that do not know which law they run.
 //
 // A CoreBinding generates the inputs of case i deterministically from (seed, core, i), runs the
 // production core and the reference at those exact inputs, and judges the sample:
@@ -9,7 +9,9 @@
 //   mismatch  anything else.
 // Shards take the case indices i with i % count == index, so shards are independent jobs and
 // their summaries merge to the unsharded result; threads split a shard the same way, and the
-// accumulation is order-independent, so results do not depend on the thread count.
+// accumulation is order-independent, so results do not depend on the thread count. A summary
+// records what identifies its campaign (tool version, law selection, cases, seed) and its
+// shards, so a merge can refuse shards that do not belong together (diff_summary.cc).
 #ifndef IMSMC_ORACLE_DIFF_HPP
 #define IMSMC_ORACLE_DIFF_HPP
 
@@ -18,7 +20,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imsmc/oracle/json_io.hpp"
@@ -130,7 +134,15 @@ struct Shard {
   std::uint64_t index = 0;
   std::uint64_t count = 1;
 };
-/// Parses "I/N" with 0 <= I < N. @throws InputError("out_of_range", "--shard", ...)
+/// The value of a decimal integer spelt with digits only (no sign, blank or suffix), or nullopt
+/// when `text` is not one or does not fit 64 bits.
+std::optional<std::uint64_t> parse_decimal(std::string_view text);
+/// `text` in quotes for a message, cut after 40 characters.
+std::string quote_input(std::string_view text);
+
+/// Most shards of one campaign (a merge lists the missing ones; batch schedulers cap job arrays lower).
+inline constexpr std::uint64_t kMaxShards = 1000000;
+/// Parses "I/N" with 0 <= I < N <= kMaxShards. @throws InputError("out_of_range", "--shard", ...)
 Shard parse_shard(const std::string& text);
 
 /// Per-binding counts of a (sharded) campaign.
@@ -149,14 +161,37 @@ struct CoreSummary {
   std::map<std::string, double> maxima;         ///< maximised SampleVerdict::maxima
 };
 
+/// The value of the summary's "format" member: marks a file as a diff summary.
+inline constexpr const char* kSummaryFormat = "imsmc diff summary";
+
 struct CampaignSummary {
+  std::string tool_version;  ///< tool_version() of the run (merges require equal versions)
+  std::string law = "all";   ///< the law selection (--law) that chose the bindings
   std::uint64_t cases = 0, seed = 0;
   std::vector<Shard> shards;  ///< shards covered (one after a run, several after a merge)
+  std::vector<std::uint64_t> missing_shards;  ///< shard indices a partial merge lacks
   std::vector<CoreSummary> results;
+  bool partial() const { return !missing_shards.empty(); }
   bool any_mismatch() const;
+  /// Everything but "shards" (and "partial"/"missing_shards") is the same for a run and for the
+  /// merge of all its shards, byte for byte once dumped.
   Json to_json() const;
-  static CampaignSummary from_json(const Json& j, const std::string& field);
+  /// Reads a summary written by to_json(), also from a DOM of parse_json_exact (numbers given
+  /// as strings holding their lexeme). `source` (a file name) prefixes every message.
+  /// @throws InputError naming `source` and the member ("results[2].match") when a member is
+  ///         missing, unknown, of the wrong type, or the counts do not add up.
+  static CampaignSummary from_json(const Json& j, const std::string& source);
 };
+
+/// Reads a summary file. Floats are kept as doubles (they were doubles when written, and the
+/// writer's shortest round-trip form reads back to the same double), so the opaque sample
+/// details re-dump byte for byte. @throws InputError("io_error"|"invalid_json"|"duplicate_key", path, ...)
+Json read_summary_file(const std::string& path);
+
+/// The bindings `law` selects ("all" or a core name), in their fixed order.
+/// @throws InputError("out_of_range", "--law", ...) listing the known names when none matches.
+std::vector<const CoreBinding*> select_bindings(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
+                                                const std::string& law);
 
 /// Runs `cases` cases of each selected binding (law "all" or a core name) on this shard with
 /// `threads` workers (0: hardware concurrency). `progress` (may be empty) gets (done, total).
@@ -165,9 +200,23 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
                              Shard shard, unsigned threads,
                              const std::function<void(std::uint64_t, std::uint64_t)>& progress);
 
-/// Combines shard summaries of one campaign (same cases and seed, disjoint shards).
-/// @throws InputError when they do not belong together.
-CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts);
+/// Combines the summaries of one campaign's shards. They must agree on tool version, law
+/// selection, cases, seed, shard count and bindings, and be disjoint; `names[i]` (default
+/// "--merge[i]") names part i in messages. A shard set that is not complete is an error unless
+/// `allow_partial`, when the result lists `missing_shards`.
+/// @throws InputError("incompatible_summaries"|"duplicate_shard"|"incomplete_shards", name, ...)
+CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts, const std::vector<std::string>& names = {},
+                                bool allow_partial = false);
+
+/// Case indices of `shard` below `n`: shard.index, shard.index + count, ...
+constexpr std::uint64_t shard_size(std::uint64_t n, Shard shard) {
+  return n > shard.index ? (n - shard.index - 1) / shard.count + 1 : 0;
+}
+
+/// Adds the samples of `from` to `into` (same binding, disjoint case indices): counts summed,
+/// maxima maximised, the worst sample the larger error (ties: lower index), the first mismatch
+/// the lower index. Order-independent, so any grouping of the cases gives the same summary.
+void absorb_summary(CoreSummary& into, const CoreSummary& from);
 
 /// A 64-bit generator seeded from (seed, core name, case index): splitmix64 over a hash, so a
 /// case is reproducible on its own (`imsmc diff --cases 1 ...` replays nothing else).
