@@ -59,6 +59,7 @@ class SummaryReader {
   // An unsigned integer: a JSON integer >= 0, or a string of decimal digits (exact parser).
   std::uint64_t read_unsigned(const Json& j, const std::string& path) const {
     if (j.is_number_unsigned()) return j.get<std::uint64_t>();
+    if (j.is_number_integer() && j.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(j.get<std::int64_t>());
     if (j.is_string()) {
       const std::string& t = j.get_ref<const std::string&>();
       std::uint64_t v = 0;
