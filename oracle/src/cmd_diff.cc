@@ -1,12 +1,8 @@
 // `imsmc diff`: differential campaign of production against reference, or --merge of shards.
 // Every option and the output location are checked before any work, so a typo costs nothing.
-#include <fcntl.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <iostream>
 
 #include "imsmc/oracle/commands.hpp"
@@ -17,8 +13,6 @@
 namespace imsmc::oracle {
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr std::uint64_t kMaxThreads = 1024;
 
 // `text` (empty: `fallback`) as an integer in [lo, hi]; `range` says which in the message.
@@ -28,25 +22,6 @@ std::uint64_t bounded_option(const std::string& text, const char* field, std::ui
   const auto v = parse_decimal(text);
   if (!v || *v < lo || *v > hi) throw InputError("out_of_range", field, "expected " + range + ", got " + quote_input(text));
   return *v;
-}
-
-// The summary is written atomically at the end (a sibling temporary, renamed): make sure now,
-// with a probe file in the same directory, that this will be possible.
-void check_output_location(const std::string& path) {
-  const fs::path out(path);
-  std::error_code ec;
-  if (out.filename().empty() || fs::is_directory(out, ec)) {
-    throw InputError("io_error", path, "names a directory; --out takes a file name");
-  }
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec)) throw InputError("io_error", path, "directory " + dir.string() + " does not exist");
-  const fs::path probe = dir / ("." + out.filename().string() + ".probe-" + std::to_string(getpid()));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0) {
-    throw InputError("io_error", path, "cannot create files in " + dir.string() + ": " + std::strerror(errno));
-  }
-  ::close(fd);
-  ::unlink(probe.c_str());
 }
 
 CampaignSummary merge_files(const DiffOptions& options) {
@@ -79,7 +54,7 @@ CampaignSummary run_shard(const DiffOptions& options) {
   const std::string law = options.law.empty() ? "all" : options.law;
   const auto bindings = make_bindings();
   (void)select_bindings(bindings, law);  // an unknown law is refused before the banner
-  if (!options.out_path.empty()) check_output_location(options.out_path);
+  if (!options.out_path.empty()) resolve_output_file(options.out_path, "--out");
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   auto progress = [tty](std::uint64_t done, std::uint64_t total) {
@@ -96,7 +71,7 @@ CampaignSummary run_shard(const DiffOptions& options) {
 }  // namespace
 
 int run_diff(const DiffOptions& options) {
-  if (!options.merge.empty() && !options.out_path.empty()) check_output_location(options.out_path);
+  if (!options.merge.empty() && !options.out_path.empty()) resolve_output_file(options.out_path, "--out");
   const CampaignSummary summary = options.merge.empty() ? run_shard(options) : merge_files(options);
   const std::string text = summary.to_json().dump(2) + "\n";
   if (!options.out_path.empty()) write_file_atomic(options.out_path, text);

@@ -237,7 +237,7 @@ TEST_F(DiffCli, OutputIntoAMissingDirectoryIsRefusedBeforeAnyWork) {
   const CommandResult m = merge({shard(0), shard(1), shard(2), shard(3), "--out", missing + "/merged.json"});
   expect_one_line_error(m, "does not exist");
   EXPECT_FALSE(fs::exists(missing));
-  expect_one_line_error(run_imsmc({"diff", "--cases", "1000000000", "--out", dir_}), "names a directory");
+  expect_one_line_error(run_imsmc({"diff", "--cases", "1000000000", "--out", dir_}), "exists and is a directory");
 }
 
 TEST_F(DiffCli, UnknownLawIsOneStderrLine) {

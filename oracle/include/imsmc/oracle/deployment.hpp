@@ -1,4 +1,4 @@
-// Deployment gains (issue 6, item 4): the coefficients a production core runs on, computed by the
+// Deployment gains: the coefficients a production core runs on, computed by the
 // reference at working precision and rounded once, to nearest, to float or double. The records
 // are what `imsmc design --emit-gains/--emit-header` writes and what the oracle's differential
 // campaigns and the proofs run on, so every layer judges the very coefficients firmware embeds.
@@ -50,6 +50,11 @@ Json gains_json(const std::vector<GainsRecord>& records, const std::string& scal
 ///         identifier sequence separated by "::" (or a reserved one: leading "__" or "_[A-Z]").
 std::string gains_header(const std::vector<GainsRecord>& records, const std::string& scalar,
                          const std::string& spec_sha256, const std::string& ns = "imsmc_generated");
+
+/// The identifiers of a C++ namespace name ("fw::gains" -> {"fw", "gains"}).
+/// @throws InputError("invalid_value", "--header-namespace", ...) for anything that cannot
+///         name a namespace: not identifiers separated by "::", reserved ("__", "_X"), a keyword.
+std::vector<std::string> header_namespace_parts(const std::string& ns);
 
 /// Rounded production Gains from a record (each value rounded once to F).
 template <typename F, std::size_t N>
