@@ -24,12 +24,7 @@ self=tests/repo/check_self_contained.sh
 # TEMPORARY exemptions: files being rewritten elsewhere at the time this guard was added. Their
 # remaining hits are still printed (as "exempt"), but do not fail the test. Empty this list
 # once they are swept; do not add to it.
-temporary_exempt=(
-  oracle/src/cmd_diff.cc
-  oracle/src/diff.cc
-  oracle/include/imsmc/oracle/diff.hpp
-  docs/cli.md
-)
+temporary_exempt=()
 
 is_temporarily_exempt() {
   local f=$1 pattern
