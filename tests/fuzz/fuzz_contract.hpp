@@ -1,0 +1,64 @@
+// The contract every fuzz harness checks: a parser either succeeds or throws imsmc::InputError,
+// and whatever reaches the user (the result, or the {"error": ...} object built from the
+// InputError) can be dumped as JSON. Anything else is a finding: the harness prints what
+// happened and aborts, which libFuzzer records as a crash and the replay test as a failure.
+#ifndef IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP
+#define IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "imsmc/oracle/contract.hpp"
+#include "imsmc/reference/errors.hpp"
+
+namespace imsmc::fuzz {
+
+/// Prints the finding and aborts (never returns).
+[[noreturn]] inline void report_finding(const char* target, const std::string& what) {
+  std::fprintf(stderr, "imsmc fuzz finding [%s]: %s\n", target, what.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+/// Dumps `j` as the CLI would (strict UTF-8); a throw is a finding.
+inline void require_dumpable(const char* target, const oracle::Json& j, const char* what) {
+  try {
+    (void)j.dump();
+  } catch (const std::exception& e) {
+    report_finding(target, std::string(what) + " cannot be dumped as JSON: " + e.what());
+  }
+}
+
+/// The CLI's answer to an InputError is its error object on stdout: it must dump.
+inline void require_reportable(const char* target, const InputError& e) {
+  require_dumpable(target, oracle::error_object(e.code(), e.field(), e.message()), "the error object");
+}
+
+/// Runs `parse`; returns true when it succeeded, false on an InputError (whose error object must
+/// dump). Any other exception is a finding. `numerical_ok` also accepts a NumericalError (exit 3
+/// is the contract's answer to a numerical method that fails on valid input).
+template <typename F>
+bool expect_success_or_input_error(const char* target, F&& parse, bool numerical_ok = false) {
+  try {
+    parse();
+    return true;
+  } catch (const InputError& e) {
+    require_reportable(target, e);
+    return false;
+  } catch (const NumericalError& e) {
+    if (numerical_ok) return false;
+    report_finding(target, std::string("NumericalError escaped a parser: ") + e.what());
+  } catch (const std::exception& e) {
+    report_finding(target, std::string("exception other than InputError: ") + e.what());
+  } catch (...) {
+    report_finding(target, "non-standard exception");
+  }
+}
+
+}  // namespace imsmc::fuzz
+
+#endif  // IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP

@@ -1,0 +1,56 @@
+// Fuzz target `trace`: the bytes of a CSV trace as `imsmc check` reads them —
+// read_trace_csv (header, rows, cells), then every cell as a float and as a double.
+// read_trace_csv takes a path, so each input is written to one temporary file per process.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "fuzz_contract.hpp"
+#include "imsmc/oracle/trace_csv.hpp"
+
+namespace {
+
+constexpr const char* kTarget = "trace";
+
+const std::string& scratch_path() {
+  static const std::string path = [] {
+    const char* dir = std::getenv("TMPDIR");
+    std::string pattern = std::string(dir != nullptr ? dir : "/tmp") + "/imsmc-fuzz-trace-XXXXXX";
+    const int fd = mkstemp(pattern.data());
+    if (fd < 0) imsmc::fuzz::report_finding(kTarget, "harness: cannot create a temporary file");
+    close(fd);
+    std::atexit([] { std::remove(scratch_path().c_str()); });
+    return pattern;
+  }();
+  return path;
+}
+
+void write_scratch(const std::uint8_t* data, std::size_t size) {
+  std::FILE* f = std::fopen(scratch_path().c_str(), "wb");
+  if (f == nullptr || std::fwrite(data, 1, size, f) != size || std::fclose(f) != 0) {
+    imsmc::fuzz::report_finding(kTarget, "harness: cannot write the temporary file");
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  write_scratch(data, size);
+  imsmc::oracle::Trace trace;
+  const bool read = imsmc::fuzz::expect_success_or_input_error(
+      kTarget, [&] { trace = imsmc::oracle::read_trace_csv(scratch_path(), {"k"}); });
+  if (!read) return 0;
+  for (std::size_t r = 0; r < trace.rows.size(); ++r) {
+    for (std::size_t c = 0; c < trace.columns.size(); ++c) {
+      imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+        (void)imsmc::oracle::trace_value<float>(trace, r, c);
+        (void)imsmc::oracle::trace_value<double>(trace, r, c);
+      });
+    }
+  }
+  return 0;
+}
