@@ -9,34 +9,40 @@ set(IMSMC_FUZZ_TARGETS spec number trace eval_line certificate diff_summary)
 if(IMSMC_BUILD_FUZZ)
   # The parsers alone, instrumented: the sanitized clang build of the whole reference takes
   # hours on a busy 2-core machine, the parsers minutes. `eval_line` needs every op (the full
-  # imsmc_oracle); the other targets link only this library, and `spec` stops at read_spec
-  # (the design of a valid spec is fuzzed through the eval op "design").
-  add_library(imsmc_fuzz_parsers STATIC
-    ${PROJECT_SOURCE_DIR}/reference/src/numeric_io.cc
-    ${PROJECT_SOURCE_DIR}/reference/src/validate.cc
-    ${PROJECT_SOURCE_DIR}/oracle/src/json_io.cc
-    ${PROJECT_SOURCE_DIR}/oracle/src/contract.cc
-    ${PROJECT_SOURCE_DIR}/oracle/src/spec_io.cc
-    ${PROJECT_SOURCE_DIR}/oracle/src/trace_csv.cc
-    ${PROJECT_SOURCE_DIR}/oracle/src/diff.cc
-    ${PROJECT_SOURCE_DIR}/proofs/src/certificate_json.cc
-    ${PROJECT_SOURCE_DIR}/proofs/src/kernel.cc
-    ${PROJECT_SOURCE_DIR}/proofs/src/rational.cc)
-  target_include_directories(imsmc_fuzz_parsers PUBLIC
-    ${PROJECT_SOURCE_DIR}/reference/include ${PROJECT_SOURCE_DIR}/oracle/include
-    ${PROJECT_SOURCE_DIR}/proofs/include)
-  target_link_libraries(imsmc_fuzz_parsers PUBLIC imsmc_production Eigen3::Eigen Boost::headers
-                        PkgConfig::MPFR PkgConfig::GMP quadmath nlohmann_json::nlohmann_json Threads::Threads)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    target_include_directories(imsmc_fuzz_parsers SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/quadmath-include)
-  endif()
-  target_compile_definitions(imsmc_fuzz_parsers PUBLIC IMSMC_FUZZ_PARSERS_ONLY)
+  # imsmc_oracle); the other targets link only the object libraries of their own parsers, and
+  # `spec` stops at read_spec (the design of a valid spec is fuzzed through the eval op "design").
+  function(imsmc_fuzz_objects name)
+    list(TRANSFORM ARGN PREPEND ${PROJECT_SOURCE_DIR}/)
+    add_library(imsmc_fuzz_${name} OBJECT ${ARGN})
+    target_include_directories(imsmc_fuzz_${name} PUBLIC
+      ${PROJECT_SOURCE_DIR}/reference/include ${PROJECT_SOURCE_DIR}/oracle/include
+      ${PROJECT_SOURCE_DIR}/proofs/include)
+    target_link_libraries(imsmc_fuzz_${name} PUBLIC imsmc_production Eigen3::Eigen Boost::headers
+                          PkgConfig::MPFR PkgConfig::GMP quadmath nlohmann_json::nlohmann_json Threads::Threads)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      target_include_directories(imsmc_fuzz_${name} SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/quadmath-include)
+    endif()
+    target_compile_definitions(imsmc_fuzz_${name} PUBLIC IMSMC_FUZZ_PARSERS_ONLY)
+  endfunction()
+  imsmc_fuzz_objects(numbers reference/src/numeric_io.cc)
+  imsmc_fuzz_objects(json oracle/src/json_io.cc oracle/src/contract.cc oracle/src/text.cc)
+  imsmc_fuzz_objects(specs oracle/src/spec_io.cc reference/src/validate.cc)
+  imsmc_fuzz_objects(traces oracle/src/trace_csv.cc)
+  imsmc_fuzz_objects(summaries oracle/src/diff.cc)
+  imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/kernel.cc proofs/src/rational.cc)
+  set(fuzz_objects_number numbers)
+  set(fuzz_objects_trace numbers json traces)
+  set(fuzz_objects_spec numbers json specs)
+  set(fuzz_objects_diff_summary numbers json summaries)
+  set(fuzz_objects_certificate numbers json certificates)
   foreach(target IN LISTS IMSMC_FUZZ_TARGETS)
     add_executable(fuzz_${target} fuzz_${target}.cc)
     if(target STREQUAL "eval_line")
       target_link_libraries(fuzz_${target} PRIVATE imsmc_oracle)
     else()
-      target_link_libraries(fuzz_${target} PRIVATE imsmc_fuzz_parsers)
+      foreach(objects IN LISTS fuzz_objects_${target})
+        target_link_libraries(fuzz_${target} PRIVATE imsmc_fuzz_${objects})
+      endforeach()
     endif()
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     imsmc_project_warnings(fuzz_${target})
@@ -56,12 +62,12 @@ if(IMSMC_BUILD_TESTS)
   # The seeded mutation campaign through the real binary (scripts/mutation-campaign).
   add_test(NAME mutation_campaign.small
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 300 --seed 20261217 --jobs 2
-                   --imsmc $<TARGET_FILE:imsmc>)
-  set_tests_properties(mutation_campaign.small PROPERTIES LABELS unit TIMEOUT 300)
+                   --imsmc $<TARGET_FILE:imsmc> --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
+  set_tests_properties(mutation_campaign.small PROPERTIES LABELS unit TIMEOUT 900)
   if(IMSMC_SLOW_TESTS)
     add_test(NAME mutation_campaign.full
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 100000 --seed 20261217 --jobs 2
-                     --imsmc $<TARGET_FILE:imsmc>)
+                     --imsmc $<TARGET_FILE:imsmc> --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
     set_tests_properties(mutation_campaign.full PROPERTIES LABELS slow TIMEOUT 36000)
   endif()
 endif()

@@ -1,7 +1,8 @@
 // The contract every fuzz harness checks: a parser either succeeds or throws imsmc::InputError,
-// and whatever reaches the user (the result, or the {"error": ...} object built from the
-// InputError) can be dumped as JSON. Anything else is a finding: the harness prints what
-// happened and aborts, which libFuzzer records as a crash and the replay test as a failure.
+// whatever reaches the user (the result, or the {"error": ...} object built from the
+// InputError) can be dumped as JSON, and error messages carry no library exception text.
+// Anything else is a finding: the harness prints what happened and aborts, which libFuzzer
+// records as a crash and the replay test as a failure.
 #ifndef IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP
 #define IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP
 
@@ -33,9 +34,13 @@ inline void require_dumpable(const char* target, const oracle::Json& j, const ch
   }
 }
 
-/// The CLI's answer to an InputError is its error object on stdout: it must dump.
+/// The CLI's answer to an InputError is its error object on stdout: it must dump, and speak in
+/// the user's terms (no nlohmann exception text such as "[json.exception.type_error.302]").
 inline void require_reportable(const char* target, const InputError& e) {
   require_dumpable(target, oracle::error_object(e.code(), e.field(), e.message()), "the error object");
+  if (e.message().find("[json.exception.") != std::string::npos) {
+    report_finding(target, "library exception text in the error message: " + e.code() + " " + e.message());
+  }
 }
 
 /// Runs `parse`; returns true when it succeeded, false on an InputError (whose error object must
