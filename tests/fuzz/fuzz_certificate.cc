@@ -16,6 +16,7 @@ constexpr const char* kTarget = "certificate";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
   const std::string text(reinterpret_cast<const char*>(data), size);
   imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
     const auto report = imsmc::proofs::recheck_certificate(imsmc::oracle::parse_json_exact(text));

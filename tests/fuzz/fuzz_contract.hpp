@@ -12,11 +12,22 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <string_view>
 
 #include "imsmc/oracle/contract.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::fuzz {
+
+/// The input under test (set by each harness): messages may quote it, so text found in the
+/// input is not held against a message.
+inline std::string_view& current_input() {
+  static std::string_view input;
+  return input;
+}
+inline void set_current_input(const std::uint8_t* data, std::size_t size) {
+  current_input() = std::string_view(reinterpret_cast<const char*>(data), size);
+}
 
 /// Prints the finding and aborts (never returns).
 [[noreturn]] inline void report_finding(const char* target, const std::string& what) {
@@ -38,7 +49,9 @@ inline void require_dumpable(const char* target, const oracle::Json& j, const ch
 /// the user's terms (no nlohmann exception text such as "[json.exception.type_error.302]").
 inline void require_reportable(const char* target, const InputError& e) {
   require_dumpable(target, oracle::error_object(e.code(), e.field(), e.message()), "the error object");
-  if (e.message().find("[json.exception.") != std::string::npos) {
+  constexpr std::string_view kLibraryText = "json.exception.";
+  if (e.message().find(kLibraryText) != std::string::npos &&
+      current_input().find(kLibraryText) == std::string_view::npos) {
     report_finding(target, "library exception text in the error message: " + e.code() + " " + e.message());
   }
 }

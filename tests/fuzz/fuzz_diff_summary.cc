@@ -15,6 +15,7 @@ constexpr const char* kTarget = "diff_summary";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
   const std::string text(reinterpret_cast<const char*>(data), size);
   imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
     const auto summary =

@@ -47,6 +47,7 @@ void parse_as(std::string_view text, bool is_literal, const char* scalar) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
   static const ref::ScopedDigits digits(imsmc::oracle::kDefaultDigits);
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   bool is_literal = false;

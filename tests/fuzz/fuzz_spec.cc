@@ -22,6 +22,7 @@ constexpr const char* kTarget = "spec";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
   // The CLI's default precision; set once, as `imsmc design` does before reading the spec.
   static const imsmc::reference::ScopedDigits digits(imsmc::oracle::kDefaultDigits);
   const std::string text(reinterpret_cast<const char*>(data), size);

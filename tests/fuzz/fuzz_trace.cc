@@ -39,6 +39,7 @@ void write_scratch(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
   write_scratch(data, size);
   imsmc::oracle::Trace trace;
   const bool read = imsmc::fuzz::expect_success_or_input_error(
