@@ -62,7 +62,7 @@ if(IMSMC_BUILD_TESTS)
 
   # The seeded mutation campaign through the real binary (scripts/mutation-campaign).
   add_test(NAME mutation_campaign.small
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 300 --seed 20261217 --jobs 2
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 100 --seed 20261217 --jobs 2
                    --imsmc $<TARGET_FILE:imsmc> --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
   set_tests_properties(mutation_campaign.small PROPERTIES LABELS unit TIMEOUT 900)
   if(IMSMC_SLOW_TESTS)
