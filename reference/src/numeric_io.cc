@@ -12,11 +12,13 @@
 namespace imsmc::reference {
 namespace {
 
-constexpr long kMaxDecimalExponent = 100000;
+// Decimal exponents up to +-5000 cover float128 with its subnormals (1e-4966); beyond, the exact
+// rational of 10^e costs time quadratic in e when it is rounded (1e-100000 took 1.7 s).
+constexpr long kMaxDecimalExponent = 5000;
 // Longest literal read [characters]: 1000 significant digits (the largest --digits) with sign,
 // point and exponent fit; the digit loop is quadratic, so this also bounds the reading time.
 constexpr std::size_t kMaxLiteralChars = 1200;
-constexpr long kMaxBinaryExponent = 400000;
+constexpr long kMaxBinaryExponent = 20000;  // float128 subnormals reach 2^-16494
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -156,7 +158,8 @@ std::optional<Rational> parse_exact(std::string_view s) {
       scale += e;
     }
     if (pos != s.size()) return std::nullopt;
-    if (scale > kMaxDecimalExponent || scale < -2 * kMaxDecimalExponent) return std::nullopt;
+    const long max_scale = kMaxDecimalExponent + static_cast<long>(kMaxLiteralChars);
+    if (scale > max_scale || scale < -max_scale) return std::nullopt;
     value = scale >= 0 ? Rational(mantissa * pow10(scale)) : Rational(mantissa, pow10(-scale));
   }
   return negative ? Rational(-value) : value;

@@ -60,7 +60,7 @@ template <typename T>
 T read_scalar(const Json& j, const std::string& field);
 
 /// The most rows, columns or vector entries a matrix or vector input may have.
-inline constexpr std::size_t kMaxMatrixDimension = 64;
+inline constexpr std::size_t kMaxMatrixDimension = 16;
 
 /// A matrix from an array of equal-length rows of scalars (at least 1 x 1, at most
 /// kMaxMatrixDimension each way; "bad_dimension" otherwise).
