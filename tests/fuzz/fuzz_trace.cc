@@ -1,6 +1,6 @@
-// Fuzz target `trace`: the bytes of a CSV trace as `imsmc check` reads them —
-// read_trace_csv (header, rows, cells), then every cell as a float and as a double.
-// read_trace_csv takes a path, so each input is written to one temporary file per process.
+// Fuzz target `trace`: the bytes of a CSV trace as `imsmc check` reads them — the streaming
+// TraceReader (header, rows, k, cells), then every cell as a float and as a double.
+// The reader takes a path, so each input is written to one temporary file per process.
 #include <unistd.h>
 
 #include <cstddef>
@@ -41,17 +41,18 @@ void write_scratch(const std::uint8_t* data, std::size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   imsmc::fuzz::set_current_input(data, size);
   write_scratch(data, size);
-  imsmc::oracle::Trace trace;
-  const bool read = imsmc::fuzz::expect_success_or_input_error(
-      kTarget, [&] { trace = imsmc::oracle::read_trace_csv(scratch_path(), {"k"}); });
-  if (!read) return 0;
-  for (std::size_t r = 0; r < trace.rows.size(); ++r) {
-    for (std::size_t c = 0; c < trace.columns.size(); ++c) {
-      imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
-        (void)imsmc::oracle::trace_value<float>(trace, r, c);
-        (void)imsmc::oracle::trace_value<double>(trace, r, c);
-      });
+  imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+    imsmc::oracle::TraceReader reader(scratch_path());
+    reader.require({"k"});
+    imsmc::oracle::TraceRow row;
+    while (reader.next(row)) {
+      for (std::size_t c = 0; c < reader.columns().size(); ++c) {
+        imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+          (void)imsmc::oracle::cell_value<float>(reader, row, c);
+          (void)imsmc::oracle::cell_value<double>(reader, row, c);
+        });
+      }
     }
-  }
+  });
   return 0;
 }
