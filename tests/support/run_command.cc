@@ -40,8 +40,14 @@ void write_text(const std::string& path, const std::string& text) {
 
 std::string read_text(const std::string& path) { return slurp(path); }
 
-CommandResult run_program(const std::string& exe, const std::vector<std::string>& args, const std::string& input) {
-  // Files instead of pipes: no deadlock on large outputs, no threads.
+namespace {
+
+// Runs `exe` with `args`, stdin from `input` (written to a file), stdout and stderr to files
+// (no pipes: no deadlock on large outputs, no threads); `while_running(pid)` runs between the
+// start and the wait.
+template <typename WhileRunning>
+CommandResult spawn_and_wait(const std::string& exe, const std::vector<std::string>& args, const std::string& input,
+                             WhileRunning while_running) {
   const std::string dir = make_temp_dir("run");
   const std::string in_path = dir + "/stdin", out_path = dir + "/stdout", err_path = dir + "/stderr";
   write_text(in_path, input);
@@ -59,6 +65,7 @@ CommandResult run_program(const std::string& exe, const std::vector<std::string>
   const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + exe);
+  while_running(pid);
   int status = 0;
   waitpid(pid, &status, 0);
   CommandResult result;
@@ -67,6 +74,12 @@ CommandResult run_program(const std::string& exe, const std::vector<std::string>
   result.err = slurp(err_path);
   std::filesystem::remove_all(dir);
   return result;
+}
+
+}  // namespace
+
+CommandResult run_program(const std::string& exe, const std::vector<std::string>& args, const std::string& input) {
+  return spawn_and_wait(exe, args, input, [](pid_t) {});
 }
 
 CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input) {
@@ -74,32 +87,10 @@ CommandResult run_imsmc(const std::vector<std::string>& args, const std::string&
 }
 
 CommandResult run_imsmc_interrupted(const std::vector<std::string>& args, int signal, double after_seconds) {
-  const std::string dir = make_temp_dir("run");
-  const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_storage{IMSMC_EXE};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, IMSMC_EXE, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " IMSMC_EXE);
-  usleep(static_cast<useconds_t>(after_seconds * 1e6));
-  kill(pid, signal);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  CommandResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = slurp(out_path);
-  result.err = slurp(err_path);
-  std::filesystem::remove_all(dir);
-  return result;
+  return spawn_and_wait(IMSMC_EXE, args, {}, [&](pid_t pid) {
+    usleep(static_cast<useconds_t>(after_seconds * 1e6));
+    kill(pid, signal);
+  });
 }
 
 }  // namespace imsmc::test
