@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,112 +97,146 @@ std::vector<std::string> diff_core_names() {
   return names;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  install_interrupt_cleanup();  // before any thread: workers inherit the blocked signals
-  CLI::App app{"imsmc: reference oracle, production cores and proofs for sliding-mode control of "
-               "induction motors.\nExit codes: 0 ok, 1 violation found, 2 invalid input or usage, "
-               "3 internal error."};
-  app.require_subcommand(1, 1);
-  app.fallthrough(false);
-  app.set_version_flag("--version", "imsmc " + tool_version());
-
+// The options of every subcommand, filled by CLI11 while parsing.
+struct CommandLine {
   DesignOptions design;
-  auto* design_cmd = app.add_subcommand("design", "Design record of one law from a spec (JSON)");
-  design_cmd->add_option("SPEC", design.spec_path, "Spec file (JSON)")->required();
-  add_digits_option(design_cmd, design.digits);
-  design_cmd->add_option("--emit-gains", design.emit_gains, "Write deployment Gains (JSON)");
-  design_cmd->add_option("--emit-header", design.emit_header, "Write deployment Gains (C++ header)");
-  design_cmd->add_option("--scalar", design.scalar, "Scalar of the emitted gains")
+  EvalOptions eval;
+  SimulateOptions simulate;
+  CheckOptions check;
+  DiffOptions diff;
+  ProveOptions prove;
+  EvidenceOptions evidence;
+  std::vector<std::string> help_topic;
+  CLI::App* design_cmd = nullptr;
+  CLI::App* evidence_cmd = nullptr;
+  CLI::Option* diff_law = nullptr;  ///< its help lists the cores, filled only when help is shown
+};
+
+CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
+  CLI::App* design_cmd = app.add_subcommand("design", "Design record of one law from a spec (JSON)");
+  design_cmd->add_option("SPEC", o.spec_path, "Spec file (JSON)")->required();
+  add_digits_option(design_cmd, o.digits);
+  design_cmd->add_option("--emit-gains", o.emit_gains, "Write deployment Gains (JSON)");
+  design_cmd->add_option("--emit-header", o.emit_header, "Write deployment Gains (C++ header)");
+  design_cmd->add_option("--scalar", o.scalar, "Scalar of the emitted gains")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
-  design_cmd->add_option("--header-namespace", design.header_namespace,
+  design_cmd->add_option("--header-namespace", o.header_namespace,
                          "C++ namespace of the emitted header (give each header its own to include several)")
       ->capture_default_str();
+  return design_cmd;
+}
 
-  EvalOptions eval;
-  auto* eval_cmd = app.add_subcommand("eval", "Evaluation service: JSON Lines requests on stdin");
-  add_digits_option(eval_cmd, eval.digits);
+CLI::App* add_eval_command(CLI::App& app, EvalOptions& o) {
+  CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluation service: JSON Lines requests on stdin");
+  add_digits_option(eval_cmd, o.digits);
+  return eval_cmd;
+}
 
-  SimulateOptions simulate;
-  auto* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
-  simulate_cmd->add_option("SCENARIO", simulate.scenario,
+CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
+  CLI::App* simulate_cmd = app.add_subcommand("simulate", "Run a paper scenario or a scenario file");
+  simulate_cmd->add_option("SCENARIO", o.scenario,
                            "Scenario file (JSON) or built-in name. " +
                                name_list("Built-in scenarios", builtin_scenario_names()))
       ->required();
-  simulate_cmd->add_option("--out", simulate.out_dir,
+  simulate_cmd->add_option("--out", o.out_dir,
                            "Output directory (a new one, or one imsmc wrote before; see --force)")
       ->capture_default_str();
-  simulate_cmd->add_flag("--force", simulate.force, "Replace an existing --out directory that imsmc did not write");
-  simulate_cmd->add_option("--impl", simulate.impl,
+  simulate_cmd->add_flag("--force", o.force, "Replace an existing --out directory that imsmc did not write");
+  simulate_cmd->add_option("--impl", o.impl,
                             "Controller: reference (double), reference_float128, reference_mpdyn (--digits), "
                             "or the production cores double / float")
       ->check(CLI::IsMember({"reference", "reference_float128", "reference_mpdyn", "double", "float"}))
       ->capture_default_str();
-  add_digits_option(simulate_cmd, simulate.digits);
+  add_digits_option(simulate_cmd, o.digits);
+  return simulate_cmd;
+}
 
-  CheckOptions check;
-  auto* check_cmd = app.add_subcommand("check", "Back-to-back check of an external controller trace");
-  check_cmd->add_option("--spec", check.spec_path, "Spec file (JSON)")->required();
-  check_cmd->add_option("--trace", check.trace_path, "Trace file (CSV; - reads standard input)")->required();
-  check_cmd->add_option("--scalar", check.scalar, "Scalar of the traced controller")
+CLI::App* add_check_command(CLI::App& app, CheckOptions& o) {
+  CLI::App* check_cmd = app.add_subcommand("check", "Back-to-back check of an external controller trace");
+  check_cmd->add_option("--spec", o.spec_path, "Spec file (JSON)")->required();
+  check_cmd->add_option("--trace", o.trace_path, "Trace file (CSV; - reads standard input)")->required();
+  check_cmd->add_option("--scalar", o.scalar, "Scalar of the traced controller")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
-  check_cmd->add_option("--report", check.report_path, "Write the report (JSON) to this file");
-  check_cmd->add_option("--junit", check.junit_path, "Write the verdict as JUnit XML to this file");
-  check_cmd->add_option("--threads", check.threads, "Worker threads (0: all hardware threads)")
+  check_cmd->add_option("--report", o.report_path, "Write the report (JSON) to this file");
+  check_cmd->add_option("--junit", o.junit_path, "Write the verdict as JUnit XML to this file");
+  check_cmd->add_option("--threads", o.threads, "Worker threads (0: all hardware threads)")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
+  return check_cmd;
+}
 
-  DiffOptions diff;
+CLI::Option* add_diff_command(CLI::App& app, DiffOptions& o) {
   // Numbers are taken as text and validated by run_diff (exit 2, one line): CLI11 would clamp
   // an out-of-range --cases to 2^64 - 1 and print the usage with the error.
-  auto* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
+  CLI::App* diff_cmd = app.add_subcommand("diff", "Differential campaign: production against reference");
   // The core names come from the bindings, whose construction designs every law at 50 digits:
   // they are filled in only when a help text is printed.
-  CLI::Option* law_option = diff_cmd->add_option("--law", diff.law, "all, or one law or core (default all)");
-  const auto describe_laws = [law_option] {
-    law_option->description("all, or one law or core (default all). " + name_list("Laws and cores", diff_core_names()));
-  };
-  diff_cmd->add_option("--cases", diff.cases, "Generated cases per core, 1 to 10^12 (default 10000)");
-  diff_cmd->add_option("--seed", diff.seed, "Seed of the case generator (default 1)");
-  diff_cmd->add_option("--shard", diff.shard, "Shard I/N of the campaign (default 0/1)");
-  diff_cmd->add_option("--out", diff.out_path, "Summary file (JSON)");
-  diff_cmd->add_option("--merge", diff.merge, "Merge shard summaries instead of running");
-  diff_cmd->add_flag("--allow-partial", diff.allow_partial,
+  CLI::Option* law_option = diff_cmd->add_option("--law", o.law, "all, or one law or core (default all)");
+  diff_cmd->add_option("--cases", o.cases, "Generated cases per core, 1 to 10^12 (default 10000)");
+  diff_cmd->add_option("--seed", o.seed, "Seed of the case generator (default 1)");
+  diff_cmd->add_option("--shard", o.shard, "Shard I/N of the campaign (default 0/1)");
+  diff_cmd->add_option("--out", o.out_path, "Summary file (JSON)");
+  diff_cmd->add_option("--merge", o.merge, "Merge shard summaries instead of running");
+  diff_cmd->add_flag("--allow-partial", o.allow_partial,
                      "With --merge: merge an incomplete shard set (marked partial, missing_shards listed)");
-  diff_cmd->add_option("--threads", diff.threads, "Worker threads, 0 to 1024 (default 0: all cores)");
+  diff_cmd->add_option("--threads", o.threads, "Worker threads, 0 to 1024 (default 0: all cores)");
+  return law_option;
+}
 
-  ProveOptions prove;
-  auto* prove_cmd = app.add_subcommand("prove", "Exact-rational certificate for a deployed design");
-  auto* prove_spec = prove_cmd->add_option("SPEC", prove.spec_path, "Spec file (JSON)");
-  prove_cmd->add_option("--scalar", prove.scalar, "Scalar of the deployed gains")
+CLI::App* add_prove_command(CLI::App& app, ProveOptions& o) {
+  CLI::App* prove_cmd = app.add_subcommand("prove", "Exact-rational certificate for a deployed design");
+  auto* prove_spec = prove_cmd->add_option("SPEC", o.spec_path, "Spec file (JSON)");
+  prove_cmd->add_option("--scalar", o.scalar, "Scalar of the deployed gains")
       ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str();
-  prove_cmd->add_option("--recheck", prove.recheck_path,
+  prove_cmd->add_option("--recheck", o.recheck_path,
                         "Re-check a certificate (JSON) with the kernel from its own inputs")
       ->excludes(prove_spec);
+  return prove_cmd;
+}
 
-  EvidenceOptions evidence;
-  auto* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");
-  evidence_cmd->add_option("--out", evidence.out_dir,
+CLI::App* add_evidence_command(CLI::App& app, EvidenceOptions& o) {
+  CLI::App* evidence_cmd = app.add_subcommand("evidence", "Build the evidence bundle");
+  evidence_cmd->add_option("--out", o.out_dir,
                            "Output directory (a new one, or one imsmc wrote before; see --force)")
       ->capture_default_str();
-  evidence_cmd->add_flag("--force", evidence.force, "Replace an existing --out directory that imsmc did not write");
-  evidence_cmd->add_option("--verify", evidence.verify_dir,
+  evidence_cmd->add_flag("--force", o.force, "Replace an existing --out directory that imsmc did not write");
+  evidence_cmd->add_option("--verify", o.verify_dir,
                            "Re-hash an existing bundle against its manifest (exit 0 intact, 1 changed/missing/extra)");
-  evidence_cmd->add_option("--seed", evidence.seed, "Campaign seed")
+  evidence_cmd->add_option("--seed", o.seed, "Campaign seed")
       ->check(integer_up_to(std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
-  evidence_cmd->add_option("--cases", evidence.cases, "Campaign size per core (0: the default, 200000)")
+  evidence_cmd->add_option("--cases", o.cases, "Campaign size per core (0: the default, 200000)")
       ->check(integer_up_to(kMaxEvidenceCases));
+  return evidence_cmd;
+}
 
+// The core names come from the bindings, whose construction designs every law at 50 digits.
+void describe_laws(CLI::Option* law_option) {
+  law_option->description("all, or one law or core (default all). " + name_list("Laws and cores", diff_core_names()));
+}
+
+void add_commands(CLI::App& app, CommandLine& cl) {
+  app.require_subcommand(1, 1);
+  app.fallthrough(false);
+  app.set_version_flag("--version", "imsmc " + tool_version());
+  cl.design_cmd = add_design_command(app, cl.design);
+  add_eval_command(app, cl.eval);
+  add_simulate_command(app, cl.simulate);
+  add_check_command(app, cl.check);
+  cl.diff_law = add_diff_command(app, cl.diff);
+  add_prove_command(app, cl.prove);
+  cl.evidence_cmd = add_evidence_command(app, cl.evidence);
   app.add_subcommand("version", "Tool and library versions (JSON)");
-  std::vector<std::string> help_topic;
-  auto* help_cmd = app.add_subcommand("help", "Help of imsmc or of one subcommand (imsmc help SUB = imsmc SUB --help)");
-  help_cmd->add_option("SUBCOMMAND", help_topic, "Subcommand");
+  CLI::App* help_cmd =
+      app.add_subcommand("help", "Help of imsmc or of one subcommand (imsmc help SUB = imsmc SUB --help)");
+  help_cmd->add_option("SUBCOMMAND", cl.help_topic, "Subcommand");
+}
 
+// Parses the command line; returns an exit code when the run ends here (help, version, usage).
+std::optional<int> parse(CLI::App& app, const CommandLine& cl, int argc, char** argv) {
   const auto known = app.get_subcommands([](const CLI::App*) { return true; });
   const bool known_name = argc > 1 && std::any_of(known.begin(), known.end(), [&](const CLI::App* s) {
                             return s->get_name() == argv[1];
@@ -213,10 +248,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    describe_laws();
+    describe_laws(cl.diff_law);
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    describe_laws();
+    describe_laws(cl.diff_law);
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
@@ -229,31 +264,36 @@ int main(int argc, char** argv) {
     return report_error(kExitInvalidInput, "usage", "", usage_message(e) + " (" + where + ")");
   }
   // An option given with an empty value is a mistake, not "no file".
-  const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &design.emit_gains},
-                                                                 {"--emit-header", &design.emit_header}};
-  if (evidence_cmd->get_option("--verify")->count() > 0 && evidence.verify_dir.empty()) {
+  if (cl.evidence_cmd->get_option("--verify")->count() > 0 && cl.evidence.verify_dir.empty()) {
     return report_error(kExitInvalidInput, "usage", "--verify", "empty directory name");
   }
+  const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &cl.design.emit_gains},
+                                                                 {"--emit-header", &cl.design.emit_header}};
   for (const auto& [option, value] : emitted) {
-    if (design_cmd->get_option(option)->count() > 0 && value->empty()) {
+    if (cl.design_cmd->get_option(option)->count() > 0 && value->empty()) {
       return report_error(kExitInvalidInput, "usage", option, "empty file name");
     }
   }
+  return std::nullopt;
+}
 
+// Runs the parsed subcommand and maps its errors to the contract's exit codes.
+int dispatch(const CLI::App& app, const CommandLine& cl) {
   try {
-    const CLI::App* cmd = app.get_subcommands().front();
-    const std::string name = cmd->get_name();
-    if (name == "design") return run_design(design);
-    if (name == "eval") return run_eval(eval);
-    if (name == "simulate") return run_simulate(simulate);
-    if (name == "check") return run_check(check);
-    if (name == "diff") return run_diff(diff);
-    if (name == "prove") return run_prove(prove);
-    if (name == "evidence") return evidence.verify_dir.empty() ? run_evidence(evidence) : run_evidence_verify(evidence.verify_dir);
+    const std::string name = app.get_subcommands().front()->get_name();
+    if (name == "design") return run_design(cl.design);
+    if (name == "eval") return run_eval(cl.eval);
+    if (name == "simulate") return run_simulate(cl.simulate);
+    if (name == "check") return run_check(cl.check);
+    if (name == "diff") return run_diff(cl.diff);
+    if (name == "prove") return run_prove(cl.prove);
+    if (name == "evidence") {
+      return cl.evidence.verify_dir.empty() ? run_evidence(cl.evidence) : run_evidence_verify(cl.evidence.verify_dir);
+    }
     if (name == "version") return run_version();
     if (name == "help") {
-      if (!help_topic.empty() && help_topic.front() == "diff") describe_laws();  // as for diff --help
-      return print_help(app, help_topic);
+      if (!cl.help_topic.empty() && cl.help_topic.front() == "diff") describe_laws(cl.diff_law);  // as diff --help
+      return print_help(app, cl.help_topic);
     }
     return report_error(kExitInternal, "internal", "", "unhandled subcommand " + name);
   } catch (const imsmc::InputError& e) {
@@ -261,4 +301,17 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return report_error(kExitInternal, "internal", "", std::string("internal error (please report): ") + e.what());
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  install_interrupt_cleanup();  // before any thread: workers inherit the blocked signals
+  CLI::App app{"imsmc: reference oracle, production cores and proofs for sliding-mode control of "
+               "induction motors.\nExit codes: 0 ok, 1 violation found, 2 invalid input or usage, "
+               "3 internal error."};
+  CommandLine cl;
+  add_commands(app, cl);
+  if (const std::optional<int> done = parse(app, cl, argc, argv)) return *done;
+  return dispatch(app, cl);
 }
