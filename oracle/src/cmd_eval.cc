@@ -82,7 +82,6 @@ Json evaluate_line(const std::string& line) {
   Json id = nullptr;
   try {
     if (line.size() > kMaxJsonTextBytes) throw InputError("too_large", "(request)", "request line exceeds 64 MiB");
-    if (first_invalid_utf8(line)) id = id_of_unreadable_line(line);
     const Json request = parse_json_exact(line);
     if (!request.is_object()) {
       throw InputError("wrong_type", "(request)", "each line must be a JSON object");
@@ -107,6 +106,8 @@ Json evaluate_line(const std::string& line) {
     for (auto it = result.begin(); it != result.end(); ++it) out[it.key()] = it.value();
     return out;
   } catch (const InputError& e) {
+    // parse_json_exact validates UTF-8 first; only then is the id read around the bad bytes.
+    if (e.code() == "invalid_utf8") id = id_of_unreadable_line(line);
     return error_answer(id, e.code(), e.field(), e.message());
   } catch (const std::exception& e) {
     return error_answer(id, "internal", "", std::string("internal error: ") + e.what());
