@@ -30,7 +30,8 @@ if(IMSMC_BUILD_FUZZ)
   imsmc_fuzz_objects(traces oracle/src/trace_csv.cc)
   imsmc_fuzz_objects(summaries oracle/src/diff.cc oracle/src/diff_summary.cc oracle/src/cmd_version.cc)
   target_compile_definitions(imsmc_fuzz_summaries PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")  # tool_version()
-  imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/kernel.cc proofs/src/rational.cc
+  imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/certificate_recheck.cc
+                     proofs/src/matrix_exp.cc proofs/src/kernel.cc proofs/src/rational.cc
                      proofs/src/obligations.cc proofs/src/search.cc)
   set(fuzz_objects_number numbers json)
   set(fuzz_objects_trace numbers json traces)
@@ -61,15 +62,24 @@ if(IMSMC_BUILD_TESTS)
     set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS unit TIMEOUT 120)
   endforeach()
 
-  # The seeded mutation campaign through the real binary (scripts/mutation-campaign).
+  # The seeded mutation campaign through the real binary (scripts/mutation-campaign runs the
+  # driver; a run costs about as much as one imsmc process).
+  add_executable(mutation_campaign mutation_campaign.cc ${PROJECT_SOURCE_DIR}/tests/support/run_command.cc)
+  target_include_directories(mutation_campaign PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(mutation_campaign PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(mutation_campaign PRIVATE IMSMC_EXE="$<TARGET_FILE:imsmc>")
+  imsmc_project_warnings(mutation_campaign)
+  set(campaign_args --imsmc $<TARGET_FILE:imsmc> --driver $<TARGET_FILE:mutation_campaign>
+                    --seed 20261217 --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
   add_test(NAME mutation_campaign.small
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 100 --seed 20261217 --jobs 2
-                   --imsmc $<TARGET_FILE:imsmc> --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 1000 ${campaign_args})
   set_tests_properties(mutation_campaign.small PROPERTIES LABELS unit TIMEOUT 900)
+  add_test(NAME mutation_campaign.selftest
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_selftest.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mutation_campaign>)
+  set_tests_properties(mutation_campaign.selftest PROPERTIES LABELS unit TIMEOUT 120)
   if(IMSMC_SLOW_TESTS)
     add_test(NAME mutation_campaign.full
-             COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 100000 --seed 20261217 --jobs 2
-                     --imsmc $<TARGET_FILE:imsmc> --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-campaign --runs 100000 ${campaign_args})
     set_tests_properties(mutation_campaign.full PROPERTIES LABELS slow TIMEOUT 36000)
   endif()
 endif()

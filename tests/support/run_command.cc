@@ -1,4 +1,5 @@
 #include "support/run_command.hpp"
+#include "support/run_timed.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -6,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -42,12 +45,12 @@ std::string read_text(const std::string& path) { return slurp(path); }
 
 namespace {
 
-// Runs `exe` with `args`, stdin from `input` (written to a file), stdout and stderr to files
-// (no pipes: no deadlock on large outputs, no threads); `while_running(pid)` runs between the
-// start and the wait.
-template <typename WhileRunning>
+// Starts `exe` with `args`, stdin from `input` (written to a file), stdout and stderr to files
+// (no pipes: no deadlock on large outputs, no threads); `wait(pid)` returns the wait status, then
+// the outputs are collected and the scratch directory removed.
+template <typename Wait>
 CommandResult spawn_and_wait(const std::string& exe, const std::vector<std::string>& args, const std::string& input,
-                             WhileRunning while_running) {
+                             Wait wait) {
   const std::string dir = make_temp_dir("run");
   const std::string in_path = dir + "/stdin", out_path = dir + "/stdout", err_path = dir + "/stderr";
   write_text(in_path, input);
@@ -64,10 +67,11 @@ CommandResult spawn_and_wait(const std::string& exe, const std::vector<std::stri
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe);
-  while_running(pid);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  if (rc != 0) {
+    std::filesystem::remove_all(dir);
+    throw std::runtime_error("cannot start " + exe);
+  }
+  const int status = wait(pid);
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.out = slurp(out_path);
@@ -76,10 +80,38 @@ CommandResult spawn_and_wait(const std::string& exe, const std::vector<std::stri
   return result;
 }
 
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
 }  // namespace
 
 CommandResult run_program(const std::string& exe, const std::vector<std::string>& args, const std::string& input) {
-  return spawn_and_wait(exe, args, input, [](pid_t) {});
+  return spawn_and_wait(exe, args, input, wait_for);
+}
+
+TimedResult run_program_timed(const std::string& exe, const std::vector<std::string>& args, const std::string& input,
+                              double timeout_seconds) {
+  TimedResult timed;
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  static_cast<CommandResult&>(timed) = spawn_and_wait(exe, args, input, [&](pid_t pid) {
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+      if (elapsed() > timeout_seconds) {
+        kill(pid, SIGKILL);
+        timed.timed_out = true;
+        return wait_for(pid);
+      }
+      usleep(500);
+    }
+    return status;
+  });
+  timed.seconds = elapsed();
+  return timed;
 }
 
 CommandResult run_imsmc(const std::vector<std::string>& args, const std::string& input) {
@@ -90,6 +122,7 @@ CommandResult run_imsmc_interrupted(const std::vector<std::string>& args, int si
   return spawn_and_wait(IMSMC_EXE, args, {}, [&](pid_t pid) {
     usleep(static_cast<useconds_t>(after_seconds * 1e6));
     kill(pid, signal);
+    return wait_for(pid);
   });
 }
 
