@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 
 #include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {
@@ -226,25 +226,35 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& sou
 }
 
 Json read_summary_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("io_error", path, "cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError("io_error", path, "read failed");
+  // Bounded like every JSON input; not parse_json_exact, since the merged summary re-emits the
+  // members it does not judge (worst_input, first_mismatch) as the shards wrote them.
+  return parse_summary_text(read_input_file(path, kMaxJsonTextBytes), path);
+}
+
+Json parse_summary_text(const std::string& text, const std::string& path) {
+  if (const auto bad = first_invalid_utf8(text)) {
+    throw InputError("invalid_utf8", path,
+                     "invalid UTF-8 byte 0x" + hex_byte(static_cast<unsigned char>(text[*bad])) + " at byte " +
+                         std::to_string(*bad) + " (JSON text must be UTF-8)");
+  }
   // One key set per open object: a repeated key is an error, not a silently dropped value.
   std::vector<std::set<std::string>> open_objects;
   auto reject_duplicates = [&](int, Json::parse_event_t event, Json& parsed) {
     if (event == Json::parse_event_t::object_start) open_objects.emplace_back();
     if (event == Json::parse_event_t::object_end) open_objects.pop_back();
     if (event == Json::parse_event_t::key && !open_objects.back().insert(parsed.get<std::string>()).second) {
-      throw InputError("duplicate_key", path, "key \"" + parsed.get<std::string>() + "\" appears twice in one object");
+      throw InputError("duplicate_key", path, "key \"" + sanitize_text(parsed.get<std::string>(), 200) +
+                                                  "\" appears twice in one object");
     }
     return true;
   };
   try {
-    return Json::parse(buffer.str(), reject_duplicates);
+    return Json::parse(text, reject_duplicates);
   } catch (const Json::parse_error& e) {
     throw InputError("invalid_json", path, "malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const Json::out_of_range&) {
+    // nlohmann reads JSON numbers as double: a literal such as 1e999999 overflows it.
+    throw InputError("out_of_range", path, "a number is outside the range of a double (finite, at most about 1.8e308)");
   }
 }
 

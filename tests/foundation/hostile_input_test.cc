@@ -162,6 +162,22 @@ TEST_F(HostileInput, MessagesSpeakTheUsersTerms) {
   EXPECT_NE(truncated["message"].get<std::string>().find("line 1"), std::string::npos) << truncated;
 }
 
+// `diff --merge` reads summaries with nlohmann's double reader (docs/cli.md, "diff"): a float
+// literal beyond double range overflowed it into an internal error (exit 3).
+TEST_F(HostileInput, AMergedSummaryWithAnOutOfRangeOrUndecodableNumberNamesTheFile) {
+  const std::string valid = read_text(IMSMC_SOURCE_DIR "/tests/fuzz/corpus/diff_summary/valid-closed-loop-block-control.json");
+  const std::string ratio = "\"max_error_over_tolerance\": ";
+  const std::size_t at = valid.find(ratio);
+  ASSERT_NE(at, std::string::npos);
+  std::string overflow = valid, undecodable = valid;
+  overflow.insert(at + ratio.size(), "1e999999, \"x\": ");
+  undecodable.insert(at + ratio.size(), "\"\xFF\", \"x\": ");
+  const std::string path = file("overflow.json", overflow);
+  EXPECT_EQ(expect_input_error(run_imsmc({"diff", "--merge", path}), "out_of_range", "1e999999 in a summary")["field"], path);
+  expect_input_error(run_imsmc({"diff", "--merge", file("utf8.json", undecodable)}), "invalid_utf8", "0xFF in a summary");
+  EXPECT_EQ(run_imsmc({"diff", "--merge", file("valid.json", valid)}).exit_code, 0) << "the unmodified summary merges";
+}
+
 TEST_F(HostileInput, UsageGapsAreErrors) {
   const std::string spec = file("d.json", kDiscreteSpec);
   EXPECT_EQ(expect_input_error(run_imsmc({"design", spec, "--emit-gains", ""}), "usage", "--emit-gains ''")["field"],

@@ -185,8 +185,11 @@ struct CampaignSummary {
 
 /// Reads a summary file. Floats are kept as doubles (they were doubles when written, and the
 /// writer's shortest round-trip form reads back to the same double), so the opaque sample
-/// details re-dump byte for byte. @throws InputError("io_error"|"invalid_json"|"duplicate_key", path, ...)
+/// details re-dump byte for byte. At most kMaxJsonTextBytes.
+/// @throws InputError("io_error"|"too_large"|"invalid_utf8"|"invalid_json"|"duplicate_key"|"out_of_range", path, ...)
 Json read_summary_file(const std::string& path);
+/// The text of a summary file parsed as read_summary_file does; `source` names it in errors.
+Json parse_summary_text(const std::string& text, const std::string& source);
 
 /// The bindings `law` selects ("all" or a core name), in their fixed order.
 /// @throws InputError("out_of_range", "--law", ...) listing the known names when none matches.
