@@ -14,10 +14,10 @@
 
 #include <unistd.h>
 
-#include "imsmc/oracle/check_paper2.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/check/trace_check.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 

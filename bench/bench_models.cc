@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"

@@ -9,7 +9,7 @@
 //       iteration (items/s = judged steps per second).
 #include <benchmark/benchmark.h>
 
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace {
 

@@ -27,9 +27,9 @@
 #include <random>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/observers.hpp"

@@ -24,15 +24,20 @@ function(imsmc_project_warnings target)
   target_compile_options(${target} PRIVATE ${flags})
 endfunction()
 
-# imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s])
+# imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s]
+#                [PRIVATE_ORACLE])
 # One executable per call; every GoogleTest case becomes a CTest test carrying the labels.
+# PRIVATE_ORACLE adds oracle/src to the include path, for the oracle's test-only hooks.
 function(imsmc_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "PRIVATE_ORACLE" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE test_support ${T_LIBS})
+  if(T_PRIVATE_ORACLE)  # the oracle's non-installed test hooks (oracle/src/diff/fault_injection.hpp)
+    target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/oracle/src)
+  endif()
   imsmc_project_warnings(${T_NAME})
   # gtest_discover_tests writes PROPERTIES unquoted into its generated script, so a list of
   # labels would be split ("LABELS proof unit" makes "unit" a property name). Labels are set by a

@@ -1,11 +1,13 @@
 # imsmc::oracle (differential engine, contract plumbing, eval service, reports) + `imsmc`.
-file(GLOB _oracle_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+file(GLOB _oracle_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cc)
 add_library(imsmc_oracle STATIC ${_oracle_sources})
 add_library(imsmc::oracle ALIAS imsmc_oracle)
 set_target_properties(imsmc_oracle PROPERTIES EXPORT_NAME oracle POSITION_INDEPENDENT_CODE ON)
 target_include_directories(imsmc_oracle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Non-installed headers inside the rooms (oracle/src/<room>/*.hpp: test-only hooks).
+target_include_directories(imsmc_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(imsmc_oracle PUBLIC imsmc_reference imsmc_production imsmc_proofs
                       nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE OpenSSL::Crypto)

@@ -13,11 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/scenarios.hpp"
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/evidence/evidence_verify.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/text.hpp"
+#include "imsmc/oracle/io/version_info.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace {

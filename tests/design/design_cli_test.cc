@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/run_command.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test {

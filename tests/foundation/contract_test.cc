@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "support/run_command.hpp"
 

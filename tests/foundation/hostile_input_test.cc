@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test {

@@ -2,8 +2,8 @@
 // read through double; shapes and duplicate keys are rejected with the field named.
 #include <gtest/gtest.h>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

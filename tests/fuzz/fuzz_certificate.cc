@@ -6,7 +6,7 @@
 #include <string>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::fuzz {

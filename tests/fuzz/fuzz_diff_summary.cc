@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace {
 

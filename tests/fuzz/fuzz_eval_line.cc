@@ -6,8 +6,8 @@
 #include <string>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/reference/scalar.hpp"
 
 namespace {

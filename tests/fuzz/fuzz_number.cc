@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 

@@ -7,11 +7,11 @@
 #include <string>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 
 namespace {

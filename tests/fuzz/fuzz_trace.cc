@@ -10,7 +10,7 @@
 #include <string>
 
 #include "fuzz_contract.hpp"
-#include "imsmc/oracle/trace_csv.hpp"
+#include "imsmc/oracle/io/trace_csv.hpp"
 
 namespace {
 

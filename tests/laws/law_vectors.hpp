@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/design_records.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"

@@ -9,7 +9,7 @@
 
 #include <sstream>
 
-#include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
 #include "law_vectors.hpp"
 #include "support/run_command.hpp"
 

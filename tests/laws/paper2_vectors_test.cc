@@ -8,8 +8,8 @@
 
 #include <Eigen/LU>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/observers.hpp"

@@ -8,7 +8,7 @@
 // The paper-1 design data are the vectors' 45-digit values, rounded once to the scalar.
 #include <gtest/gtest.h>
 
-#include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/observers.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"

@@ -7,7 +7,7 @@
 // S Phi x + Kd sign() delta (|u| vs its terms: at most ~1e3 on these vectors), far below 1e-30.
 #include <gtest/gtest.h>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "law_vectors.hpp"

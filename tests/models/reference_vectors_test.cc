@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/compare.hpp"

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace imsmc::oracle::test {
 

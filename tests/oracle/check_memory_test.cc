@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "support/run_command.hpp"
 

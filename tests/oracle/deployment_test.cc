@@ -9,8 +9,8 @@
 #include <sstream>
 #include <type_traits>
 
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "paper1_continuous_certified_double_gains.hpp"
 #include "paper1_discrete_double_namespaced_gains.hpp"

@@ -1,4 +1,4 @@
-// Closed-loop trajectory comparisons of the paper-2 block control (oracle/src/diff_paper2.cc):
+// Closed-loop trajectory comparisons of the paper-2 block control (oracle/src/diff/diff_paper2.cc):
 // the production BlockControl (full-state mode, and observer mode with the
 // production FluxLoadObserver) in the loop on the Float128 paper-2 discrete plant under the
 // references and load of [P2 scenario], every production step judged by the one-step judgement at the
@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "campaign_util.hpp"
-#include "imsmc/oracle/diff_paper2.hpp"
+#include "imsmc/oracle/diff/diff_paper2.hpp"
 
 namespace imsmc::oracle {
 namespace {

@@ -1,4 +1,4 @@
-// Closed-loop trajectory comparisons (oracle/src/diff_pr_sector.cc): the
+// Closed-loop trajectory comparisons (oracle/src/diff/diff_pr_sector.cc): the
 // production PR-sector laws in the loop on the design model, the reference judging every
 // production step at the production's exact state, and the free-running separation. The
 // expectations are properties of a correct production and of the campaign's bookkeeping, not
@@ -8,7 +8,8 @@
 #include <limits>
 
 #include "campaign_util.hpp"
-#include "imsmc/oracle/diff.hpp"
+#include "diff/fault_injection.hpp"  // the deliberately wrong productions
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace imsmc::oracle {
 namespace {

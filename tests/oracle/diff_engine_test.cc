@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "support/run_command.hpp"
 

@@ -1,4 +1,4 @@
-// Differential campaigns of the paper-2 cores (oracle/src/diff_paper2.cc): the production block
+// Differential campaigns of the paper-2 cores (oracle/src/diff/diff_paper2.cc): the production block
 // control (both modes), flux/load observer and discrete motor pass against the Float128 reference
 // with the running-error tolerances of oracle/paper2_budget.hpp, and a deliberately wrong
 // production (one coefficient moved by 4096 ulps: a 9e-13 / 2.4e-4 relative error in double /
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "campaign_util.hpp"
-#include "imsmc/oracle/diff_paper2.hpp"
+#include "imsmc/oracle/diff/diff_paper2.hpp"
 
 namespace imsmc::oracle {
 namespace {

@@ -1,11 +1,12 @@
-// Differential campaigns of the PR-sector cores (oracle/src/diff_pr_sector.cc): the production
+// Differential campaigns of the PR-sector cores (oracle/src/diff/diff_pr_sector.cc): the production
 // passes against the reference with the derived tolerances, boundary samples are recognised, and
 // a deliberately wrong production (gains moved by 4096 ulps, a 1e-12 / 2.4e-4 relative error in
 // double / float) is caught. Inputs are generated; expectations are properties, not pasted values.
 #include <gtest/gtest.h>
 
 #include "campaign_util.hpp"
-#include "imsmc/oracle/diff.hpp"
+#include "diff/fault_injection.hpp"  // the deliberately wrong productions
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace imsmc::oracle {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/sha256.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {

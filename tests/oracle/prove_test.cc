@@ -7,8 +7,8 @@
 #include <chrono>
 #include <filesystem>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 #include "support/run_command.hpp"
 

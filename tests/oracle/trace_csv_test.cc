@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "imsmc/oracle/trace_csv.hpp"
+#include "imsmc/oracle/io/trace_csv.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "support/compare.hpp"

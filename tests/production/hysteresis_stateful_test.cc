@@ -59,10 +59,10 @@
 #include <type_traits>
 #include <vector>
 
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/production/pr_sector_continuous.hpp"
 #include "imsmc/production/pr_sector_discrete.hpp"
 #include "imsmc/reference/numeric_io.hpp"

@@ -1,6 +1,6 @@
 // Exact paper-2 constants (long double, [P2 (1)], [P2 (5)-(8)], [P2 (15)]) and the production tests' view of
 // the running-error budgets of the block-control, observer and motor cores. The budget rules and
-// evaluators themselves are stated once, in oracle/include/imsmc/oracle/paper2_budget.hpp
+// evaluators themselves are stated once, in oracle/include/imsmc/oracle/compare/paper2_budget.hpp
 // (templated on the scalar the bounds are computed in); this header only evaluates them in long
 // double with the coefficients transcribed here, under the signatures the tests use.
 #ifndef IMSMC_TESTS_PRODUCTION_PAPER2_BUDGET_HPP
@@ -9,7 +9,7 @@
 #include <array>
 #include <cmath>
 
-#include "imsmc/oracle/paper2_budget.hpp"
+#include "imsmc/oracle/compare/paper2_budget.hpp"
 #include "production_test_util.hpp"
 
 namespace imsmc::production::test {

@@ -12,10 +12,10 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/prove.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/prove/prove.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"

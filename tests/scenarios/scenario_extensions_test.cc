@@ -10,7 +10,7 @@
 #include <limits>
 #include <numbers>
 
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "support/compare.hpp"
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 
 namespace imsmc::oracle {
 namespace {

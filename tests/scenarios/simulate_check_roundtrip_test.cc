@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test {

@@ -12,15 +12,15 @@
 // formula is meant to fail. Saturation (block control): margin ||u_eq|| - u0 with sensitivity
 // 4 (E(||u_eq||) + gamma_2 u0); within it the row is `boundary` and u is checked against the
 // branch the external code took (the branch whose reference value its u is closer to).
-#include "imsmc/oracle/check_paper2.hpp"
+#include "imsmc/oracle/check/trace_check.hpp"
 
 #include <algorithm>
 #include <exception>
 #include <thread>
 
-#include "imsmc/oracle/compare.hpp"
-#include "imsmc/oracle/diff_paper2.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/diff/diff_paper2.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/observers.hpp"

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/sha256.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"
 

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

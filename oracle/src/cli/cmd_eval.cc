@@ -2,10 +2,10 @@
 #include <iostream>
 #include <string>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"
 

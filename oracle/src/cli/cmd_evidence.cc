@@ -20,16 +20,16 @@
 #include <iterator>
 #include <sstream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/prove.hpp"
-#include "imsmc/oracle/scenario_outputs.hpp"
-#include "imsmc/oracle/sha256.hpp"
-#include "imsmc/oracle/version_info.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
+#include "imsmc/oracle/io/version_info.hpp"
+#include "imsmc/oracle/prove/prove.hpp"
+#include "imsmc/oracle/scenarios/scenario_outputs.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 

@@ -13,12 +13,12 @@
 // kMaxSpecLiteralChars long, and the dimension is checked before the reference designs.
 #include <iostream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/prove.hpp"
-#include "imsmc/oracle/sha256.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/oracle/prove/prove.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/proofs/deployed.hpp"
 #include "imsmc/proofs/matrix_exp.hpp"

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <iostream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/scenario_outputs.hpp"
+#include "imsmc/oracle/cli/commands.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/scenarios/scenario_outputs.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

@@ -1,5 +1,5 @@
 // Deployment gains: reference coefficients (MpDyn) -> exact rationals -> one rounding to F.
-#include "imsmc/oracle/deployment.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,9 +8,9 @@
 #include <cctype>
 #include <sstream>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/spec_io.hpp"
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/oracle/io/text.hpp"
+#include "imsmc/oracle/io/version_info.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/sector_design.hpp"
 

@@ -1,5 +1,5 @@
 // Campaign driver: sharding, threads, deterministic accumulation (summaries and merges: diff_summary.cc).
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "imsmc/oracle/commands.hpp"
+#include "imsmc/oracle/io/version_info.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {
@@ -143,15 +143,6 @@ SampleVerdict TrajectoryJudge::verdict() const {
     return j;
   };
   return v;
-}
-
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::kMatch: return "match";
-    case Verdict::kBoundary: return "boundary";
-    case Verdict::kMismatch: return "mismatch";
-  }
-  return "?";
 }
 
 CaseRng::CaseRng(std::uint64_t seed, const std::string& core, std::uint64_t index) {

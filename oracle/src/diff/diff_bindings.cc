@@ -1,5 +1,5 @@
 // The registry of differential bindings, in a fixed order (summaries list cores in this order).
-#include "imsmc/oracle/diff.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 
 namespace imsmc::oracle {
 

@@ -15,16 +15,16 @@
 // once and the comparison n2 > u0_sq read as a norm comparison: half of u + u relative).
 // Within it the sample is `boundary` and u is checked against the branch the production took.
 // The observer and the motor have no decisions: match or mismatch.
-#include "imsmc/oracle/diff_paper2.hpp"
+#include "imsmc/oracle/diff/diff_paper2.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "imsmc/oracle/compare.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/observers.hpp"

@@ -19,11 +19,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "imsmc/oracle/compare.hpp"
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "diff/fault_injection.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/expm.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
@@ -386,6 +387,14 @@ std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single, int 
   return std::make_unique<ContinuousSectorBinding<double>>(perturb);
 }
 
+std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single) {
+  return make_pr_sector_discrete_binding(single, 0);
+}
+
+std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single) {
+  return make_pr_sector_continuous_binding(single, 0);
+}
+
 void add_pr_sector_bindings(std::vector<std::unique_ptr<CoreBinding>>& bindings) {
   bindings.push_back(std::make_unique<DiscreteSectorBinding<float>>());
   bindings.push_back(std::make_unique<DiscreteSectorBinding<double>>());
@@ -404,6 +413,10 @@ std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool
   }
   if (single) return std::make_unique<ClosedLoopSectorBinding<float, ContinuousSectorBinding<float>>>(perturb);
   return std::make_unique<ClosedLoopSectorBinding<double, ContinuousSectorBinding<double>>>(perturb);
+}
+
+std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool single) {
+  return make_closed_loop_sector_binding(discrete, single, 0);
 }
 
 }  // namespace imsmc::oracle

@@ -6,9 +6,9 @@
 #include <initializer_list>
 #include <set>
 
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

@@ -6,8 +6,8 @@
 #include <type_traits>
 #include <variant>
 
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/expm.hpp"
 #include "imsmc/reference/riccati.hpp"

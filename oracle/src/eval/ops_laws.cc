@@ -5,8 +5,8 @@
 #include <mutex>
 #include <string>
 
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/observers.hpp"

@@ -3,8 +3,8 @@
 // Everything runs at MpDyn, the `--digits` precision set by `imsmc eval`.
 #include <string>
 
-#include "imsmc/oracle/eval.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/motor_paper2.hpp"
 

@@ -2,14 +2,15 @@
 // listed file is present with its SHA-256 and size and nothing else is in the bundle (apart from
 // manifest.json itself), 1 when a file changed, is missing or is extra, 2 when DIR holds no
 // readable manifest.
+#include "imsmc/oracle/evidence/evidence_verify.hpp"
+
 #include <filesystem>
 #include <iostream>
 #include <set>
 
-#include "imsmc/oracle/commands.hpp"
-#include "imsmc/oracle/contract.hpp"
-#include "imsmc/oracle/sha256.hpp"
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

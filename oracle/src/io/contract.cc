@@ -1,6 +1,6 @@
 // Exit codes, the JSON error object, atomic outputs and the interrupt cleanup of the
 // command-line contract (docs/cli.md, "Common rules").
-#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/io/contract.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -15,7 +15,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

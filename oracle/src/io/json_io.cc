@@ -1,12 +1,12 @@
 // Exact JSON reading: a SAX handler that keeps float lexemes as text.
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

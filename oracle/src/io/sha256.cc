@@ -1,4 +1,4 @@
-#include "imsmc/oracle/sha256.hpp"
+#include "imsmc/oracle/io/sha256.hpp"
 
 #include <openssl/evp.h>
 

@@ -1,10 +1,10 @@
 // JSON -> validated reference specs (docs/cli.md, the spec forms of `imsmc design`).
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 

@@ -1,5 +1,5 @@
 // UTF-8 validation and safe rendering of user text; see text.hpp.
-#include "imsmc/oracle/text.hpp"
+#include "imsmc/oracle/io/text.hpp"
 
 namespace imsmc::oracle {
 namespace {

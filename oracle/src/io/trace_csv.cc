@@ -1,5 +1,5 @@
 // CSV traces for `imsmc check`: a streaming reader with strict shape checks, the line named.
-#include "imsmc/oracle/trace_csv.hpp"
+#include "imsmc/oracle/io/trace_csv.hpp"
 
 #include <algorithm>
 #include <cctype>

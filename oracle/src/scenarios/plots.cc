@@ -1,11 +1,11 @@
 // gnuplot scripts for the scenario figures (see plots.hpp).
-#include "imsmc/oracle/plots.hpp"
+#include "imsmc/oracle/scenarios/plots.hpp"
 
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
-#include "imsmc/oracle/contract.hpp"
+#include "imsmc/oracle/io/contract.hpp"
 
 namespace imsmc::oracle {
 namespace {

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "imsmc/oracle/paper_specs.hpp"
-#include "imsmc/oracle/scenarios.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/deploy/paper_specs.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::oracle {

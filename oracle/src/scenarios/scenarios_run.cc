@@ -7,9 +7,9 @@
 #include <sstream>
 #include <random>
 
-#include "imsmc/oracle/deployment.hpp"
-#include "imsmc/oracle/scenarios.hpp"
-#include "imsmc/oracle/spec_io.hpp"
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/production.hpp"
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"

@@ -2,17 +2,17 @@
 // row-judging engine shared by every law (streaming, multi-threaded, deterministic), and the
 // paper-2 checks: block_control traces (either mode, from the spec's `mode`) and
 // flux_load_observer traces.
-#ifndef IMSMC_ORACLE_CHECK_PAPER2_HPP
-#define IMSMC_ORACLE_CHECK_PAPER2_HPP
+#ifndef IMSMC_ORACLE_CHECK_TRACE_CHECK_HPP
+#define IMSMC_ORACLE_CHECK_TRACE_CHECK_HPP
 
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/trace_csv.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/trace_csv.hpp"
 
 namespace imsmc::oracle {
 
@@ -60,11 +60,20 @@ struct TraceCheck {
 /// `scalar` is "float" or "double". @throws InputError for a malformed trace (exit 2).
 TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads);
 
-/// Checks the trace of `reader` against the spec's law (oracle/src/cmd_check.cc; paper 2 through
-/// check_paper2_trace): what `imsmc check` reports. `scalar` is "float" or "double".
+/// Checks the trace of `reader` against the spec's law (oracle/src/check/check_paper1.cc; paper 2
+/// through check_paper2_trace): what `imsmc check` reports. `scalar` is "float" or "double".
 /// @throws InputError for a malformed spec or trace (exit 2).
 TraceCheck check_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads);
 
+/// The JSON report of a checked trace (docs/cli.md, "check"): spec, trace, scalar, law, core,
+/// rows and the counts, max_error_ulps, the listed mismatches and the ignored columns.
+Json check_report(const std::string& spec_path, const TraceReader& reader, const std::string& scalar,
+                  const std::string& law, const TraceCheck& checked);
+
+/// The report as JUnit XML: one testsuite for the trace, one failing testcase per listed
+/// mismatch and a summary testcase (failing when any row mismatches).
+std::string junit_xml(const Json& report);
+
 }  // namespace imsmc::oracle
 
-#endif  // IMSMC_ORACLE_CHECK_PAPER2_HPP
+#endif  // IMSMC_ORACLE_CHECK_TRACE_CHECK_HPP

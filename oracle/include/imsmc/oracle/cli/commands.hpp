@@ -1,5 +1,5 @@
 // The `imsmc` subcommands: options parsed by the CLI (oracle/app/main.cc), one run function
-// per subcommand in oracle/src/cmd_<name>.cc. Each returns an ExitCode (contract.hpp) and may
+// per subcommand in oracle/src/cli/cmd_<name>.cc. Each returns an ExitCode (contract.hpp) and may
 // throw InputError (mapped to exit 2) or anything else (exit 3).
 #ifndef IMSMC_ORACLE_COMMANDS_HPP
 #define IMSMC_ORACLE_COMMANDS_HPP
@@ -8,12 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace imsmc::oracle {
+#include "imsmc/oracle/io/spec_io.hpp"  // kDefaultDigits
 
-/// Decimal digits of the reference (MpDyn) for --digits; the CLI enforces this range.
-inline constexpr unsigned kDefaultDigits = 50;
-inline constexpr unsigned kMinDigits = 10;
-inline constexpr unsigned kMaxDigits = 1000;
+namespace imsmc::oracle {
 
 struct DesignOptions {
   std::string spec_path;
@@ -86,13 +83,9 @@ struct EvidenceOptions {
   std::string verify_dir;   ///< --verify DIR: re-hash an existing bundle instead of building one
 };
 int run_evidence(const EvidenceOptions& options);
-/// Re-hashes the bundle in `dir` against its manifest.json: 0 intact, 1 a file changed, is
-/// missing or is extra; @throws InputError when there is no readable manifest.
-int run_evidence_verify(const std::string& dir);
 
 /// Version of the tool and of the libraries it was built with, as JSON.
 int run_version();
-std::string tool_version();
 
 }  // namespace imsmc::oracle
 

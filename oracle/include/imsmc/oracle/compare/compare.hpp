@@ -18,10 +18,30 @@
 #include <limits>
 #include <string>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 
 namespace imsmc::oracle {
+
+enum class Verdict { kMatch, kBoundary, kMismatch };
+constexpr const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::kMatch: return "match";
+    case Verdict::kBoundary: return "boundary";
+    case Verdict::kMismatch: return "mismatch";
+  }
+  return "?";
+}
+
+/// The rule of every comparison (campaigns and trace checks): an output outside its tolerance
+/// is a mismatch; otherwise a decision whose margin is within its rounding sensitivity makes
+/// the sample a boundary sample (either branch accepted, the output judged against the branch
+/// the production took); otherwise the production must have taken the reference's branch.
+constexpr Verdict classify(bool outputs_within_tolerance, bool decision_near_boundary, bool same_branch) {
+  if (!outputs_within_tolerance) return Verdict::kMismatch;
+  if (decision_near_boundary) return Verdict::kBoundary;
+  return same_branch ? Verdict::kMatch : Verdict::kMismatch;
+}
 
 using Ref = reference::Float128;  ///< the oracle's working scalar for campaigns
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/production.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 

@@ -25,22 +25,10 @@
 #include <string_view>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
-
-enum class Verdict { kMatch, kBoundary, kMismatch };
-const char* verdict_name(Verdict v);
-
-/// The rule of every comparison (campaigns and trace checks): an output outside its tolerance
-/// is a mismatch; otherwise a decision whose margin is within its rounding sensitivity makes
-/// the sample a boundary sample (either branch accepted, the output judged against the branch
-/// the production took); otherwise the production must have taken the reference's branch.
-constexpr Verdict classify(bool outputs_within_tolerance, bool decision_near_boundary, bool same_branch) {
-  if (!outputs_within_tolerance) return Verdict::kMismatch;
-  if (decision_near_boundary) return Verdict::kBoundary;
-  return same_branch ? Verdict::kMatch : Verdict::kMismatch;
-}
 
 /// The judgement of one sample.
 struct SampleVerdict {
@@ -114,20 +102,18 @@ void take_worst(SampleVerdict& v, const Checks& checks) {
   }
 }
 
-/// The PR-sector bindings (diff_pr_sector.cc). `gain_perturbation_ulps` != 0 moves every
-/// deployed coefficient by that many ulps: a deliberately wrong production, used by the tests
-/// to show that the oracle detects it.
-std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single_precision, int gain_perturbation_ulps = 0);
-std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single_precision, int gain_perturbation_ulps = 0);
+/// The PR-sector bindings (diff_pr_sector.cc). A deliberately wrong production for the tests
+/// (every coefficient moved by some ulps) is made by the overloads in the non-installed header
+/// oracle/src/diff/fault_injection.hpp.
+std::unique_ptr<CoreBinding> make_pr_sector_discrete_binding(bool single_precision);
+std::unique_ptr<CoreBinding> make_pr_sector_continuous_binding(bool single_precision);
 
 /// Closed-loop trajectory bindings of the PR-sector laws ("closed_loop/pr_sector_discrete",
 /// "closed_loop/pr_sector_continuous"; diff_pr_sector.cc): production in the loop on the design
 /// model, the reference judging each production step, and the free-running separation.
-/// `gain_perturbation_ulps` as for the one-step bindings.
-std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool single_precision,
-                                                            int gain_perturbation_ulps = 0);
+std::unique_ptr<CoreBinding> make_closed_loop_sector_binding(bool discrete, bool single_precision);
 
-/// Every binding, in a fixed order (registered in oracle/src/diff_bindings.cc).
+/// Every binding, in a fixed order (registered in oracle/src/diff/diff_bindings.cc).
 std::vector<std::unique_ptr<CoreBinding>> make_bindings();
 
 struct Shard {

@@ -1,4 +1,4 @@
-// Differential bindings of the paper-2 cores (oracle/src/diff_paper2.cc): production
+// Differential bindings of the paper-2 cores (oracle/src/diff/diff_paper2.cc): production
 // BlockControl (both modes, alternately), FluxLoadObserver and MotorDiscrete at float and double
 // against the reference at Float128, with the production's rounded deployment gains.
 #ifndef IMSMC_ORACLE_DIFF_PAPER2_HPP
@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
-#include "imsmc/oracle/compare.hpp"
-#include "imsmc/oracle/diff.hpp"
-#include "imsmc/oracle/paper2_budget.hpp"
+#include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/compare/paper2_budget.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/reference/block_control.hpp"
 
 namespace imsmc::oracle {

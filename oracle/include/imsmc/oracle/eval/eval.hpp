@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
 

@@ -5,10 +5,15 @@
 #include <string>
 #include <variant>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/specs.hpp"
 
 namespace imsmc::oracle {
+
+/// Decimal digits of the reference (MpDyn) for --digits; the CLI enforces this range.
+inline constexpr unsigned kDefaultDigits = 50;
+inline constexpr unsigned kMinDigits = 10;
+inline constexpr unsigned kMaxDigits = 1000;
 
 /// Limits of what the tool accepts (docs/cli.md, "Limits"): a larger state dimension, or a
 /// sampling period above these, is an input error (exit 2) before any work.

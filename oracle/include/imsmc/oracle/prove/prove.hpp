@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 
 namespace imsmc::oracle {
 

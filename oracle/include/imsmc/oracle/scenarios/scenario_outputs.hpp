@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
-#include "imsmc/oracle/plots.hpp"
-#include "imsmc/oracle/scenarios.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/scenarios/plots.hpp"
+#include "imsmc/oracle/scenarios/scenarios.hpp"
 
 namespace imsmc::oracle {
 

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "imsmc/oracle/json_io.hpp"
+#include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
 

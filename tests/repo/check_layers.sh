@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Imports run one way (docs/architecture.md): production and reference include no other layer,
+# proofs include reference and production (the deployed gains), and each of the oracle's rooms includes only itself and the
+# rooms below it. Prints every
+# include that breaks the order and exits 1, or exits 0. Usage: check_layers.sh REPO
+set -euo pipefail
+repo=${1:-$(cd "$(dirname "$0")/../.." && pwd)}
+cd "$repo"
+
+# Allowed `imsmc/<layer>/` prefixes per layer (top-level include paths).
+declare -A layer_allows=(
+  [production]="production"
+  [reference]="reference"
+  [proofs]="proofs reference production"
+)
+# Allowed oracle rooms per room: each room sees itself and the rooms below it.
+declare -A room_allows=(
+  [io]="io"
+  [compare]="compare io"
+  [deploy]="deploy compare io"
+  [diff]="diff deploy compare io"
+  [check]="check diff deploy compare io"
+  [eval]="eval deploy compare io"
+  [prove]="prove deploy compare io"
+  [scenarios]="scenarios deploy compare io"
+  [evidence]="evidence scenarios diff check eval prove deploy compare io"
+  [cli]="cli evidence scenarios diff check eval prove deploy compare io"
+)
+violations=0
+report() { echo "layers: $1"; violations=$((violations + 1)); }
+
+# includes FILE: the "imsmc/..." paths it includes, one per line.
+includes() { grep -Eo '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]imsmc/[^">]+' "$1" | sed -E 's/.*[<"]//' || true; }
+
+for layer in production reference proofs; do
+  while IFS= read -r f; do
+    while IFS= read -r inc; do
+      [[ -z "$inc" ]] && continue
+      top=${inc#imsmc/}; top=${top%%/*}
+      [[ "$top" == production.hpp ]] && top=production
+      [[ " ${layer_allows[$layer]} " == *" $top "* ]] || report "$f includes $inc ($layer may include only: ${layer_allows[$layer]})"
+    done < <(includes "$f")
+  done < <(find "$layer" -name '*.hpp' -o -name '*.cc' -o -name '*.h' | sort)
+done
+
+# Every oracle source and header sits in a room, and includes only the rooms it may.
+while IFS= read -r f; do
+  case "$f" in
+    oracle/include/imsmc/oracle/*/*) room=${f#oracle/include/imsmc/oracle/}; room=${room%%/*} ;;
+    oracle/src/*/*) room=${f#oracle/src/}; room=${room%%/*} ;;
+    oracle/app/*) room=cli ;;
+    *) report "$f is not in a room (oracle/src/<room>/ or oracle/include/imsmc/oracle/<room>/)"; continue ;;
+  esac
+  [[ -n "${room_allows[$room]:-}" ]] || { report "$f is in an unknown room '$room'"; continue; }
+  while IFS= read -r inc; do
+    [[ -z "$inc" ]] && continue
+    case "$inc" in
+      imsmc/oracle/*/*) to=${inc#imsmc/oracle/}; to=${to%%/*}
+        [[ " ${room_allows[$room]} " == *" $to "* ]] || report "$f ($room) includes $inc (the $to room is not below $room)" ;;
+      imsmc/oracle/*) report "$f includes $inc, which is in no room" ;;
+    esac
+  done < <(includes "$f")
+done < <(find oracle/include oracle/src oracle/app -name '*.hpp' -o -name '*.cc' | sort)
+
+if [[ $violations -gt 0 ]]; then
+  echo "layers: $violations include(s) break the one-way order (docs/architecture.md)"
+  exit 1
+fi
+echo "layers: production, reference, proofs and the oracle's rooms include one way"
