@@ -163,3 +163,27 @@ TEST(TraceCsv, UndecodableBytesAreRejectedAndShownEscaped) {
 
 }  // namespace
 }  // namespace imsmc::oracle
+
+namespace imsmc::oracle {
+namespace {
+
+std::size_t open_descriptors() {
+  return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator("/proc/self/fd"),
+                                                std::filesystem::directory_iterator()));
+}
+
+// A reader whose constructor threw (empty file, bad header) used to keep its FILE open: the
+// fuzz harness, which checks thousands of traces in one process, ran out of descriptors.
+TEST(TraceCsv, AReaderThatRejectsItsHeaderClosesTheFile) {
+  Fixture f;
+  const std::string empty = f.write(""), no_k = f.write("x1,x2\n1,2\n"), twice = f.write("k,k\n1,1\n");
+  const std::size_t before = open_descriptors();
+  for (int i = 0; i < 2000; ++i) {
+    for (const std::string& path : {empty, no_k, twice}) EXPECT_THROW(TraceReader{path}, InputError);
+  }
+  EXPECT_EQ(open_descriptors(), before) << "every rejected trace is closed";
+  EXPECT_NO_THROW(read_all(f.write("k,x1,x2,u\n0,1,2,3\n"), {"k", "x1", "x2", "u"})) << "and files still open";
+}
+
+}  // namespace
+}  // namespace imsmc::oracle

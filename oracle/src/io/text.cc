@@ -2,10 +2,7 @@
 #include "imsmc/oracle/io/text.hpp"
 
 namespace imsmc::oracle {
-namespace {
 
-// Length of the well-formed UTF-8 sequence starting at text[i], or 0 when it is ill-formed
-// (the byte ranges of RFC 3629, table 3-7 of the Unicode standard).
 std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char b0 = byte(i);
@@ -33,7 +30,6 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   return length;
 }
 
-}  // namespace
 
 std::string hex_byte(unsigned char byte) {
   static const char* digits = "0123456789abcdef";

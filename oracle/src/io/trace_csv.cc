@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 
@@ -14,23 +15,8 @@ namespace {
 
 constexpr std::size_t kBufferBytes = 1 << 16;
 
-/// Length of the valid UTF-8 sequence starting at s[i] (2..4), or 0 if it is not one.
-std::size_t utf8_sequence(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t j) { return static_cast<unsigned char>(s[j]); };
-  const unsigned char c = b(i);
-  std::size_t n = 0;
-  unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-  if (n == 0 || i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
-  for (std::size_t j = 2; j < n; ++j) {
-    if (b(i + j) < 0x80 || b(i + j) > 0xBF) return 0;
-  }
-  return n;
-}
-
-std::string hex_byte(unsigned char c) {
+// A byte as \xHH (upper-case hex), the form trace messages have always shown.
+std::string escaped_byte(unsigned char c) {
   static const char* digits = "0123456789ABCDEF";
   return std::string("\\x") + digits[c >> 4] + digits[c & 15];
 }
@@ -69,11 +55,11 @@ std::string printable(std::string_view text) {
     if (c >= 0x20 && c < 0x7F) {
       out += static_cast<char>(c);
       ++i;
-    } else if (const std::size_t n = c >= 0x80 ? utf8_sequence(text, i) : 0; n > 0) {
+    } else if (const std::size_t n = c >= 0x80 ? utf8_sequence_length(text, i) : 0; n > 0) {
       out.append(text.substr(i, n));
       i += n;
     } else {
-      out += hex_byte(c);
+      out += escaped_byte(c);
       ++i;
     }
   }
@@ -83,11 +69,10 @@ std::string printable(std::string_view text) {
 TraceReader::TraceReader(const std::string& path) : buffer_(new char[kBufferBytes]) {
   if (path == "-") {
     name_ = "<stdin>";
-    file_ = stdin;
+    file_ = std::unique_ptr<std::FILE, TraceFileCloser>(stdin, TraceFileCloser{false});
   } else {
     name_ = printable(path);
-    file_ = std::fopen(path.c_str(), "rb");
-    owns_file_ = true;
+    file_ = std::unique_ptr<std::FILE, TraceFileCloser>(std::fopen(path.c_str(), "rb"), TraceFileCloser{true});
     if (file_ == nullptr) throw InputError("io_error", name_, "cannot open trace for reading");
   }
   if (!read_line(/*header=*/true)) throw InputError("empty_trace", name_, "the trace is empty (no header row)");
@@ -102,10 +87,6 @@ TraceReader::TraceReader(const std::string& path) : buffer_(new char[kBufferByte
   }
   require({"k"});
   k_col_ = column("k");
-}
-
-TraceReader::~TraceReader() {
-  if (owns_file_ && file_ != nullptr) std::fclose(file_);
 }
 
 bool TraceReader::has_column(const std::string& column) const {
@@ -153,21 +134,21 @@ void TraceReader::check_bytes(std::size_t col, std::string_view cell) const {
     if (c >= 0x20 && c < 0x7F) {
       ++j;
     } else if (c < 0x80 || c == 0x7F) {
-      fail("invalid_character", col, "control byte 0" + hex_byte(c).substr(1) + " in cell " + quoted(cell));
-    } else if (const std::size_t n = utf8_sequence(cell, j); n > 0) {
+      fail("invalid_character", col, "control byte 0" + escaped_byte(c).substr(1) + " in cell " + quoted(cell));
+    } else if (const std::size_t n = utf8_sequence_length(cell, j); n > 0) {
       j += n;
     } else {
-      fail("invalid_utf8", col, "byte 0" + hex_byte(c).substr(1) + " is not valid UTF-8 in cell " + quoted(cell));
+      fail("invalid_utf8", col, "byte 0" + escaped_byte(c).substr(1) + " is not valid UTF-8 in cell " + quoted(cell));
     }
   }
 }
 
 bool TraceReader::fill_buffer() {
   if (eof_) return false;
-  buffer_end_ = std::fread(buffer_.get(), 1, kBufferBytes, file_);
+  buffer_end_ = std::fread(buffer_.get(), 1, kBufferBytes, file_.get());
   buffer_pos_ = 0;
   if (buffer_end_ > 0) return true;
-  if (std::ferror(file_)) throw InputError("io_error", name_, "read failed");
+  if (std::ferror(file_.get())) throw InputError("io_error", name_, "read failed");
   eof_ = true;
   return false;
 }

@@ -10,6 +10,10 @@
 
 namespace imsmc::oracle {
 
+/// Length (1-4) of the well-formed UTF-8 sequence starting at text[i] (i < text.size()), or 0
+/// when it is ill-formed (the byte ranges of RFC 3629, table 3-7 of the Unicode standard).
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
+
 /// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629:
 /// no overlong forms, no surrogates, nothing above U+10FFFF), or nullopt for valid text.
 std::optional<std::size_t> first_invalid_utf8(std::string_view text);

@@ -33,6 +33,14 @@ struct TraceRow {
   std::string_view cell(std::size_t col) const { return std::string_view(text).substr(spans[col].first, spans[col].second); }
 };
 
+/// Closes a trace opened by name; standard input is left open.
+struct TraceFileCloser {
+  bool owned = false;
+  void operator()(std::FILE* f) const {
+    if (owned) std::fclose(f);
+  }
+};
+
 /// A CSV trace opened for streaming. The constructor reads and checks the header; `next` yields
 /// the data rows in file order, each checked:
 ///  - as many cells as the header, none empty, none longer than kMaxTraceCellBytes;
@@ -49,7 +57,6 @@ class TraceReader {
  public:
   /// `path` "-" reads standard input (named "<stdin>" in messages).
   explicit TraceReader(const std::string& path);
-  ~TraceReader();
   TraceReader(const TraceReader&) = delete;
   TraceReader& operator=(const TraceReader&) = delete;
 
@@ -77,8 +84,7 @@ class TraceReader {
   [[noreturn]] void fail(const std::string& code, std::size_t col, const std::string& message) const;
 
   std::string name_;
-  std::FILE* file_ = nullptr;
-  bool owns_file_ = false;
+  std::unique_ptr<std::FILE, TraceFileCloser> file_;  // a member: a throwing constructor closes it
   std::unique_ptr<char[]> buffer_;
   std::size_t buffer_pos_ = 0, buffer_end_ = 0;
   bool eof_ = false;
