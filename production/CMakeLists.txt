@@ -6,7 +6,17 @@ target_include_directories(imsmc_production INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(imsmc_production INTERFACE cxx_std_17)
-install(TARGETS imsmc_production EXPORT imsmc-production-targets)
+# The C interface (imsmc/production_c.h): one C++17 translation unit that a consumer compiles
+# with its own (cross) compiler and flags, so it stays a source, not a library built here.
+add_library(imsmc_production_c INTERFACE)
+add_library(imsmc::production_c ALIAS imsmc_production_c)
+set_target_properties(imsmc_production_c PROPERTIES EXPORT_NAME production_c)
+target_sources(imsmc_production_c INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/production_c.cc>
+  $<INSTALL_INTERFACE:$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/imsmc/production_c.cc>)
+target_link_libraries(imsmc_production_c INTERFACE imsmc_production)
+install(TARGETS imsmc_production imsmc_production_c EXPORT imsmc-production-targets)
+install(FILES src/production_c.cc DESTINATION ${CMAKE_INSTALL_DATADIR}/imsmc)
 install(EXPORT imsmc-production-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
