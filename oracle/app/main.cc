@@ -124,6 +124,9 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
   design_cmd->add_option("--header-namespace", o.header_namespace,
                          "C++ namespace of the emitted header (give each header its own to include several)")
       ->capture_default_str();
+  design_cmd->add_option("--lang", o.lang, "Language of the emitted header: cpp, or c (C99, imsmc/production_c.h)")
+      ->check(CLI::IsMember({"cpp", "c"}))
+      ->capture_default_str();
   return design_cmd;
 }
 

@@ -1,5 +1,5 @@
 // `imsmc design SPEC.json [--digits N] [--emit-gains F.json] [--emit-header F.hpp] [--scalar S]
-//  [--header-namespace NS]`.
+//  [--header-namespace NS] [--lang cpp|c]`.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -8,6 +8,7 @@
 #include "imsmc/oracle/contract.hpp"
 #include "imsmc/oracle/deployment.hpp"
 #include "imsmc/oracle/eval.hpp"
+#include "imsmc/oracle/gains_header_c.hpp"
 #include "imsmc/oracle/sha256.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"
@@ -30,7 +31,9 @@ int run_design(const DesignOptions& options) {
     const auto records = deployment_records(spec, "");
     // Both texts are formed before either file is written, so a failure leaves neither.
     const std::string gains = gains_json(records, options.scalar, spec_sha256).dump(2) + "\n";
-    const std::string header = gains_header(records, options.scalar, spec_sha256, options.header_namespace);
+    const std::string header = options.lang == "c"
+                                   ? gains_header_c(records, options.scalar, spec_sha256, options.header_namespace)
+                                   : gains_header(records, options.scalar, spec_sha256, options.header_namespace);
     if (!options.emit_gains.empty()) write_file_atomic(options.emit_gains, gains);
     if (!options.emit_header.empty()) write_file_atomic(options.emit_header, header);
   }

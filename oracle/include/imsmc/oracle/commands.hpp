@@ -22,6 +22,7 @@ struct DesignOptions {
   std::string emit_header;  ///< --emit-header FILE.hpp (empty: none)
   std::string scalar = "double";  ///< --scalar float|double for the emitted gains
   std::string header_namespace = "imsmc_generated";  ///< --header-namespace NS of the emitted header
+  std::string lang = "cpp";  ///< --lang cpp|c of the emitted header (c: for imsmc/production_c.h)
 };
 int run_design(const DesignOptions& options);
 
