@@ -70,8 +70,11 @@ include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/imsmcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
   INSTALL_DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
+# ARCH_INDEPENDENT: a firmware build (32-bit Arm, tests/target) must find the header-only
+# production component of a 64-bit host install; the compiled components are only usable where
+# they were built, as for any static library.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/imsmcConfigVersion.cmake
         DESTINATION ${IMSMC_INSTALL_CMAKEDIR})

@@ -14,3 +14,9 @@ add_test(NAME target.pil_refuses_foreign_output
           $<TARGET_FILE:imsmc> $<TARGET_FILE:pil_motor_check>)
 set_tests_properties(target.pil_all_cores PROPERTIES LABELS target TIMEOUT 600)
 set_tests_properties(target.pil_refuses_foreign_output PROPERTIES LABELS target TIMEOUT 60)
+
+# The example firmware projects, built against the installed package and judged.
+add_test(NAME target.examples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_examples.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/examples
+          $<TARGET_FILE:imsmc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(target.examples PROPERTIES LABELS target TIMEOUT 300)
