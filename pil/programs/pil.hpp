@@ -111,7 +111,10 @@ std::uint32_t ticks_of(Body&& body) {
 /// count; the factor is measured on 1000 NOPs, and the reads' own cost on an empty interval.
 class InstructionCounter {
  public:
-  InstructionCounter() {
+  // Out of line: GCC sizes an asm statement by its line count, not by what .rept expands to, so
+  // inlined into a caller the 2000 bytes of NOPs push the caller's literal pool out of vldr range
+  // (assembler: "co-processor offset out of range", seen on the Cortex-M7 build).
+  [[gnu::noinline]] InstructionCounter() {
     pil_timer_start();
     empty_ = ticks_of([] {});
     const std::uint32_t nops = ticks_of([] { __asm__ volatile(".rept 1000\n\tnop\n\t.endr"); });
