@@ -17,7 +17,8 @@ bad() { echo "check_pil_report: $*" >&2; errors=$((errors + 1)); }
 grep -q '"ok": true,' "$report" || bad "report not ok"
 runs=$(grep -c '"core": ' "$report")
 [[ $runs -eq 20 ]] || bad "expected 20 runs, found $runs"
-num() { sed -n "s/.*\"$1\": \([0-9][0-9]*\).*/\1/p" <<< "$2"; }
+# num NAME LINE: the first number field NAME of a run (the fault injection's fields come later).
+num() { grep -o "\"$1\": [0-9]*" <<< "$2" | head -n 1 | sed 's/.*: //'; }
 while IFS= read -r line; do
   core=$(sed -n 's/.*"core": "\([a-z_]*\)".*/\1/p' <<< "$line")
   target=$(sed -n 's/.*"target": "\([a-z0-9-]*\)".*/\1/p' <<< "$line")
