@@ -37,7 +37,7 @@ for layer in production reference proofs; do
     while IFS= read -r inc; do
       [[ -z "$inc" ]] && continue
       top=${inc#imsmc/}; top=${top%%/*}
-      [[ "$top" == production.hpp ]] && top=production
+      [[ "$top" == production.hpp || "$top" == production_c.h ]] && top=production
       [[ " ${layer_allows[$layer]} " == *" $top "* ]] || report "$f includes $inc ($layer may include only: ${layer_allows[$layer]})"
     done < <(includes "$f")
   done < <(find "$layer" -name '*.hpp' -o -name '*.cc' -o -name '*.h' | sort)
