@@ -28,7 +28,7 @@ if(IMSMC_BUILD_FUZZ)
   imsmc_fuzz_objects(json oracle/src/io/json_io.cc oracle/src/io/contract.cc oracle/src/io/text.cc)
   imsmc_fuzz_objects(specs oracle/src/io/spec_io.cc reference/src/validate.cc)
   imsmc_fuzz_objects(traces oracle/src/io/trace_csv.cc)
-  imsmc_fuzz_objects(summaries oracle/src/diff/diff.cc oracle/src/diff/diff_summary.cc oracle/src/cli/cmd_version.cc)
+  imsmc_fuzz_objects(summaries oracle/src/diff/diff.cc oracle/src/diff/diff_summary.cc oracle/src/io/version_info.cc)
   target_compile_definitions(imsmc_fuzz_summaries PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")  # tool_version()
   imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/certificate_recheck.cc
                      proofs/src/obligations_paper1.cc proofs/src/obligations_paper2.cc
