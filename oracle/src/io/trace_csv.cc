@@ -15,6 +15,10 @@ namespace {
 
 constexpr std::size_t kBufferBytes = 1 << 16;
 
+/// Not a line end, CR, blank or comma: a byte read_line appends to the cell as it is (a '#'
+/// starts a comment only before a line's content, where this fast path is not taken).
+bool is_plain_cell_byte(char c) { return c != '\n' && c != '\r' && c != ' ' && c != '\t' && c != ','; }
+
 // A byte as \xHH (upper-case hex), the form trace messages have always shown.
 std::string escaped_byte(unsigned char c) {
   static const char* digits = "0123456789ABCDEF";
@@ -167,6 +171,25 @@ bool TraceReader::read_line(bool header) {
     std::string pending_blanks;  // blanks inside a cell, kept when a non-blank follows
     for (;;) {
       if (buffer_pos_ == buffer_end_ && !fill_buffer()) break;
+      if (content && !comment && !pending_cr) {
+        // Inside a cell: a run of bytes none of the cases below treats specially is taken in
+        // one append (the same checks, once per run instead of once per byte).
+        std::size_t end = buffer_pos_;
+        while (end < buffer_end_ && is_plain_cell_byte(buffer_[end])) ++end;
+        if (const std::size_t n = end - buffer_pos_; n > 0) {
+          any = true;
+          if ((raw_cell_bytes += n) > kMaxTraceCellBytes) {
+            ++line_;
+            fail("cell_too_long", header ? columns_.size() : r.spans.size(),
+                 "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
+          }
+          r.text += pending_blanks;
+          pending_blanks.clear();
+          r.text.append(buffer_.get() + buffer_pos_, n);
+          buffer_pos_ = end;
+          continue;
+        }
+      }
       const char c = buffer_[buffer_pos_++];
       any = true;
       if (c == '\n') break;
