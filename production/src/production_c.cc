@@ -22,6 +22,14 @@ const Core& core(const Opaque* self) noexcept {
   return *std::launder(reinterpret_cast<const Core*>(self));
 }
 
+// The C enumerators mirror p::Status value for value, so that a cast converts them.
+static_assert(IMSMC_OK == static_cast<int>(p::Status::kOk) && IMSMC_SATURATED == static_cast<int>(p::Status::kSaturated) &&
+                  IMSMC_NON_FINITE_INPUT == static_cast<int>(p::Status::kNonFiniteInput) &&
+                  IMSMC_FLUX_TOO_SMALL == static_cast<int>(p::Status::kFluxTooSmall) &&
+                  IMSMC_SINGULAR_GAIN == static_cast<int>(p::Status::kSingularGain) &&
+                  IMSMC_INVALID_GAINS == static_cast<int>(p::Status::kInvalidGains) &&
+                  IMSMC_OVERFLOW == static_cast<int>(p::Status::kOverflow),
+              "imsmc_status and imsmc::production::Status disagree");
 imsmc_status c_status(p::Status s) noexcept { return static_cast<imsmc_status>(s); }
 
 template <typename T, typename G>

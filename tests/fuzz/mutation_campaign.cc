@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The input kinds, the corpus folder of each, and the command that reads it.
+// An input kind (its corpus folder's name) and its valid-* seeds; command_for gives the command.
 struct Kind {
   const char* name;
   std::vector<std::string> seeds;  // the valid-* files, sorted (the run depends on their order)
@@ -120,6 +120,15 @@ std::string contract_violation(const std::string& kind, const imsmc::test::Timed
   return "";
 }
 
+/// The imsmc arguments that read an input of `kind` from `file` (an eval line from stdin).
+std::vector<std::string> command_for(const std::string& kind, const std::string& file, const std::string& check_spec) {
+  if (kind == "spec") return {"design", file};
+  if (kind == "trace") return {"check", "--spec", check_spec, "--trace", file};
+  if (kind == "eval_line") return {"eval"};
+  if (kind == "certificate") return {"prove", "--recheck", file};
+  return {"diff", "--merge", file};
+}
+
 struct Tally {
   std::map<int, long> by_exit;             // exit code -> runs that kept the contract
   std::map<std::string, long> by_kind;     // input kind -> runs
@@ -175,12 +184,7 @@ int main(int argc, char** argv) {
       for (std::size_t m = 0; m < mutations; ++m) mutate(input, rng);
       const std::string kind_name = kind.name;
       const std::string file = scratch + "/input-" + std::to_string(i);
-      std::vector<std::string> args;
-      if (kind_name == "spec") args = {"design", file};
-      else if (kind_name == "trace") args = {"check", "--spec", check_spec, "--trace", file};
-      else if (kind_name == "eval_line") args = {"eval"};
-      else if (kind_name == "certificate") args = {"prove", "--recheck", file};
-      else args = {"diff", "--merge", file};
+      const std::vector<std::string> args = command_for(kind_name, file, check_spec);
       if (kind_name != "eval_line") imsmc::test::write_text(file, input);
       const imsmc::test::TimedResult r =
           imsmc::test::run_program_timed(imsmc, args, kind_name == "eval_line" ? input : std::string(), limit);

@@ -169,6 +169,21 @@ bool TraceReader::read_line(bool header) {
     std::size_t cell_start = 0, raw_cell_bytes = 0;
     bool any = false, comment = false, content = false, pending_cr = false;
     std::string pending_blanks;  // blanks inside a cell, kept when a non-blank follows
+    // Counts n more raw bytes of the current cell, refusing the cell past the cap.
+    auto count_cell_bytes = [&](std::size_t n) {
+      if ((raw_cell_bytes += n) > kMaxTraceCellBytes) {
+        ++line_;
+        fail("cell_too_long", header ? columns_.size() : r.spans.size(),
+             "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
+      }
+    };
+    // Appends n content bytes to the cell, after the blanks inside it that they follow.
+    auto append_cell_bytes = [&](const char* bytes, std::size_t n) {
+      count_cell_bytes(n);
+      r.text += pending_blanks;
+      pending_blanks.clear();
+      r.text.append(bytes, n);
+    };
     for (;;) {
       if (buffer_pos_ == buffer_end_ && !fill_buffer()) break;
       if (content && !comment && !pending_cr) {
@@ -176,16 +191,9 @@ bool TraceReader::read_line(bool header) {
         // one append (the same checks, once per run instead of once per byte).
         std::size_t end = buffer_pos_;
         while (end < buffer_end_ && is_plain_cell_byte(buffer_[end])) ++end;
-        if (const std::size_t n = end - buffer_pos_; n > 0) {
+        if (end > buffer_pos_) {
           any = true;
-          if ((raw_cell_bytes += n) > kMaxTraceCellBytes) {
-            ++line_;
-            fail("cell_too_long", header ? columns_.size() : r.spans.size(),
-                 "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
-          }
-          r.text += pending_blanks;
-          pending_blanks.clear();
-          r.text.append(buffer_.get() + buffer_pos_, n);
+          append_cell_bytes(buffer_.get() + buffer_pos_, end - buffer_pos_);
           buffer_pos_ = end;
           continue;
         }
@@ -199,11 +207,7 @@ bool TraceReader::read_line(bool header) {
         continue;
       }
       if (c == ' ' || c == '\t') {
-        if (++raw_cell_bytes > kMaxTraceCellBytes) {
-          ++line_;
-          fail("cell_too_long", header ? columns_.size() : r.spans.size(),
-               "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
-        }
+        count_cell_bytes(1);
         if (r.text.size() > cell_start) pending_blanks += c;  // kept only if the cell goes on
         continue;
       }
@@ -227,14 +231,7 @@ bool TraceReader::read_line(bool header) {
         }
         continue;
       }
-      if (++raw_cell_bytes > kMaxTraceCellBytes) {
-        ++line_;
-        fail("cell_too_long", header ? columns_.size() : r.spans.size(),
-             "cell longer than " + std::to_string(kMaxTraceCellBytes) + " bytes");
-      }
-      r.text += pending_blanks;
-      pending_blanks.clear();
-      r.text += c;
+      append_cell_bytes(&c, 1);
     }
     if (!any) return false;
     ++line_;
