@@ -155,7 +155,12 @@ int main(int argc, char** argv) {
   app.add_option("--corpus", corpus, "tests/fuzz/corpus")->required()->check(CLI::ExistingDirectory);
   app.add_option("--check-spec", check_spec, "the spec traces are checked against")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "directory for failing inputs (DIR/failures/)")->required();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int printed = app.exit(e);  // the message (or the help) on the right stream
+    return printed == 0 ? 0 : 2;      // a usage error is exit 2, as everywhere in imsmc
+  }
 
   std::vector<Kind> kinds = {{"spec", {}}, {"trace", {}}, {"eval_line", {}}, {"certificate", {}}, {"diff_summary", {}}};
   for (Kind& kind : kinds) {
