@@ -142,6 +142,29 @@ TEST(DesignCli, FailurePathsExitTwoNamingTheField) {
   }
 }
 
+// The fuzz finding "DARE stalls with B = 1e153" (tests/fuzz/corpus/eval_line): a controllable
+// spec whose Riccati data spans more orders of magnitude than the working digits resolve was an
+// internal error (exit 3), and from b = 1e28 on a false "not stabilisable". It is exit 2 naming
+// the digits needed, and `--digits` with that number designs it.
+TEST(DesignCli, RiccatiDataBeyondTheDigitsNamesTheDigitsThatSuffice) {
+  const std::string dir = test::make_temp_dir("design-cli-scale");
+  const std::string path = dir + "/spec.json";
+  test::write_text(path,
+                   R"({"law":"pr_sector_discrete","A":[["0","1"],["5","-0.1"]],"B":[["1e153"],["182.655"]],)"
+                   R"("Ts":"0.01","Q":[["100","0"],["0","109"]],"r":"0.91","Kd":"0.011"})");
+  const test::CommandResult refused = test::run_imsmc({"design", path});
+  ASSERT_EQ(refused.exit_code, 2) << refused.out << refused.err;
+  const Json error = Json::parse(refused.out).at("error");
+  EXPECT_EQ(error.at("code"), "precision_insufficient");
+  EXPECT_EQ(error.at("field"), "Gamma");
+  const std::string message = error.at("message");
+  const std::size_t at = message.find("needs at least ");
+  ASSERT_NE(at, std::string::npos) << message;
+  const std::string digits = std::to_string(std::stoi(message.substr(at + 15)));
+  const test::CommandResult designed = test::run_imsmc({"design", path, "--digits", digits});
+  EXPECT_EQ(designed.exit_code, 0) << designed.out << designed.err;
+}
+
 TEST(DesignCli, RecordsOfThePaperSpecs) {
   const std::string dir = test::make_temp_dir("design-cli-ok");
   const std::string continuous = dir + "/continuous.json";

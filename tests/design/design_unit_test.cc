@@ -274,6 +274,47 @@ TEST(Riccati, FailurePathsNameTheField) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Riccati data beyond the working precision. A = [[0,1],[5,-0.1]] with B = [b; 182.655] is
+// controllable for every b != 0 (det [B, A B] = 5 b^2 - 0.1 * 182.655 b - 182.655^2 != 0 for
+// b = 1e30), so "not stabilisable" would be a false verdict. At 50 digits the iterations break
+// down for b >= 1e28 (DARE) and b >= 1e60 (CARE); the scale check refuses them first, naming
+// the digits that suffice, and at those digits the design is stabilising: the closed loop
+// Phi - Gamma K of the DARE passes Jury's test for 2 x 2 (|det| < 1, |tr| < 1 + det), K from
+// [P1 (47)]'s gain (1 + Gamma^T P Gamma)^-1 Gamma^T P Phi.
+TEST(RiccatiScale, DataBeyondTheWorkingPrecisionIsRefusedNotCalledUnstabilisable) {
+  using T = Mp50;
+  const Mat<T> A = mat<T>({{"0", "1"}, {"5", "-0.1"}});
+  const Mat<T> Q = mat<T>({{"100", "0"}, {"0", "109"}});
+  const auto expect_refused = [](const auto& call, const char* field) {
+    try {
+      call();
+      ADD_FAILURE() << "accepted data beyond the working precision";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.code(), "precision_insufficient") << e.what();
+      EXPECT_EQ(e.field(), field);
+      EXPECT_NE(std::string(e.what()).find("needs at least"), std::string::npos) << e.what();
+    }
+  };
+  expect_refused([&] { care<T>(A, mat<T>({{"1e60"}, {"182.655"}}), Q); }, "B");
+  const Mat<T> Phi = mat<T>({{"1.0003", "0.01"}, {"0.05", "0.9993"}});
+  expect_refused([&] { dare<T>(Phi, mat<T>({{"1e28"}, {"1.83"}}), Q); }, "Gamma");
+
+  // The digits the message names suffice: kappa = ||Gamma Gamma^T||_1 ||Q||_1 ~ 1.09e58,
+  // so 58 + 6.5 -> 65 digits.
+  const ScopedDigits digits(65);
+  const Mat<MpDyn> PhiD = mat<MpDyn>({{"1.0003", "0.01"}, {"0.05", "0.9993"}});
+  const Mat<MpDyn> GammaD = mat<MpDyn>({{"1e28"}, {"1.83"}});
+  const RiccatiSolution<MpDyn> sol = dare<MpDyn>(PhiD, GammaD, mat<MpDyn>({{"100", "0"}, {"0", "109"}}));
+  const MpDyn denom = MpDyn(1) + (GammaD.transpose() * sol.P * GammaD)(0, 0);
+  const Mat<MpDyn> K = (GammaD.transpose() * sol.P * PhiD) / denom;
+  const Mat<MpDyn> closed = PhiD - GammaD * K;
+  const MpDyn det = closed(0, 0) * closed(1, 1) - closed(0, 1) * closed(1, 0);
+  const MpDyn trace = closed.trace();
+  EXPECT_LT(abs(det), MpDyn(1));
+  EXPECT_LT(abs(trace), MpDyn(1) + det);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Continuous design on paper 1's data against closed forms: S = [sqrt(q1), b p3], SB = b^2 p3,
 // and K0 from the rank-2 structure of N = u v^T + v u^T (u = S^T, v = (S A)^T): the nonzero
 // generalized eigenvalues of (N, Q) are those of [[v'Q^-1 u, v'Q^-1 v], [u'Q^-1 u, u'Q^-1 v]],
