@@ -76,7 +76,7 @@ void bm_check(benchmark::State& state) {
 BENCHMARK(bm_check)
     ->Name("check/pr_sector_discrete/double")
     ->ArgNames({"rows", "threads"})
-    ->ArgsProduct({{1 << 16}, {1, 2}})
+    ->ArgsProduct({{1 << 16, 1 << 19}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

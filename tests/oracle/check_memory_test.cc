@@ -8,10 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "imsmc/oracle/deploy/deployment.hpp"
+#include "discrete_law_trace.hpp"
 #include "imsmc/oracle/deploy/paper_specs.hpp"
-#include "imsmc/oracle/io/json_io.hpp"
-#include "imsmc/reference/numeric_io.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {
@@ -28,27 +26,13 @@ TEST(CheckMemory, AMillionRowTraceIsCheckedInBoundedMemory) {
   const std::string dir = test::make_temp_dir("check_memory");
   const std::string spec = dir + "/spec.json";
   test::write_text(spec, kPaper1DiscreteSpec);
-  // The production double law in closed loop on the design model (6) with ZOH (closed form,
-  // a_f = 0.1, b = 182.655, T = 0.01), restarted every 300 samples: every row is faithful.
-  reference::ScopedDigits digits(50);
-  const auto records = deployment_records(parse_json_exact(kPaper1DiscreteSpec), "");
-  production::PrSectorDiscrete<double, 2> law(discrete_sector_gains<double, 2>(records[0]));
-  const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);
-  const double phi01 = (1 - e) / a, phi11 = e, g0 = b * (T - (1 - e) / a) / a, g1 = b * (1 - e) / a;
-  std::vector<std::string> cycle;  // the 300 rows of one trajectory, without k
-  double x1 = -3.14, x2 = 0;
-  for (int k = 0; k < 300; ++k) {
-    const double u = law.step({x1, x2}).u;
-    cycle.push_back("," + reference::to_hex(x1) + "," + reference::to_hex(x2) + "," + reference::to_hex(u) + "\n");
-    const double n1 = x1 + phi01 * x2 + g0 * u, n2 = phi11 * x2 + g1 * u;
-    x1 = n1, x2 = n2;
-  }
+  const std::vector<std::string> cycle = test::discrete_law_cycle();
   constexpr long kRows = 1000000;
   const std::string trace = dir + "/big.csv";
   {
     std::ofstream out(trace);
     out << "k,x1,x2,u\n";
-    for (long k = 0; k < kRows; ++k) out << k << cycle[static_cast<std::size_t>(k % 300)];
+    for (long k = 0; k < kRows; ++k) out << k << cycle[static_cast<std::size_t>(k % 300)] << "\n";
   }
   ASSERT_GT(std::filesystem::file_size(trace), 50u << 20);
   Json reports[2];

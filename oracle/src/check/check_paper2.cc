@@ -15,8 +15,6 @@
 #include "imsmc/oracle/check/trace_check.hpp"
 
 #include <algorithm>
-#include <exception>
-#include <thread>
 
 #include "imsmc/oracle/compare/compare.hpp"
 #include "imsmc/oracle/diff/diff_paper2.hpp"
@@ -29,7 +27,6 @@ namespace imsmc::oracle {
 namespace {
 
 constexpr const char* kBasis = "4 x paper2_budget running error of the production sequence + 2^-100(1+|y|)";
-constexpr std::size_t kBatchRows = 4096;
 
 template <typename F>
 OutputCheck external_check(const char* name, F y_hat, const Ref& y_ref, const budget::Er<F>& ev) {
@@ -213,83 +210,7 @@ RowJudge paper2_judge(const Json& spec, const TraceReader& reader, bool controll
   return BlockControlJudge<F>(spec, reader);
 }
 
-void merge(TraceTally& tally, const RowJudgement& j) {
-  tally.max_error_ulps = std::max(tally.max_error_ulps, j.error_ulps);
-  if (j.verdict == Verdict::kMatch) ++tally.match;
-  if (j.verdict == Verdict::kBoundary) ++tally.boundary;
-  if (j.verdict == Verdict::kMismatch) ++tally.mismatch;
-}
-
-/// Up to kBatchRows rows read in file order, and the read error that ended them, if any (thrown
-/// after the rows before it are judged).
-struct RowBatch {
-  std::vector<TraceRow> rows = std::vector<TraceRow>(kBatchRows);
-  std::size_t count = 0;
-  std::exception_ptr read_error;
-};
-
-void read_batch(TraceReader& reader, RowBatch& batch) {
-  batch.count = 0;
-  batch.read_error = nullptr;
-  try {
-    while (batch.count < kBatchRows && reader.next(batch.rows[batch.count])) ++batch.count;
-  } catch (...) {
-    batch.read_error = std::current_exception();
-  }
-}
-
 }  // namespace
-
-void judge_rows(TraceReader& reader, const RowJudge& judge, unsigned threads, TraceTally& tally) {
-  const unsigned n = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  RowBatch current, next;
-  std::vector<RowJudgement> results(kBatchRows);
-  std::vector<std::exception_ptr> errors(kBatchRows);
-  read_batch(reader, current);
-  for (;;) {
-    // With more than one thread the next batch is read while this one is judged: reading is
-    // serial (one stream), so without the overlap it would bound the speed-up. The reader
-    // thread touches only `reader` and `next`; the judges only read the reader's header.
-    const bool more = !current.read_error && current.count == kBatchRows;
-    std::thread read_ahead;
-    if (more && n > 1) read_ahead = std::thread([&] { read_batch(reader, next); });
-    auto work = [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        try {
-          errors[i] = nullptr;
-          results[i] = judge(current.rows[i], nullptr);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      }
-    };
-    const std::size_t count = current.count;
-    const std::size_t workers = std::min<std::size_t>(n, (count + 255) / 256);
-    if (workers <= 1) {
-      work(0, count);
-    } else {
-      std::vector<std::thread> pool;
-      for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, count * w / workers, count * (w + 1) / workers);
-      work(0, count / workers);
-      for (std::thread& t : pool) t.join();
-    }
-    if (read_ahead.joinable()) read_ahead.join();
-    // Errors in file order: a bad row of this batch before a read error after it.
-    for (std::size_t i = 0; i < count; ++i) {
-      if (errors[i]) std::rethrow_exception(errors[i]);
-      merge(tally, results[i]);
-      if (results[i].verdict == Verdict::kMismatch && tally.mismatches.size() < kListedMismatches) {
-        Json entry;
-        (void)judge(current.rows[i], &entry);
-        tally.mismatches.push_back(std::move(entry));
-      }
-    }
-    if (current.read_error) std::rethrow_exception(current.read_error);
-    if (!more) return;
-    if (n <= 1) read_batch(reader, next);
-    std::swap(current, next);
-  }
-}
 
 TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads) {
   const bool observer = reader.has_column("omega_hat");

@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstring>
 #include <cmath>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -91,6 +95,55 @@ TraceReader::TraceReader(const std::string& path) : buffer_(new char[kBufferByte
   }
   require({"k"});
   k_col_ = column("k");
+  struct stat st {};
+  if (fstat(fileno(file_.get()), &st) == 0 && S_ISREG(st.st_mode)) {
+    const long pos = std::ftell(file_.get());
+    if (pos >= 0) {
+      seekable_ = true;
+      data_begin_ = static_cast<std::uint64_t>(pos) - (buffer_end_ - buffer_pos_);
+      data_end_ = static_cast<std::uint64_t>(st.st_size);
+    }
+  }
+}
+
+TraceReader::TraceReader(const TraceReader& whole, std::uint64_t begin, std::uint64_t end, std::size_t lines_before)
+    : name_(whole.name_),
+      file_(whole.file_.get(), TraceFileCloser{false}),
+      buffer_(new char[kBufferBytes]),
+      columns_(whole.columns_),
+      header_line_(whole.header_line_),
+      line_(whole.header_line_ + lines_before),
+      k_col_(whole.k_col_),
+      seekable_(true),
+      part_(true),
+      data_begin_(begin),
+      data_end_(end),
+      read_pos_(begin) {}
+
+std::uint64_t TraceReader::next_line_start(std::uint64_t offset) const {
+  char block[4096];
+  while (offset < data_end_) {
+    const ssize_t got = pread(fileno(file_.get()), block, sizeof block, static_cast<off_t>(offset));
+    if (got <= 0) throw InputError("io_error", name_, "read failed");
+    if (const void* nl = std::memchr(block, '\n', static_cast<std::size_t>(got)); nl != nullptr) {
+      return offset + static_cast<std::uint64_t>(static_cast<const char*>(nl) - block) + 1;
+    }
+    offset += static_cast<std::uint64_t>(got);
+  }
+  return data_end_;
+}
+
+std::size_t TraceReader::count_line_ends(std::uint64_t begin, std::uint64_t end) const {
+  std::size_t count = 0;
+  std::vector<char> block(kBufferBytes);  // its own buffer: called from several threads at once
+  while (begin < end) {
+    const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kBufferBytes, end - begin));
+    const ssize_t got = pread(fileno(file_.get()), block.data(), want, static_cast<off_t>(begin));
+    if (got <= 0) throw InputError("io_error", name_, "read failed");
+    count += static_cast<std::size_t>(std::count(block.data(), block.data() + got, '\n'));
+    begin += static_cast<std::uint64_t>(got);
+  }
+  return count;
 }
 
 bool TraceReader::has_column(const std::string& column) const {
@@ -149,8 +202,17 @@ void TraceReader::check_bytes(std::size_t col, std::string_view cell) const {
 
 bool TraceReader::fill_buffer() {
   if (eof_) return false;
-  buffer_end_ = std::fread(buffer_.get(), 1, kBufferBytes, file_.get());
   buffer_pos_ = 0;
+  if (part_) {
+    const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(kBufferBytes, data_end_ - read_pos_));
+    const ssize_t got = want == 0 ? 0 : pread(fileno(file_.get()), buffer_.get(), want, static_cast<off_t>(read_pos_));
+    if (got < 0) throw InputError("io_error", name_, "read failed");
+    buffer_end_ = static_cast<std::size_t>(got);
+    read_pos_ += buffer_end_;
+    eof_ = got == 0;
+    return got > 0;
+  }
+  buffer_end_ = std::fread(buffer_.get(), 1, kBufferBytes, file_.get());
   if (buffer_end_ > 0) return true;
   if (std::ferror(file_.get())) throw InputError("io_error", name_, "read failed");
   eof_ = true;
@@ -245,7 +307,7 @@ bool TraceReader::read_line(bool header) {
 
 bool TraceReader::next(TraceRow& row) {
   if (!read_line(/*header=*/false)) {
-    if (rows_ == 0) throw InputError("empty_trace", name_, "the trace has a header but no data rows");
+    if (rows_ == 0 && !part_) throw InputError("empty_trace", name_, "the trace has a header but no data rows");
     return false;
   }
   TraceRow& r = scratch_;
@@ -264,16 +326,20 @@ bool TraceReader::next(TraceRow& row) {
          "k must be a non-negative decimal integer of at most " + std::to_string(kMaxSampleIndexDigits) +
              " digits, got " + quoted(k));
   }
-  std::uint64_t value = 0;
-  std::from_chars(k.data(), k.data() + k.size(), value);
-  if (rows_ > 0 && value <= last_k_) {
-    fail("index_not_increasing", k_col_,
-         "k = " + std::to_string(value) + " does not increase on the previous row's k = " + std::to_string(last_k_));
-  }
-  r.k = last_k_ = value;
+  std::from_chars(k.data(), k.data() + k.size(), r.k);
+  r.line = line_;
+  if (rows_ > 0) check_k_follows(last_k_, r);
+  last_k_ = r.k;
   ++rows_;
   std::swap(row, r);
   return true;
+}
+
+void TraceReader::check_k_follows(std::uint64_t previous, const TraceRow& row) const {
+  if (row.k > previous) return;
+  throw InputError("index_not_increasing", field(row, k_col_),
+                   "k = " + std::to_string(row.k) + " does not increase on the previous row's k = " +
+                       std::to_string(previous));
 }
 
 template <typename F>

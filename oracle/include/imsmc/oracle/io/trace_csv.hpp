@@ -74,8 +74,29 @@ class TraceReader {
   std::string field(const TraceRow& row, std::size_t col) const;
 
   /// Reads the next data row into `row` (reusing its storage); false at the end of the trace.
-  /// @throws InputError("empty_trace") at the end when the trace had no data row.
+  /// @throws InputError("empty_trace") at the end when the trace had no data row (not for a
+  /// part reader: the whole trace's row count is its caller's to check).
   bool next(TraceRow& row);
+
+  /// Parallel reading of a trace stored as a regular file (not a pipe). After the constructor
+  /// has read the header, the data are the bytes [data_begin(), data_end()); a part reader
+  /// reads the whole lines inside [begin, end) of them, numbering the lines from
+  /// `lines_before` + 1 after the header's, with the same checks and messages as `next`, except
+  /// that its first row's k is not compared (the caller compares it with the part before).
+  /// It reads with pread on the same descriptor and must not outlive `whole`.
+  TraceReader(const TraceReader& whole, std::uint64_t begin, std::uint64_t end, std::size_t lines_before);
+  bool seekable() const { return seekable_; }
+  std::uint64_t data_begin() const { return data_begin_; }
+  std::uint64_t data_end() const { return data_end_; }
+  /// The offset just after the first line end at or after `offset` (data_end() if none).
+  std::uint64_t next_line_start(std::uint64_t offset) const;
+  /// Line ends in [begin, end) (thread-safe).
+  std::size_t count_line_ends(std::uint64_t begin, std::uint64_t end) const;
+  /// Data rows read so far and the last one's k.
+  std::uint64_t rows() const { return rows_; }
+  std::uint64_t last_k() const { return last_k_; }
+  /// @throws InputError("index_not_increasing") naming the row unless row.k > previous.
+  void check_k_follows(std::uint64_t previous, const TraceRow& row) const;
 
  private:
   bool read_line(bool header);
@@ -91,6 +112,8 @@ class TraceReader {
   std::vector<std::string> columns_;
   std::size_t header_line_ = 0, line_ = 0, k_col_ = 0;
   std::uint64_t rows_ = 0, last_k_ = 0;
+  bool seekable_ = false, part_ = false;
+  std::uint64_t data_begin_ = 0, data_end_ = 0, read_pos_ = 0;  // byte offsets in the file
   TraceRow scratch_;  // the line being read (header or data)
 };
 
