@@ -91,7 +91,7 @@ struct ScenarioConfig {
   /// over the sample ([P2 scenario]; 0 = off, the default) [N m] (>= 0).
   double load_noise_std = 0.0;
   /// Seed of the load noise: std::mt19937_64 (its output sequence is fixed by the C++ standard),
-  /// 53-bit uniforms in (0, 1), Box-Muller (see scenarios_run.cc).
+  /// 53-bit uniforms in (0, 1), Box-Muller (see scenarios_paper2.cc).
   unsigned long long seed = 1;
 };
 
