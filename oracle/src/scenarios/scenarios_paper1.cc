@@ -1,5 +1,5 @@
 // The closed loops of paper 1's scenarios (docs/scenarios.md): the PR-sector laws, continuous
-// [P1 (39)] or discrete [P1 (47)-(49)], on the design model (6) with exact ZOH, on the same model
+// [P1 (39)] or discrete [P1 (47)], on the design model (6) with exact ZOH, on the same model
 // with the continuous law evaluated event-located, or on the dq drive "dq_pi".
 #include <cmath>
 #include <functional>
