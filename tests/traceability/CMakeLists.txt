@@ -1,0 +1,9 @@
+# Requirements and traceability (docs/requirements.json, docs/tool-qualification.md): the link
+# checker of the requirements (CTest names of this build, declared symbols, obligations of the
+# shipped specs' certificates, diff cores) with its self-test.
+imsmc_add_test(NAME traceability_tests
+  SOURCES requirements_check.cc traceability_test.cc
+  LABELS unit)
+target_compile_definitions(traceability_tests PRIVATE
+  IMSMC_CTEST_COMMAND="${CMAKE_CTEST_COMMAND}"
+  IMSMC_BINARY_DIR="${PROJECT_BINARY_DIR}")
