@@ -2,6 +2,18 @@
 file(GLOB _oracle_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cc)
 add_library(imsmc_oracle STATIC ${_oracle_sources})
 add_library(imsmc::oracle ALIAS imsmc_oracle)
+# The documents the evidence bundle carries (docs/requirements.json, docs/tool-qualification.md),
+# compiled in as byte arrays so `imsmc evidence` works from any directory.
+set(_embedded_docs ${PROJECT_SOURCE_DIR}/docs/requirements.json ${PROJECT_SOURCE_DIR}/docs/tool-qualification.md)
+set(_embedded_cc ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_docs.cc)
+add_custom_command(OUTPUT ${_embedded_cc}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded_cc} -DNAMESPACE=imsmc::oracle
+          "-DNAMES=embedded_requirements_json$<SEMICOLON>embedded_tool_qualification_md"
+          "-DFILES=${PROJECT_SOURCE_DIR}/docs/requirements.json$<SEMICOLON>${PROJECT_SOURCE_DIR}/docs/tool-qualification.md"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${_embedded_docs} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding docs/requirements.json and docs/tool-qualification.md" VERBATIM)
+target_sources(imsmc_oracle PRIVATE ${_embedded_cc})
 set_target_properties(imsmc_oracle PROPERTIES EXPORT_NAME oracle POSITION_INDEPENDENT_CODE ON)
 target_include_directories(imsmc_oracle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -215,6 +215,10 @@ CLI::App* add_evidence_command(CLI::App& app, EvidenceOptions& o) {
       ->capture_default_str();
   evidence_cmd->add_option("--cases", o.cases, "Campaign size per core (0: the default, 200000)")
       ->check(integer_up_to(kMaxEvidenceCases));
+  evidence_cmd->add_option("--junit", o.junit_path,
+                           "JUnit XML of the test suite (scripts/test writes build/release/junit.xml): the result of "
+                           "each requirement in traceability.json and the report (without it: not_run)")
+      ->excludes("--verify");
   return evidence_cmd;
 }
 
@@ -271,6 +275,9 @@ std::optional<int> parse(CLI::App& app, const CommandLine& cl, int argc, char** 
   // An option given with an empty value is a mistake, not "no file".
   if (cl.evidence_cmd->get_option("--verify")->count() > 0 && cl.evidence.verify_dir.empty()) {
     return report_error(kExitInvalidInput, "usage", "--verify", "empty directory name");
+  }
+  if (cl.evidence_cmd->get_option("--junit")->count() > 0 && cl.evidence.junit_path.empty()) {
+    return report_error(kExitInvalidInput, "usage", "--junit", "empty file name");
   }
   const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &cl.design.emit_gains},
                                                                  {"--emit-header", &cl.design.emit_header}};

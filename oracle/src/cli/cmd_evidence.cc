@@ -25,6 +25,7 @@
 #include "imsmc/oracle/deploy/paper_specs.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/evidence/traceability.hpp"
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/oracle/io/version_info.hpp"
@@ -180,6 +181,7 @@ void progress(const std::string& stage) { std::cerr << "imsmc evidence: " << sta
 int run_evidence(const EvidenceOptions& options) {
   reference::ScopedDigits digits(kDefaultDigits);
   StagedDirectory out(options.out_dir, options.force);  // refuses a bad --out before any work
+  const TraceabilityReport traceability = traceability_report_for(options.junit_path);  // a bad --junit: exit 2
   const fs::path root = out.staging();
   fs::create_directories(root / "designs");
   fs::create_directories(root / "gains");
@@ -278,6 +280,10 @@ int run_evidence(const EvidenceOptions& options) {
     figures.emplace_back(name, pngs);
   }
 
+  for (const auto& [rel, text] : traceability.files) {
+    fs::create_directories((root / rel).parent_path());
+    put(rel, text);
+  }
   Table trace{{"paper equation", "reference", "production", "tests"}, {}};
   for (const Trace& t : kTraceability) trace.rows.push_back({t.equation, t.reference, t.production, t.tests});
 
@@ -305,7 +311,7 @@ int run_evidence(const EvidenceOptions& options) {
     for (const std::string& png : pngs) md << "![" << png << "](" << png << ")\n";
     md << "\n";
   }
-  md << "## Traceability\n\n" << trace.markdown();
+  md << "## Traceability\n\n" << trace.markdown() << traceability.markdown;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>imsmc evidence</title></head><body>\n"
        << "<h1>imsmc evidence bundle</h1>\n<p>Tool: imsmc " << tool_version() << ". Campaign seed " << options.seed
        << ", " << cases << " cases per core.</p>\n<h2>Designs</h2>\n" << designs.html() << "<h2>Errata</h2>\n<ul>\n";
@@ -320,7 +326,7 @@ int run_evidence(const EvidenceOptions& options) {
     for (const std::string& png : pngs) html << "<img src=\"" << png << "\" alt=\"" << png << "\" width=\"480\">\n";
     html << "</p>\n";
   }
-  html << "<h2>Traceability</h2>\n" << trace.html() << "</body></html>\n";
+  html << "<h2>Traceability</h2>\n" << trace.html() << traceability.html << "</body></html>\n";
   progress("report and manifest");
   put("report.md", md.str());
   put("report.html", html.str());

@@ -82,6 +82,7 @@ struct EvidenceOptions {
   std::uint64_t cases = 0;  ///< 0: the default campaign size (about two minutes on 2 cores)
   bool force = false;       ///< --force: replace an existing --out directory imsmc did not write
   std::string verify_dir;   ///< --verify DIR: re-hash an existing bundle instead of building one
+  std::string junit_path;   ///< --junit FILE: test results for the requirements (empty: none, all not_run)
 };
 int run_evidence(const EvidenceOptions& options);
 
