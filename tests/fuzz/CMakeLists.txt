@@ -4,7 +4,7 @@
 #  - the default test build: the same sources with replay_main.cc, one CTest test per target
 #    that feeds every file of corpus/<target>/ to the harness (label unit), so committed
 #    reproducers stay fixed. findings/<target>/ holds reproducers of open findings (not replayed).
-set(IMSMC_FUZZ_TARGETS spec number trace eval_line certificate diff_summary)
+set(IMSMC_FUZZ_TARGETS spec number trace eval_line certificate diff_summary junit)
 
 if(IMSMC_BUILD_FUZZ)
   # The parsers alone, instrumented: the sanitized clang build of the whole reference takes
@@ -34,6 +34,9 @@ if(IMSMC_BUILD_FUZZ)
                      proofs/src/obligations_paper1.cc proofs/src/obligations_paper2.cc
                      proofs/src/matrix_exp.cc proofs/src/kernel.cc proofs/src/rational.cc
                      proofs/src/obligations.cc proofs/src/search.cc)
+  imsmc_fuzz_objects(junits oracle/src/evidence/junit_reader.cc oracle/src/io/sha256.cc)
+  target_link_libraries(imsmc_fuzz_junits PUBLIC OpenSSL::Crypto)
+  set(fuzz_objects_junit numbers json junits)
   set(fuzz_objects_number numbers json)
   set(fuzz_objects_trace numbers json traces)
   set(fuzz_objects_spec numbers json specs)

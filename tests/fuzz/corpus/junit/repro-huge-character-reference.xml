@@ -1,0 +1,1 @@
+<testsuite><testcase name="&#99999999999999999999999;"/></testsuite>

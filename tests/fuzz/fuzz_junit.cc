@@ -1,0 +1,26 @@
+// Fuzz target `junit`: the bytes of a JUnit file as `imsmc evidence --junit` reads them
+// (parse_junit: the strict XML reader and the test-case outcomes).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_contract.hpp"
+#include "imsmc/oracle/evidence/traceability.hpp"
+
+namespace {
+
+constexpr const char* kTarget = "junit";
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  imsmc::fuzz::set_current_input(data, size);
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+    const auto results = imsmc::oracle::parse_junit(text, "junit.xml");
+    imsmc::oracle::Json names = imsmc::oracle::Json::array();
+    for (const auto& [name, outcome] : results.outcomes) names.push_back({name, static_cast<int>(outcome)});
+    imsmc::fuzz::require_dumpable(kTarget, names, "the test cases");
+  });
+  return 0;
+}
