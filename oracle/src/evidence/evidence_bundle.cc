@@ -26,6 +26,7 @@
 #include "imsmc/oracle/deploy/paper_specs.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/evidence/traceability.hpp"
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
@@ -194,6 +195,7 @@ void write_manifest(const BundleFiles& b, std::uint64_t seed, std::uint64_t case
 EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   reference::ScopedDigits digits(kDefaultDigits);
   StagedDirectory out(request.out_dir, request.force);  // refuses a bad --out before any work
+  const TraceabilityReport traceability = traceability_report_for(request.junit_path);  // a bad --junit: exit 2
   BundleFiles b{out.staging()};
   EvidenceOutcome outcome;
   ReportContent report;
@@ -203,6 +205,12 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   report.certificates = write_certificates(b, outcome.all_rechecked);
   report.campaign = write_campaign(b, report.cases, report.seed, outcome.any_mismatch);
   write_scenarios(b, report);
+  for (const auto& [rel, text] : traceability.files) {
+    fs::create_directories((b.root / rel).parent_path());
+    b.put(rel, text);
+  }
+  report.requirements_markdown = traceability.markdown;
+  report.requirements_html = traceability.html;
   progress("report and manifest");
   b.put("report.md", evidence::report_markdown(report));
   b.put("report.html", evidence::report_html(report));

@@ -31,6 +31,7 @@ struct ReportContent {
   std::uint64_t seed = 0, cases = 0;
   Table designs, certificates, campaign, scenarios;
   std::vector<std::pair<std::string, std::vector<std::string>>> figures;  ///< scenario -> PNG paths
+  std::string requirements_markdown, requirements_html;  ///< the requirement results (traceability.hpp)
 };
 
 std::string report_markdown(const ReportContent& c);

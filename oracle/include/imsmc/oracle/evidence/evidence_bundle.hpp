@@ -15,6 +15,7 @@ struct EvidenceRequest {
   std::uint64_t seed = 1;
   std::uint64_t cases = 0;
   bool force = false;  ///< replace an existing DIR imsmc did not write
+  std::string junit_path;  ///< JUnit XML of the test suite: each requirement's result (empty: not_run)
 };
 
 /// What the bundle found.
