@@ -117,6 +117,7 @@ Json inputs_to_json(const BlockControlCertificateInput& in) {
   if (in.Rr) j["Rr"] = json_exact(*in.Rr);
   if (in.Lr) j["Lr"] = json_exact(*in.Lr);
   if (in.T) j["T"] = json_exact(*in.T);
+  if (in.sigma_over_T) j["sigma_over_T"] = json_exact(*in.sigma_over_T);
   return j;
 }
 
@@ -137,6 +138,8 @@ Json inputs_to_json(const DiscreteSectorCertificateInput& in) {
          {"Phi_gap_bound", json_exact(in.Phi_gap_bound)},
          {"P", json_exact(in.P)},        {"S", json_exact(in.S)},
          {"Delta", json_exact(in.Delta)}, {"eps", json_exact(in.eps)}};
+  if (in.F) j["F"] = json_exact(*in.F);
+  if (in.kd_over_abs_sg) j["kd_over_abs_sg"] = json_exact(*in.kd_over_abs_sg);
   if (in.plant) {
     j["A"] = json_exact(in.plant->A);
     j["B"] = json_exact(in.plant->B);
@@ -164,6 +167,7 @@ BlockControlCertificateInput block_control_inputs_from_json(const Json& j) {
   in.Rr = optional_rational_of(j, "Rr");
   in.Lr = optional_rational_of(j, "Lr");
   in.T = optional_rational_of(j, "T");
+  in.sigma_over_T = optional_rational_of(j, "sigma_over_T");
   return in;
 }
 
@@ -196,6 +200,8 @@ DiscreteSectorCertificateInput discrete_sector_inputs_from_json(const Json& j) {
   in.S = matrix_of(j, "S");
   in.Delta = matrix_of(j, "Delta");
   in.eps = rational_of(j, "eps");
+  if (j.contains("F")) in.F = matrix_of(j, "F");
+  in.kd_over_abs_sg = optional_rational_of(j, "kd_over_abs_sg");
   in.plant = DiscreteSectorCertificateInput::Plant{matrix_of(j, "A"), matrix_of(j, "B"), rational_of(j, "Ts"),
                                                    matrix_of(j, "Q"), rational_of(j, "r")};
   in.R = (1 - in.plant->r) * in.plant->Q;

@@ -44,9 +44,9 @@ bool representable(const Rational& q, bool single) {
 void check_representable(const Json& inputs, const std::string& kind, const std::string& scalar,
                          RecheckReport& report) {
   static const std::map<std::string, std::vector<std::string>> deployed{
-      {"block_control", {"k1", "k2", "u0", "g", "l1", "l2", "T_over_J", "a"}},
+      {"block_control", {"k1", "k2", "u0", "g", "l1", "l2", "T_over_J", "a", "sigma_over_T"}},
       {"pr_sector_continuous", {"alpha", "S", "Delta", "P", "SB", "G"}},
-      {"pr_sector_discrete", {"Phi", "Gamma", "P", "S", "Delta"}}};
+      {"pr_sector_discrete", {"Phi", "Gamma", "P", "S", "Delta", "F", "kd_over_abs_sg"}}};
   for (const std::string& key : deployed.at(kind)) {
     if (!inputs.contains(key)) continue;
     const Json& v = inputs[key];

@@ -109,6 +109,21 @@ GainForms gain_forms(const ContinuousSectorCertificateInput& in);
 /// The discrete sector's cone with the Phi-gap cover ([P1 (47)]).
 ConeForms discrete_sector_forms(const DiscreteSectorCertificateInput& in);
 
+/// The pieces of Delta L under the deployed discrete law ([P1 (47)]; obligations_discrete_active.cc):
+/// symmetric P and Delta, kappa = kd_over_abs_sg, A_c = Phi - Gamma F, m = A_c^T P Gamma,
+/// g = Gamma^T P Gamma, rho_zoh and the plant-gap cover of the ZOH model.
+struct DiscreteActiveParts {
+  Matrix P, Delta, R, S, Ac, m;
+  Rational kappa, g, rho_zoh, cover, eps;
+};
+/// @pre in.F and in.kd_over_abs_sg are set. @throws InputError("...", "Ts", ...) when the ZOH gap
+/// bound cannot be formed (||[A B] Ts||_inf > 4).
+DiscreteActiveParts discrete_active_parts(const DiscreteSectorCertificateInput& in);
+/// Young's bound at theta > 0 as a cone claim: x^T H x <= 0 => x^T M x <= 0.
+ConeForms discrete_active_forms(const DiscreteActiveParts& p, const Rational& theta);
+/// x strictly outside the sector with Delta L + eps x^T R x > 0 on the model, decided exactly.
+bool is_discrete_active_counterexample(const DiscreteActiveParts& p, const Vector& x);
+
 }  // namespace imsmc::proofs::detail
 
 #endif  // IMSMC_PROOFS_SRC_OBLIGATION_PARTS_HPP

@@ -171,15 +171,16 @@ ObligationResult prove_sector_decrease(const std::string& id, const std::string&
 
 std::vector<std::string> obligation_ids(const std::string& law) {
   if (law == "block_control")
-    return {"block_control.k1_range", "block_control.k2_range", "block_control.u0_positive",
-            "observer.g_range",       "observer.flux_contraction", "observer.jury_19"};
+    return {"block_control.k1_range",  "block_control.k2_range", "block_control.u0_positive",
+            "block_control.saturated_reaching", "observer.g_range", "observer.flux_contraction",
+            "observer.jury_19"};
   if (law == "pr_sector_continuous")
     return {"pr_continuous.P_positive_definite", "pr_continuous.Delta_psd_nonzero",
             "pr_continuous.R_psd",               "pr_continuous.gain_hypothesis",
             "pr_continuous.sector_decrease",     "pr_continuous.active_decrease"};
   if (law == "pr_sector_discrete")
     return {"pr_discrete.P_positive_definite", "pr_discrete.Delta_psd_nonzero", "pr_discrete.R_psd",
-            "pr_discrete.S_Gamma_nonzero", "pr_discrete.sector_decrease"};
+            "pr_discrete.S_Gamma_nonzero", "pr_discrete.sector_decrease", "pr_discrete.active_decrease"};
   return {};
 }
 
@@ -208,6 +209,24 @@ bool recheck_cone(const ConeForms& f, const Rational& eps, const nlohmann::json&
     return x.size() == f.M.rows() && quadratic_form(f.H, x) <= 0 && quadratic_form(f.M, x) > 0;
   }
   return false;
+}
+
+// The discrete law's decrease: a proved verdict's theta and tau must pass the exact cone check
+// of Young's bound; a refuted one's state must refute exactly (or the law's coefficients be absent).
+bool recheck_discrete_active(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) {
+  const auto& w = o.at("witness");
+  if (!in.F || !in.kd_over_abs_sg) return o.at("status") == "refuted" && w.contains("violated");
+  if (*in.kd_over_abs_sg < 0) return false;
+  const DiscreteActiveParts p = discrete_active_parts(in);
+  if (exact_text(w.at("eps").get<std::string>()) != in.eps) return false;
+  if (o.at("status") == "proved") {
+    const Rational theta = exact_text(w.at("theta").get<std::string>());
+    const Rational tau = exact_text(w.at("tau").get<std::string>());
+    if (!(theta > 0 && tau >= 0)) return false;
+    const ConeForms f = discrete_active_forms(p, theta);
+    return check_cone_certificate(f.M, f.H, tau).holds;
+  }
+  return o.at("status") == "refuted" && is_discrete_active_counterexample(p, vector_of(w.at("x")));
 }
 
 template <typename Check>
@@ -281,6 +300,7 @@ bool recheck(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) 
       return same_verdict(prove_positive_semidefinite(id, "R_d", "", in.R), o);
     if (id == "pr_discrete.S_Gamma_nonzero")
       return o.at("status") == ((in.S * in.Gamma)(0, 0) != 0 ? "proved" : "refuted");
+    if (id == "pr_discrete.active_decrease") return recheck_discrete_active(in, o);
     return false;
   });
 }

@@ -282,6 +282,7 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   dec.witness["rounding_cover"] = json_exact(cover);
   dec.witness["rounding_cover_approx"] = approx(cover);
   out.push_back(std::move(dec));
+  out.push_back(prove_discrete_active_decrease(in));
   return out;
 }
 

@@ -69,6 +69,53 @@ ObligationResult prove_observer_jury(const Rational& l1, const Rational& l2,
   return r;
 }
 
+namespace {
+
+// [P2 (12)-(13)] Reaching under saturation, on the model B_2 = (T/sigma) I of the deployed
+// kappa = sigma/T. With d_k = f2bar - x2d_k + x2_k, B_2 u_eq = S_k + d_k, so when saturated
+// S_{k+1} = (S_k + d_k)(1 - u0/||u_eq||) and ||S_{k+1}|| = ||S_k + d_k|| - u0/kappa
+// <= ||S_k|| + ||d_k|| - u0/kappa < ||S_k|| whenever ||d_k|| < u0/kappa (condition (13)).
+// The lemma needs u0 > 0 and kappa > 0, checked exactly; the region is sharp (witness).
+ObligationResult prove_saturated_reaching(const BlockControlCertificateInput& in) {
+  ObligationResult r = make(
+      "block_control.saturated_reaching",
+      "for every S_k, d_k in R^2 with ||u_eq|| > u0 (saturated), u_eq = (sigma/T)(S_k + d_k), "
+      "u_k = u0 u_eq/||u_eq|| and ||d_k|| < u0 T/sigma (condition (13), d_k = f2bar - x2d_k + x2_k): "
+      "||S_{k+1}|| < ||S_k||, S_{k+1} = S_k + d_k - (T/sigma) u_k on the model B_2 = (T/sigma) I of "
+      "the deployed sigma/T; not everywhere: for ||d_k|| >= u0 T/sigma it can fail (witness)",
+      "paper 2 eqs. (12)-(13) (the saturated case); [P2 (12)]");
+  if (!in.sigma_over_T) {
+    r.status = Status::kRefuted;
+    r.witness["violated"] = "the deployed sigma/T is not given";
+    return r;
+  }
+  const Rational& kappa = *in.sigma_over_T;
+  r.witness["u0"] = json_exact(in.u0);
+  r.witness["sigma_over_T"] = json_exact(kappa);
+  nlohmann::json violated = nlohmann::json::array();
+  if (!(in.u0 > 0)) violated.push_back("u0 > 0 fails");
+  if (!(kappa > 0)) violated.push_back("sigma/T > 0 fails");
+  if (!violated.empty()) {
+    r.status = Status::kRefuted;
+    r.witness["violated"] = violated;
+    return r;
+  }
+  const Rational radius = in.u0 / kappa;  // [A]: ||d_k|| < radius is the region
+  r.witness["region_radius"] = json_exact(radius);
+  r.witness["region_radius_approx"] = approx(radius);
+  // On the region's boundary the decrease is lost: S_k = d_k = (radius, 0) saturates
+  // (||u_eq|| = 2 u0) and S_{k+1} = (2 radius - radius, 0) = S_k.
+  r.witness["outside_region"] = {{"S_k", json_exact(Vector{radius, 0})},
+                                 {"d_k", json_exact(Vector{radius, 0})},
+                                 {"u_eq_norm", json_exact(2 * in.u0)},
+                                 {"S_k_plus_1", json_exact(Vector{2 * radius - radius, 0})},
+                                 {"meaning", "||d_k|| = u0 T/sigma: saturated, ||S_{k+1}|| = ||S_k||"}};
+  r.status = Status::kProved;
+  return r;
+}
+
+}  // namespace
+
 std::vector<ObligationResult> prove_block_control(const BlockControlCertificateInput& in) {
   std::vector<ObligationResult> out;
   const std::string eq_k = "paper 2 eq. (9) (printed k_i > 0 is insufficient); [P2 (9)]";
@@ -82,6 +129,7 @@ std::vector<ObligationResult> prove_block_control(const BlockControlCertificateI
                                   "u0 > 0 (the bound of the saturated control)",
                                   "paper 2 eq. (12); [P2 (12)]", "u0", in.u0,
                                   Rational(0), std::nullopt));
+  out.push_back(prove_saturated_reaching(in));
   out.push_back(prove_in_interval(
       "observer.g_range",
       "0 < g < 2, so the current-magnitude observer error e_{k+1} = (1 - g) e_k contracts",

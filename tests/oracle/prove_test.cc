@@ -194,6 +194,49 @@ TEST(ProveRecheck, EverySingleDeletionFromAnAllProvedCertificateIsCaught) {
   }
 }
 
+// The stability claims where the laws act ([P1 (47)] discrete decrease, [P2 (12)] reaching
+// under saturation) are part of the complete set: a certificate without them, with a forged
+// multiplier, or without the law's coefficients they were decided on, does not re-check.
+Json& obligation_named(Json& cert, const std::string& id) {
+  for (Json& o : cert["obligations"])
+    if (o["id"] == id) return o;
+  throw std::runtime_error("no obligation " + id);
+}
+
+TEST(ProveRecheck, TheActiveStabilityClaimsAreRequiredAndRechecked) {
+  for (const auto& [spec, id] : {std::pair{kPaper1DiscreteSpec, "pr_discrete.active_decrease"},
+                                 std::pair{kPaper2BlockControlSpec, "block_control.saturated_reaching"}}) {
+    const Json cert = prove(spec, "float").cert;
+    Json c = cert;
+    ASSERT_EQ(obligation_named(c, id)["status"], "proved") << id;
+    Json kept = Json::array();
+    for (const Json& o : cert["obligations"])
+      if (o["id"] != id) kept.push_back(o);
+    c["obligations"] = kept;
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1) << id;
+    EXPECT_EQ(r.report["missing"], Json::array({id}));
+  }
+  // A forged Young parameter theta: Delta L's bound at theta = 2^-200 has a huge delta^2/theta
+  // term, so the carried tau no longer certifies it.
+  Json forged = prove(kPaper1DiscreteSpec, "double").cert;
+  obligation_named(forged, "pr_discrete.active_decrease")["witness"]["theta"] = "1/" + std::string("1606938044258990275541962092341162602522202993782792835301376");
+  RecheckRun r = recheck_through_cli(forged);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"pr_discrete.active_decrease"}));
+  // Without the law's coefficients the proved verdict has nothing to stand on.
+  Json stripped = prove(kPaper1DiscreteSpec, "double").cert;
+  stripped["inputs"].erase("F");
+  r = recheck_through_cli(stripped);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"pr_discrete.active_decrease"}));
+  Json no_sigma = prove(kPaper2BlockControlSpec, "double").cert;
+  no_sigma["inputs"].erase("sigma_over_T");
+  r = recheck_through_cli(no_sigma);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"block_control.saturated_reaching"}));
+}
+
 TEST(ProveRecheck, AnObligationRenamedToAnothersIdIsCaught) {
   Json c = prove(kPaper1DiscreteSpec, "double").cert;
   const Json first = c["obligations"][0]["id"], second = c["obligations"][1]["id"];

@@ -30,7 +30,7 @@ std::vector<ObligationResult> table2_certificate(double l2) {
 
 TEST(ProofDeployed, Table2GainsAreProvedForDoubleAndFloat) {
   for (const auto& results : {table2_certificate<double>(-0.5), table2_certificate<float>(-0.5)}) {
-    ASSERT_EQ(results.size(), 6u);
+    ASSERT_EQ(results.size(), 7u);  // with block_control.saturated_reaching on the stored sigma/T
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
   }
 }

@@ -51,16 +51,23 @@ BlockControlCertificateInput table2() {
   in.T_over_J = exact(T(T(1e-3) / T(0.01)));
   in.alpha_T = dec("10.1") / dec("0.4128") * dec("0.001");  // exact, from the spec's decimals
   in.a = exact(T(std::exp(-10.1 / 0.4128 * 1e-3)));
+  // sigma/T with sigma = Ls - M^2/Lr [H] (Table 1), the B_2^{-1} scale of u_eq ([P2 (12)]).
+  in.sigma_over_T = exact(T((0.4 - 0.377 * 0.377 / 0.4128) / 1e-3));
   return in;
 }
 
 TEST(ProofObligations, Paper2Table2IsProvedForDoubleAndFloat) {
   for (const auto& results : {prove_block_control(table2<double>()),
                               prove_block_control(table2<float>())}) {
-    ASSERT_EQ(results.size(), 6u);
+    ASSERT_EQ(results.size(), 7u);
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
     EXPECT_TRUE(all_proved(results));
   }
+  // [P2 (13)]: the reaching region ||d_k|| < u0 T/sigma = 330 * 1e-3 / 0.055695 = 5.925 A.
+  const ObligationResult reach = find(prove_block_control(table2<double>()), "block_control.saturated_reaching");
+  EXPECT_NEAR(to_double(from_json(reach.witness["region_radius"])), 330 * 1e-3 / (0.4 - 0.377 * 0.377 / 0.4128), 1e-9);
+  // Its boundary witness: S_k = d_k saturates and S_{k+1} = S_k (no strict decrease).
+  EXPECT_EQ(reach.witness["outside_region"]["S_k_plus_1"], reach.witness["outside_region"]["S_k"]);
   // [P2 (16)-(19)]: a1 = -0.5, a2 = -0.45 exactly for the exact T/J = 1/10.
   const ObligationResult j = prove_observer_jury(dec("0.5"), dec("-0.5"), dec("0.1"));
   EXPECT_EQ(from_json(j.witness["a2"]), dec("-0.45"));
@@ -373,6 +380,10 @@ DiscreteSectorCertificateInput discrete_input(const SectorRecord& rec, bool to_d
     for (std::size_t j = 0; j < 2; ++j) gap2 += (in.Phi(i, j) - rec.Phi(i, j)) * (in.Phi(i, j) - rec.Phi(i, j));
   in.Phi_gap_bound = sqrt_upper_bound(gap2) + dec("2e-45");
   in.eps = eps;
+  // The law's coefficients ([P1 (47)]) formed exactly from S, Phi, Gamma with paper 1's K_d = 0.012.
+  const Rational SG = (in.S * in.Gamma)(0, 0);
+  in.F = (1 / SG) * (in.S * in.Phi);
+  in.kd_over_abs_sg = dec("0.012") / (SG > 0 ? SG : -SG);
   return in;
 }
 
@@ -384,13 +395,29 @@ TEST(ProofObligations, DiscreteDesignIsProvedWithTheRoundingCover) {
   for (const auto& [deployed_double, eps] :
        {std::pair{true, dec("1e-6")}, std::pair{false, dec("1e-30")}}) {
     const auto results = prove_discrete_sector(discrete_input(records[0], deployed_double, eps));
-    ASSERT_EQ(results.size(), 5u);
+    ASSERT_EQ(results.size(), 6u);
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
   }
   auto wide = discrete_input(records[0], true, dec("1e-6"));
   wide.Delta = Rational(2) * records[0].Q;
   EXPECT_EQ(find(prove_discrete_sector(wide), "pr_discrete.sector_decrease").status,
             Status::kRefuted);
+  // Without the law's coefficients the active claim cannot be decided on them: refuted, named.
+  auto lawless = discrete_input(records[0], true, dec("1e-6"));
+  lawless.F.reset();
+  const ObligationResult no_law = find(prove_discrete_sector(lawless), "pr_discrete.active_decrease");
+  EXPECT_EQ(no_law.status, Status::kRefuted);
+  EXPECT_TRUE(no_law.witness.contains("violated"));
+  // K_d = 50 (the paper asks 0 <= K_d <= 1) throws the state to |s_{k+1}| = 50 delta_k: L grows
+  // on active steps, and the refutation is an exact state that re-checks.
+  auto overshoot = discrete_input(records[0], true, dec("1e-6"));
+  *overshoot.kd_over_abs_sg *= 50 / dec("0.012");
+  const ObligationResult grows = find(prove_discrete_sector(overshoot), "pr_discrete.active_decrease");
+  ASSERT_EQ(grows.status, Status::kRefuted) << to_json(grows).dump(2);
+  const Vector x = vector_from_json(grows.witness["x"]);
+  const Rational s = from_json(grows.witness["s"]);
+  EXPECT_GT(s * s, from_json(grows.witness["xT_Delta_x"]));
+  EXPECT_TRUE(recheck(overshoot, nlohmann::json::parse(to_json(grows).dump())));
   // A gap bound so large that the cover swamps the margin: no longer provable.
   auto loose = discrete_input(records[0], true, dec("1e-6"));
   loose.Phi_gap_bound = dec("1e-2");

@@ -117,6 +117,10 @@ Proof prove_spec(const Json& spec, Law law) {
     in.S(0, i) = proofs::exact(gains.S_d[i], "gains.S_d");
     for (std::size_t j = 0; j < 2; ++j) in.Delta(i, j) = proofs::exact(gains.Delta_d[i][j], "gains.Delta_d");
   }
+  // The deployed law's coefficients, for pr_discrete.active_decrease ([P1 (47)]).
+  in.F = proofs::Matrix(1, 2);
+  for (std::size_t i = 0; i < 2; ++i) (*in.F)(0, i) = proofs::exact(gains.F[i], "gains.F");
+  in.kd_over_abs_sg = proofs::exact(gains.kd_over_abs_sg, "gains.kd_over_abs_sg");
   in.R = (1 - r) * Q;  // R_d = (1 - r) Q exactly (paper 1 sec. 5.1)
   in.eps = eps;
   return decide(in, &proofs::prove_discrete_sector);

@@ -30,6 +30,7 @@ BlockControlCertificateInput block_control_input(
   in.T_over_J = exact(observer.T_over_J, "gains.T_over_J");
   in.alpha_T = alpha_T;
   in.a = exact(observer.a, "gains.a");
+  in.sigma_over_T = exact(control.sigma_over_T, "gains.sigma_over_T");
   return in;
 }
 

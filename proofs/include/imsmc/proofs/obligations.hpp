@@ -65,6 +65,9 @@ struct BlockControlCertificateInput {
   /// The spec's Rr [Ohm], Lr [H] and T [s] alpha_T was formed from, carried by certificates so
   /// that the re-check recomputes alpha_T = (Rr/Lr) T instead of trusting it.
   std::optional<Rational> Rr, Lr, T;
+  /// The deployed sigma/T = B_2^{-1} scale of u_eq = (sigma/T) f2bar ([P2 (12)]), when known:
+  /// block_control.saturated_reaching is decided on the model B_2 = (T/sigma) I it defines.
+  std::optional<Rational> sigma_over_T;
 };
 
 /// Largest alpha T the flux-contraction enclosure accepts (a sampled motor model has
@@ -72,7 +75,9 @@ struct BlockControlCertificateInput {
 inline constexpr int kMaxAlphaT = 16;
 
 /// Obligations (ids): block_control.k1_range, block_control.k2_range, block_control.u0_positive,
-/// observer.g_range, observer.flux_contraction (a = exp(-alpha T) < 1, rigorous enclosure; plus
+/// block_control.saturated_reaching (reaching under saturation, [P2 (13)]: for every S_k, d_k
+/// with ||u_eq|| > u0 and ||d_k|| < (T/sigma) u0, ||S_{k+1}|| < ||S_k||; see
+/// proofs/docs/block_control.md), observer.g_range, observer.flux_contraction (a = exp(-alpha T) < 1, rigorous enclosure; plus
 /// 0 <= a_deployed < 1 when `a` is given), observer.jury_19.
 /// @throws InputError("out_of_range", "alpha_T", ...) for alpha_T > kMaxAlphaT.
 std::vector<ObligationResult> prove_block_control(const BlockControlCertificateInput& in);
@@ -159,6 +164,12 @@ struct DiscreteSectorCertificateInput {
   Matrix Delta;  ///< Delta_d as deployed
   Matrix R;      ///< R_d = (1 - r) Q
   Rational eps;  ///< margin, 0 <= eps < 1
+  /// The deployed discrete law ([P1 (47)], production PrSectorDiscreteGains) outside the sector:
+  /// u = -(F x + kd_over_abs_sg sign(s) delta), F = (S_d Gamma)^{-1} S_d Phi (1 x n),
+  /// kd_over_abs_sg = K_d/|S_d Gamma| >= 0. Without them pr_discrete.active_decrease is refuted
+  /// ("the law's coefficients are not given").
+  std::optional<Matrix> F;
+  std::optional<Rational> kd_over_abs_sg;
   /// The exact spec values Phi, rho and R_d derive from (paper 1 eq. (41), sec. 5.1), carried
   /// by certificates so that the re-check re-derives rho from exp(A Ts) and R_d = (1 - r) Q.
   struct Plant {
@@ -176,12 +187,23 @@ void validate(const ContinuousSectorCertificateInput& in);
 void validate(const DiscreteSectorCertificateInput& in);
 
 /// Obligations (ids): pr_discrete.P_positive_definite, pr_discrete.Delta_psd_nonzero,
-/// pr_discrete.R_psd, pr_discrete.S_Gamma_nonzero, pr_discrete.sector_decrease. The sector claim
+/// pr_discrete.R_psd, pr_discrete.S_Gamma_nonzero, pr_discrete.sector_decrease,
+/// pr_discrete.active_decrease (see prove_discrete_active_decrease). The sector claim
 /// for u = 0: for every x with (S_d x)^2 <= x^T Delta_d x and every Phi' with
 /// ||Phi' - Phi||_2 <= rho:  x^T (Phi'^T P Phi' - P) x <= -(1 - eps) x^T R_d x, from
 /// x^T (Phi'^T P Phi' - Phi^T P Phi) x <= (2 rho ||P Phi||_2 + rho^2 ||P||_2) |x|^2 with the
 /// spectral norms bounded by Frobenius norms (exact rational upper bounds of the square roots).
 std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertificateInput& in);
+
+/// The decrease the deployed discrete law delivers where it acts: for every x with
+/// (S_d x)^2 >= x^T Delta_d x and u = -(F x + kd_over_abs_sg sign(s) delta), and every plant
+/// (Phi', Gamma') within rho_zoh of the model (Phi, Gamma) (rho_zoh >= ||[e^{A Ts} - Phi,
+/// Gamma_exact - Gamma]||_2, re-derived from the plant when given, else 0):
+/// L(x_{k+1}) - L(x_k) <= -eps x^T R_d x. Decided through the sufficient quadratic condition
+/// of Young's inequality 2 kappa |delta m^T x| <= kappa (theta (m^T x)^2 + delta^2/theta) for a
+/// rational theta > 0 (proposed by search, carried in the witness) and an S-lemma certificate;
+/// refuted by an exact state of the deployed model (the sign of a + b sqrt(c) decided exactly).
+ObligationResult prove_discrete_active_decrease(const DiscreteSectorCertificateInput& in);
 
 // ---------------------------------------------------------------------------------------------
 // Re-checking a certificate
