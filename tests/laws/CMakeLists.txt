@@ -4,4 +4,5 @@ imsmc_add_test(NAME laws_unit_tests
   LABELS unit)
 imsmc_add_test(NAME laws_property_tests
   SOURCES sector_properties_test.cc paper2_properties_test.cc sector_generated_properties_test.cc
+          paper2_reaching_test.cc
   LABELS property)
