@@ -116,16 +116,47 @@ std::vector<Rational> propose_thetas(const DiscreteActiveParts& p) {
   return out;
 }
 
-// Untrusted: states where the true Delta L + eps x^T R x looks positive (long double), best first.
+// Untrusted: states where the true Delta L + eps x^T R x looks positive in double precision,
+// most positive first (at most 8; the exact check decides).
 std::vector<Vector> propose_active_counterexamples(const DiscreteActiveParts& p, const ConeForms& young) {
-  std::vector<Vector> out = search::propose_cone_counterexamples(young.M, young.H, 16);
+  std::vector<Vector> candidates = search::propose_cone_counterexamples(young.M, young.H, 16);
   if (p.P.rows() == 2) {
     for (int j = 0; j < 720; ++j) {
       const double angle = std::numbers::pi * j / 720.0;
-      out.push_back({round_to_grid(exact(std::cos(angle)), 40, false),
-                     round_to_grid(exact(std::sin(angle)), 40, false)});
+      candidates.push_back({round_to_grid(exact(std::cos(angle)), 40, false),
+                            round_to_grid(exact(std::sin(angle)), 40, false)});
     }
   }
+  const std::size_t n = p.P.rows();
+  auto to_d = [](const Matrix& M) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < M.rows(); ++i)
+      for (std::size_t j = 0; j < M.cols(); ++j) out.push_back(to_double(M(i, j)));
+    return out;
+  };
+  const std::vector<double> base = to_d(symmetric_part(p.Ac.transpose() * p.P * p.Ac - p.P) + p.eps * p.R),
+                            delta = to_d(p.Delta), S = to_d(p.S), m = to_d(p.m);
+  const double kappa = to_double(p.kappa), g = to_double(p.g);
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    std::vector<double> x;
+    for (const Rational& v : candidates[c]) x.push_back(to_double(v));
+    double q = 0, D = 0, s = 0, mx = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      s += S[i] * x[i];
+      mx += m[i] * x[i];
+      for (std::size_t j = 0; j < n; ++j) {
+        q += x[i] * base[i * n + j] * x[j];
+        D += x[i] * delta[i * n + j] * x[j];
+      }
+    }
+    if (!(s * s > D) || D < 0) continue;
+    const double value = q + kappa * kappa * g * D - 2 * kappa * (s > 0 ? 1 : -1) * mx * std::sqrt(D);
+    if (value > 0) ranked.emplace_back(value, c);
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Vector> out;
+  for (std::size_t k = 0; k < ranked.size() && k < 8; ++k) out.push_back(candidates[ranked[k].second]);
   return out;
 }
 

@@ -28,3 +28,7 @@ imsmc_add_test(NAME proofs_matrix_exp_tests
   SOURCES matrix_exp_test.cc
   LIBS imsmc_proofs
   LABELS proof unit)
+imsmc_add_test(NAME proofs_active_decrease_property_tests
+  SOURCES active_decrease_property_test.cc
+  LIBS imsmc_proofs
+  LABELS proof property)
