@@ -71,7 +71,7 @@ ObligationResult prove_observer_jury(const Rational& l1, const Rational& l2,
 
 namespace {
 
-// [P2 (12)-(13)] Reaching under saturation, on the model B_2 = (T/sigma) I of the deployed
+// Paper 2 eqs. (12)-(13), [P2 (12)]: reaching under saturation, on the model B_2 = (T/sigma) I of the deployed
 // kappa = sigma/T. With d_k = f2bar - x2d_k + x2_k, B_2 u_eq = S_k + d_k, so when saturated
 // S_{k+1} = (S_k + d_k)(1 - u0/||u_eq||) and ||S_{k+1}|| = ||S_k + d_k|| - u0/kappa
 // <= ||S_k|| + ||d_k|| - u0/kappa < ||S_k|| whenever ||d_k|| < u0/kappa (condition (13)).

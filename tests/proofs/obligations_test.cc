@@ -63,7 +63,7 @@ TEST(ProofObligations, Paper2Table2IsProvedForDoubleAndFloat) {
     for (const auto& r : results) EXPECT_EQ(r.status, Status::kProved) << to_json(r).dump(2);
     EXPECT_TRUE(all_proved(results));
   }
-  // [P2 (13)]: the reaching region ||d_k|| < u0 T/sigma = 330 * 1e-3 / 0.055695 = 5.925 A.
+  // Paper 2 eq. (13), [P2 (12)]: the reaching region ||d_k|| < u0 T/sigma = 330 * 1e-3 / 0.055695 = 5.925 A.
   const ObligationResult reach = find(prove_block_control(table2<double>()), "block_control.saturated_reaching");
   EXPECT_NEAR(to_double(from_json(reach.witness["region_radius"])), 330 * 1e-3 / (0.4 - 0.377 * 0.377 / 0.4128), 1e-9);
   // Its boundary witness: S_k = d_k saturates and S_{k+1} = S_k (no strict decrease).

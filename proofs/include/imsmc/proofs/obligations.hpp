@@ -75,7 +75,7 @@ struct BlockControlCertificateInput {
 inline constexpr int kMaxAlphaT = 16;
 
 /// Obligations (ids): block_control.k1_range, block_control.k2_range, block_control.u0_positive,
-/// block_control.saturated_reaching (reaching under saturation, [P2 (13)]: for every S_k, d_k
+/// block_control.saturated_reaching (reaching under saturation, paper 2 eq. (13), [P2 (12)]: for every S_k, d_k
 /// with ||u_eq|| > u0 and ||d_k|| < (T/sigma) u0, ||S_{k+1}|| < ||S_k||; see
 /// proofs/docs/block_control.md), observer.g_range, observer.flux_contraction (a = exp(-alpha T) < 1, rigorous enclosure; plus
 /// 0 <= a_deployed < 1 when `a` is given), observer.jury_19.
