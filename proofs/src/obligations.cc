@@ -216,7 +216,6 @@ bool recheck_cone(const ConeForms& f, const Rational& eps, const nlohmann::json&
 bool recheck_discrete_active(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) {
   const auto& w = o.at("witness");
   if (!in.F || !in.kd_over_abs_sg) return o.at("status") == "refuted" && w.contains("violated");
-  if (*in.kd_over_abs_sg < 0) return false;
   const DiscreteActiveParts p = discrete_active_parts(in);
   if (exact_text(w.at("eps").get<std::string>()) != in.eps) return false;
   if (o.at("status") == "proved") {

@@ -62,7 +62,6 @@ bool positive_with_root(const Rational& a, const Rational& b, const Rational& c)
 }  // namespace
 
 DiscreteActiveParts detail::discrete_active_parts(const DiscreteSectorCertificateInput& in) {
-  require_shape(*in.F, 1, in.Phi.rows(), "F");
   DiscreteActiveParts p;
   p.P = symmetric_part(in.P);
   p.Delta = symmetric_part(in.Delta);
@@ -176,7 +175,6 @@ ObligationResult prove_discrete_active_decrease(const DiscreteSectorCertificateI
     r.witness["violated"] = "the law's coefficients F and kd_over_abs_sg are not given";
     return r;
   }
-  if (*in.kd_over_abs_sg < 0) throw InputError("out_of_range", "kd_over_abs_sg", "needs K_d/|S_d Gamma| >= 0");
   DiscreteActiveParts p;
   try {
     p = discrete_active_parts(in);

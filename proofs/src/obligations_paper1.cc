@@ -240,6 +240,9 @@ void validate(const DiscreteSectorCertificateInput& in) {
   require_shape(in.Delta, n, n, "Delta");
   require_shape(in.R, n, n, "R");
   require_margin(in.eps);
+  if (in.F) require_shape(*in.F, 1, n, "F");
+  if (in.kd_over_abs_sg && *in.kd_over_abs_sg < 0)
+    throw InputError("out_of_range", "kd_over_abs_sg", "needs K_d/|S_d Gamma| >= 0");
   if (in.Phi_gap_bound < 0)
     throw InputError("out_of_range", "Phi_gap_bound", "a norm bound must be >= 0");
 }

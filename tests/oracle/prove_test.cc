@@ -146,6 +146,12 @@ TEST(Prove, MalformedCertificateExits2NamingTheField) {
   EXPECT_EQ(r.report["error"]["field"], "inputs.l2");
   c.erase("inputs");
   EXPECT_EQ(recheck_through_cli(c).report["error"]["field"], "inputs");
+  // The discrete law's row F must be 1 x n: a 2 x 2 one is malformed, not a failed proof.
+  Json d = prove(kPaper1DiscreteSpec, "double").cert;
+  d["inputs"]["F"] = d["inputs"]["Phi"];
+  const RecheckRun bad_F = recheck_through_cli(d);
+  EXPECT_EQ(bad_F.exit_code, 2);
+  EXPECT_EQ(bad_F.report["error"]["field"], "inputs.F");
 }
 
 // ---------------------------------------------------------------------------------------------
