@@ -199,6 +199,9 @@ CLI::App* add_prove_command(CLI::App& app, ProveOptions& o) {
   prove_cmd->add_option("--recheck", o.recheck_path,
                         "Re-check a certificate (JSON) with the kernel from its own inputs")
       ->excludes(prove_spec);
+  prove_cmd->add_option("--gains", o.gains_path,
+                        "Prove the coefficients of this gains file (imsmc design --emit-gains format); "
+                        "with --recheck, require the certificate to be of this file");
   return prove_cmd;
 }
 

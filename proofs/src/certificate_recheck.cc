@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 
+#include "deployed_recheck.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/proofs/matrix_exp.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -200,7 +201,7 @@ RecheckReport recheck_certificate(const Json& certificate) {
   (void)margin_for_scalar(scalar);  // "float" or "double"
   const Json& inputs = certificate["inputs"];
   const std::string& kind = required_string(inputs, "kind", "inputs.kind");
-  const std::vector<std::string> ids = obligation_ids(kind);
+  std::vector<std::string> ids = obligation_ids(kind);
   if (ids.empty())
     throw InputError("wrong_kind", "inputs.kind", "expected block_control, pr_sector_continuous or pr_sector_discrete");
   if (obligation_ids(law).empty())
@@ -210,9 +211,17 @@ RecheckReport recheck_certificate(const Json& certificate) {
   if (law != kind) report.inputs.push_back({"law", "the law is " + law + " but the inputs are of " + kind});
   // Inputs are parsed and validated once, before any obligation, so that a malformed field is
   // an input error rather than a silent "does not re-check".
-  const Checker check = kind == "block_control"          ? block_control_checker(inputs, report)
-                        : kind == "pr_sector_continuous" ? continuous_checker(inputs, scalar, report)
-                                                         : discrete_checker(inputs, report);
+  Checker check = kind == "block_control"          ? block_control_checker(inputs, report)
+                  : kind == "pr_sector_continuous" ? continuous_checker(inputs, scalar, report)
+                                                   : discrete_checker(inputs, report);
+  // A certificate of given gains (`prove --gains`) also owes every deployed.* obligation.
+  if (certificate.contains("gains")) {
+    detail::DeployedCheck deployed = detail::deployed_checker(certificate, kind, scalar, report);
+    ids.insert(ids.end(), deployed.ids.begin(), deployed.ids.end());
+    check = [stability = std::move(check), consistency = std::move(deployed.check)](const Json& o) {
+      return id_of(o).rfind("deployed.", 0) == 0 ? consistency(o) : stability(o);
+    };
+  }
   check_margin(inputs, kind, scalar, report);
   check_representable(inputs, kind, scalar, report);
   const bool every_proved = check_obligation_set(certificate["obligations"], ids, check, report);

@@ -12,6 +12,7 @@
 // Bounded work: every string of the spec (hence every exact number) is at most
 // kMaxSpecLiteralChars long, and the dimension is checked before the reference designs.
 
+#include "prove/prove_parts.hpp"
 #include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
@@ -26,11 +27,11 @@
 namespace imsmc::oracle {
 namespace {
 
+using detail::kMaxSpecLiteralChars;
+using detail::Proof;
+using detail::spec_scalar;
 using reference::MpDyn;
 using Rational = proofs::Rational;
-
-// Longest literal a spec entry may hold for `imsmc prove` (50-digit decimals fit with room).
-constexpr std::size_t kMaxSpecLiteralChars = 400;
 
 // The exact value of a reference matrix rounded once to F.
 template <typename F>
@@ -55,26 +56,14 @@ proofs::Matrix spec_matrix(const Json& j) {
   return out;
 }
 
-Rational spec_scalar(const Json& spec, const char* key) {
-  const Json& v = require(spec, key);
-  return v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), key, kMaxSpecLiteralChars)
-                       : Rational(v.get<std::int64_t>());
-}
-
-struct Proof {
-  std::vector<proofs::ObligationResult> results;
-  Json inputs;  // the exact inputs the obligations were decided on (certificate_json.hpp)
-};
-
 template <typename Input>
 Proof decide(const Input& in, std::vector<proofs::ObligationResult> (*prove)(const Input&)) {
   return {prove(in), proofs::inputs_to_json(in)};
 }
 
 template <typename F>
-Proof prove_spec(const Json& spec, Law law) {
+Proof prove_spec(const Json& spec, Law law, const std::vector<GainsRecord>& records) {
   const Rational eps = proofs::margin_for_scalar(std::is_same_v<F, float> ? "float" : "double");
-  const auto records = deployment_records(spec, "");
   if (law == Law::kBlockControl) {
     const auto control = block_control_gains<F>(records.at(0));
     const auto observer = flux_load_observer_gains<F>(records.at(1));
@@ -132,12 +121,31 @@ void require_supported_dimension(const Json& spec, Law law) {
 
 }  // namespace
 
-Json prove_certificate(const Json& spec, const std::string& spec_sha256, const std::string& scalar) {
+namespace detail {
+
+Rational spec_scalar(const Json& spec, const char* key) {
+  const Json& v = require(spec, key);
+  return v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), key, kMaxSpecLiteralChars)
+                       : Rational(v.get<std::int64_t>());
+}
+
+Law validated_law(const Json& spec) {
   proofs::require_short_strings(spec, "", kMaxSpecLiteralChars);
   const Law law = read_law(spec);
   require_supported_dimension(spec, law);
   (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
-  const Proof proof = scalar == "float" ? prove_spec<float>(spec, law) : prove_spec<double>(spec, law);
+  return law;
+}
+
+Proof prove_records(const Json& spec, Law law, const std::vector<GainsRecord>& records, const std::string& scalar) {
+  return scalar == "float" ? prove_spec<float>(spec, law, records) : prove_spec<double>(spec, law, records);
+}
+
+}  // namespace detail
+
+Json prove_certificate(const Json& spec, const std::string& spec_sha256, const std::string& scalar) {
+  const Law law = detail::validated_law(spec);
+  const detail::Proof proof = detail::prove_records(spec, law, deployment_records(spec, ""), scalar);
   Json certificate{{"spec_sha256", spec_sha256},
                    {"scalar", scalar},
                    {"law", law_name(law)},
@@ -150,11 +158,11 @@ Json prove_certificate(const Json& spec, const std::string& spec_sha256, const s
 
 // The kernel alone re-decides every obligation from the certificate's own exact inputs; nothing
 // of the spec, the reference or the search is used.
-Json recheck_report(const Json& certificate) {
+Json recheck_report(const Json& certificate, const std::string& gains_sha256) {
   const proofs::RecheckReport report = proofs::recheck_certificate(certificate);
   Json inputs = Json::array();
   for (const proofs::InputProblem& p : report.inputs) inputs.push_back({{"field", p.field}, {"message", p.message}});
-  return {{"obligations", report.obligations},
+  Json out{{"obligations", report.obligations},
           {"failed", report.failed},
           {"missing", report.missing},
           {"duplicated", report.duplicated},
@@ -163,6 +171,11 @@ Json recheck_report(const Json& certificate) {
           {"all_proved", certificate.at("all_proved")},
           {"all_proved_consistent", report.all_proved_consistent},
           {"rechecked", report.ok()}};
+  if (gains_sha256.empty()) return out;
+  const Json* carried = certificate.contains("gains") ? optional(certificate["gains"], "sha256", "gains") : nullptr;
+  out["gains_sha256_matches"] = carried != nullptr && *carried == gains_sha256;
+  out["rechecked"] = report.ok() && out["gains_sha256_matches"].get<bool>();
+  return out;
 }
 
 }  // namespace imsmc::oracle

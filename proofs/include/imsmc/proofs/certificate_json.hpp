@@ -23,7 +23,7 @@ namespace imsmc::proofs {
 inline constexpr std::size_t kMaxCertificateStringChars = 2000;
 inline constexpr unsigned kMaxLiteralBits = 8192;
 inline constexpr std::size_t kMaxCertificateDimension = 4;
-inline constexpr std::size_t kMaxObligations = 64;
+inline constexpr std::size_t kMaxObligations = 128;  // 48 for block control with --gains
 
 /// exact_text with bounded work. @throws InputError("too_long", field, ...) for text over
 /// max_chars characters or a value whose numerator/denominator exceeds kMaxLiteralBits bits,

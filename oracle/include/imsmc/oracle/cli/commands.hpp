@@ -70,6 +70,7 @@ struct ProveOptions {
   std::string spec_path;
   std::string scalar = "double";
   std::string recheck_path;  ///< --recheck CERT.json: re-check a certificate instead of proving
+  std::string gains_path;    ///< --gains GAINS.json: prove these coefficients (or, with --recheck, match their hash)
 };
 int run_prove(const ProveOptions& options);
 

@@ -1,0 +1,46 @@
+// Shared pieces of the prove room (not installed): the stability proof of a set of deployed
+// records, used by the spec's own certificate (prove_certificate.cc) and by the certificate of
+// a user's gains file (prove_gains.cc).
+#ifndef IMSMC_ORACLE_SRC_PROVE_PROVE_PARTS_HPP
+#define IMSMC_ORACLE_SRC_PROVE_PROVE_PARTS_HPP
+
+#include <string>
+#include <vector>
+
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/proofs/obligations.hpp"
+
+namespace imsmc::oracle::detail {
+
+/// Longest literal a spec entry may hold for `imsmc prove` (50-digit decimals fit with room).
+inline constexpr std::size_t kMaxSpecLiteralChars = 400;
+
+struct Proof {
+  std::vector<proofs::ObligationResult> results;
+  Json inputs;  ///< the exact inputs the obligations were decided on (certificate_json.hpp)
+};
+
+/// Bounded strings, the law, the supported dimension and the full validation with named
+/// fields, before any proof work. @throws InputError naming the field.
+Law validated_law(const Json& spec);
+
+/// The stability obligations of the law decided on the coefficients of `records` (the
+/// spec's own deployment_records, or a gains file's), each rounded to `scalar` (an identity
+/// for values the scalar holds).
+Proof prove_records(const Json& spec, Law law, const std::vector<GainsRecord>& records, const std::string& scalar);
+
+/// The records of a gains file (`imsmc design --emit-gains` format) checked against the
+/// records the spec's deployment has (`expected`): the same cores, types, dimensions, modes
+/// and coefficient names, every value a string holding a finite number that `scalar` holds
+/// exactly, and any "decimal" rendering equal to it once rounded to `scalar`.
+/// @throws InputError naming the field as "gains.<core>.<field>" (or "gains.<key>" at the top).
+std::vector<GainsRecord> read_given_gains(const Json& gains, const std::vector<GainsRecord>& expected,
+                                          const std::string& scalar);
+
+/// The exact value of a spec entry ("10.1", or an integer).
+proofs::Rational spec_scalar(const Json& spec, const char* key);
+
+}  // namespace imsmc::oracle::detail
+
+#endif  // IMSMC_ORACLE_SRC_PROVE_PROVE_PARTS_HPP
