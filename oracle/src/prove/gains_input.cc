@@ -28,8 +28,14 @@ bool holds(const Rational& q, const std::string& scalar) {
   }
 }
 
-// One value: a string holding a finite literal the scalar holds exactly.
+// One value: a string (or a JSON number, kept as its text by parse_json_exact) holding a finite
+// literal the scalar holds exactly.
 Rational given_value(const Json& v, const std::string& field, const std::string& scalar) {
+  if (v.is_number_integer()) {
+    const Rational q = v.is_number_unsigned() ? Rational(v.get<std::uint64_t>()) : Rational(v.get<std::int64_t>());
+    if (!holds(q, scalar)) throw InputError("not_representable", field, "the integer is not a " + scalar + " value");
+    return q;
+  }
   if (!v.is_string()) throw InputError("wrong_type", field, "expected a hex-float string such as \"0x1.ccccccccccccdp-1\"");
   const std::string& text = v.get_ref<const std::string&>();
   if (text.size() > kMaxSpecLiteralChars) throw InputError("too_long", field, "a literal of over 400 characters");
