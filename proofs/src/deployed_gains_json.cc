@@ -13,17 +13,18 @@ namespace {
 
 using Json = nlohmann::json;
 
-// The spec values of a block-control certificate, in BlockControlSpecValues order.
+// The spec values of a block-control certificate, in BlockControlSpecValues order; the motor
+// parameters and T are positive (reference::validate), the gains are never divided by.
 struct SpecMember {
   const char* name;
   Rational BlockControlSpecValues::*member;
+  bool positive;
 };
+using S = BlockControlSpecValues;
 constexpr SpecMember kSpecMembers[] = {
-    {"Rs", &BlockControlSpecValues::Rs}, {"Ls", &BlockControlSpecValues::Ls}, {"M", &BlockControlSpecValues::M},
-    {"Rr", &BlockControlSpecValues::Rr}, {"Lr", &BlockControlSpecValues::Lr}, {"np", &BlockControlSpecValues::np},
-    {"J", &BlockControlSpecValues::J},   {"T", &BlockControlSpecValues::T},   {"k1", &BlockControlSpecValues::k1},
-    {"k2", &BlockControlSpecValues::k2}, {"u0", &BlockControlSpecValues::u0}, {"g", &BlockControlSpecValues::g},
-    {"l1", &BlockControlSpecValues::l1}, {"l2", &BlockControlSpecValues::l2}};
+    {"Rs", &S::Rs, true},  {"Ls", &S::Ls, true},  {"M", &S::M, true},    {"Rr", &S::Rr, true},  {"Lr", &S::Lr, true},
+    {"np", &S::np, true},  {"J", &S::J, true},    {"T", &S::T, true},    {"k1", &S::k1, false}, {"k2", &S::k2, false},
+    {"u0", &S::u0, false}, {"g", &S::g, false},   {"l1", &S::l1, false}, {"l2", &S::l2, false}};
 
 // At most this many coefficients and entries per coefficient (bounded re-check work).
 constexpr std::size_t kMaxCoefficients = 64;
@@ -104,11 +105,14 @@ DeployedGainsInput deployed_from_json(const Json& j, const std::string& law) {
   std::map<std::string, Interval> derived;
   if (law == "block_control") {
     const Json& spec = member(j, "spec", "gains.spec");
-    BlockControlSpecValues s;
-    for (const SpecMember& m : kSpecMembers)
-      s.*(m.member) = exact_member(member(spec, m.name, std::string("gains.spec.") + m.name), std::string("gains.spec.") + m.name);
-    for (const DeployedCoefficient& c : block_control_exact_coefficients(s)) derived[c.core + "." + c.field] = c.exact[0];
-    in.block_control_spec = s;
+    BlockControlSpecValues values;
+    for (const SpecMember& m : kSpecMembers) {
+      const std::string field = std::string("gains.spec.") + m.name;
+      values.*(m.member) = exact_member(member(spec, m.name, field), field);
+      if (m.positive && !(values.*(m.member) > 0)) throw InputError("out_of_range", field, "must be > 0");
+    }
+    for (const DeployedCoefficient& c : block_control_exact_coefficients(values)) derived[c.core + "." + c.field] = c.exact[0];
+    in.block_control_spec = values;
   }
   const Json& list = array_member(j, "coefficients", "gains.coefficients", kMaxCoefficients);
   for (std::size_t k = 0; k < list.size(); ++k) {

@@ -315,6 +315,10 @@ TEST_F(ProveGains, TamperedCertificatesAreRejected) {
     Json c = cert;
     c["gains"]["spec"]["M"] = "1";
     EXPECT_EQ(recheck(c).exit_code, 1);
+    c["gains"]["spec"]["Lr"] = "0";  // nothing is divided by it: a malformed certificate
+    const CliRun r = recheck(c);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.out["error"]["field"], "gains.spec.Lr");
   }
   {  // the stability obligations decided on other values than the given ones
     Json c = cert;
