@@ -33,7 +33,8 @@ if(IMSMC_BUILD_FUZZ)
   imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/certificate_recheck.cc
                      proofs/src/obligations_paper1.cc proofs/src/obligations_paper2.cc
                      proofs/src/matrix_exp.cc proofs/src/kernel.cc proofs/src/rational.cc
-                     proofs/src/obligations.cc proofs/src/search.cc)
+                     proofs/src/obligations.cc proofs/src/search.cc
+                     proofs/src/obligations_deployed.cc proofs/src/deployed_gains_json.cc)
   set(fuzz_objects_number numbers json)
   set(fuzz_objects_trace numbers json traces)
   set(fuzz_objects_spec numbers json specs)
