@@ -108,10 +108,11 @@ void check_carried_R(const Json& inputs, const Matrix& R, RecheckReport& report)
     report.inputs.push_back({"inputs.R", "is not (1 - r) Q"});
 }
 
-Checker continuous_checker(const Json& inputs, const std::string& scalar, RecheckReport& report) {
+// `of_gains_file`: the stored SB is a user's coefficient, judged by deployed.pr_sector_continuous.SB.
+Checker continuous_checker(const Json& inputs, const std::string& scalar, bool of_gains_file, RecheckReport& report) {
   const ContinuousSectorCertificateInput in = continuous_sector_inputs_from_json(inputs);
   validate_inputs(in);
-  check_stored_SB(in, scalar == "float" ? 24 : 53, report);
+  if (!of_gains_file) check_stored_SB(in, scalar == "float" ? 24 : 53, report);
   check_carried_R(inputs, in.R, report);
   return [in](const Json& o) { return recheck(in, o); };
 }
@@ -212,7 +213,7 @@ RecheckReport recheck_certificate(const Json& certificate) {
   // Inputs are parsed and validated once, before any obligation, so that a malformed field is
   // an input error rather than a silent "does not re-check".
   Checker check = kind == "block_control"          ? block_control_checker(inputs, report)
-                  : kind == "pr_sector_continuous" ? continuous_checker(inputs, scalar, report)
+                  : kind == "pr_sector_continuous" ? continuous_checker(inputs, scalar, certificate.contains("gains"), report)
                                                    : discrete_checker(inputs, report);
   // A certificate of given gains (`prove --gains`) also owes every deployed.* obligation.
   if (certificate.contains("gains")) {

@@ -187,6 +187,14 @@ TEST_F(ProveGains, AFieldMovedByTwoUlpIsRefutedNamingIt) {
     EXPECT_EQ(ids_with(r.out, "refuted", "deployed."), std::set<std::string>{"deployed." + core + "." + field});
     EXPECT_EQ(witness_of(r.out, "deployed." + core + "." + field)["violated"], Json::array({core + "." + field}));
   }
+  Json single = emitted(kPaper2BlockControlSpec, "float");  // a float coefficient: 2 float ulp
+  Json& a = record(single, "flux_load_observer")["fields"]["a"];
+  a = reference::to_hex(std::nextafter(std::nextafter(std::strtof(a.get<std::string>().c_str(), nullptr), 2.0f), 2.0f));
+  record(single, "flux_load_observer").erase("decimal");
+  const CliRun f = prove(kPaper2BlockControlSpec, single, "float");
+  EXPECT_EQ(f.exit_code, 1);
+  EXPECT_EQ(ids_with(f.out, "refuted", "deployed."), std::set<std::string>{"deployed.flux_load_observer.a"});
+
   Json sector = emitted(kPaper1DiscreteSpec);  // a vector entry: S_d[1]
   Json& S = record(sector, "pr_sector_discrete")["fields"]["S_d"]["values"][1];
   const double away = value_of(S) > 0 ? INFINITY : -INFINITY;
@@ -225,6 +233,17 @@ TEST_F(ProveGains, AStaleSamplingPeriodIsRefutedOnEveryCoefficientThatDependsOnI
     EXPECT_EQ(ids_with(r.out, expected).count("deployed." + name), 1u) << name << " should be " << expected;
   }
   EXPECT_EQ(ids_with(r.out, "refuted").count("deployed.block_control.T_s"), 1u);
+}
+
+TEST_F(ProveGains, ARefutedStoredSBIsAFaithfulRecordThatRechecks) {
+  Json gains = emitted(kPaper1ContinuousCertifiedSpec);
+  const double SB = value_of(record(gains, "pr_sector_continuous")["fields"]["SB"]);
+  const CliRun r = prove(kPaper1ContinuousCertifiedSpec, with_value(gains, "pr_sector_continuous", "SB", 2 * SB));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(ids_with(r.out, "refuted"), std::set<std::string>{"deployed.pr_sector_continuous.SB"});
+  const CliRun c = recheck(r.out);  // the refutation is re-decided, not an input to reject
+  EXPECT_EQ(c.exit_code, 0) << c.out.dump();
+  EXPECT_FALSE(c.out["all_proved"].get<bool>());
 }
 
 TEST_F(ProveGains, MalformedGainsFilesExit2NamingTheField) {
