@@ -45,6 +45,7 @@ imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differe
 imsmc_add_test(NAME diff_closed_loop_tests SOURCES diff_closed_loop_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME prove_tests SOURCES prove_test.cc LABELS proof)
 imsmc_add_test(NAME prove_gains_tests SOURCES prove_gains_test.cc LABELS proof)
+imsmc_add_test(NAME prove_gains_property_tests SOURCES prove_gains_property_test.cc LABELS proof property)
 imsmc_add_test(NAME check_paper2_tests SOURCES check_paper2_test.cc LABELS differential)
 imsmc_add_test(NAME diff_closed_loop_paper2_tests SOURCES diff_closed_loop_paper2_test.cc LABELS differential)
 imsmc_add_test(NAME check_memory_tests SOURCES check_memory_test.cc LABELS slow)
