@@ -29,6 +29,7 @@ namespace {
 
 using detail::kMaxSpecLiteralChars;
 using detail::Proof;
+using detail::spec_matrix;
 using detail::spec_scalar;
 using reference::MpDyn;
 using Rational = proofs::Rational;
@@ -41,18 +42,6 @@ proofs::Matrix deployed_matrix(const reference::Mat<MpDyn>& M) {
     for (Eigen::Index j = 0; j < M.cols(); ++j)
       out(static_cast<std::size_t>(i), static_cast<std::size_t>(j)) =
           reference::to_rational(reference::from_rational<F>(reference::to_rational(M(i, j))));
-  return out;
-}
-
-// The exact value of a spec matrix as written (decimal text read exactly).
-proofs::Matrix spec_matrix(const Json& j) {
-  proofs::Matrix out(j.size(), j.at(0).size());
-  for (std::size_t i = 0; i < j.size(); ++i)
-    for (std::size_t k = 0; k < j[i].size(); ++k) {
-      const Json& v = j[i][k];
-      out(i, k) = v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), "spec", kMaxSpecLiteralChars)
-                                : Rational(v.get<std::int64_t>());
-    }
   return out;
 }
 
@@ -122,6 +111,17 @@ void require_supported_dimension(const Json& spec, Law law) {
 }  // namespace
 
 namespace detail {
+
+proofs::Matrix spec_matrix(const Json& j) {
+  proofs::Matrix out(j.size(), j.at(0).size());
+  for (std::size_t i = 0; i < j.size(); ++i)
+    for (std::size_t k = 0; k < j[i].size(); ++k) {
+      const Json& v = j[i][k];
+      out(i, k) = v.is_string() ? proofs::bounded_exact_text(v.get<std::string>(), "spec", kMaxSpecLiteralChars)
+                                : Rational(v.get<std::int64_t>());
+    }
+  return out;
+}
 
 Rational spec_scalar(const Json& spec, const char* key) {
   const Json& v = require(spec, key);

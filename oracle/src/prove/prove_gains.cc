@@ -4,6 +4,8 @@
 // consistency obligation deployed.<core>.<field> against the exact value the spec implies
 // (proofs/deployed_gains.hpp): closed forms with a rigorous exp enclosure for paper 2, the
 // reference's design at working precision for paper 1's Riccati-derived coefficients.
+#include <optional>
+
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/oracle/io/text.hpp"
@@ -19,7 +21,7 @@ namespace {
 using proofs::DeployedCoefficient;
 using proofs::Rational;
 
-// Relative half-width of the enclosure of a reference value (paper 1's S, G, SB, ...): the
+// Relative half-width of the enclosure of a reference value (paper 1's S, G, SB, F, ...): the
 // reference runs at kDefaultDigits (about 166 bits); 2^-130 leaves 36 bits for its rounding
 // errors and is still 2^-77 of a double's ulp. An assumption about the reference, stated in
 // proofs/docs/deployed_gains.md, not a proof.
@@ -32,6 +34,21 @@ proofs::BlockControlSpecValues block_control_spec_values(const Json& spec) {
           spec_scalar(motor, "Lr"), spec_scalar(motor, "np"), spec_scalar(motor, "J"), spec_scalar(spec, "T"),
           spec_scalar(spec, "k1"),  spec_scalar(spec, "k2"),  spec_scalar(spec, "u0"), spec_scalar(spec, "g"),
           spec_scalar(spec, "l1"),  spec_scalar(spec, "l2")};
+}
+
+// Sector coefficients with a closed form in the spec's values, exact: Delta = Delta_d = r Q
+// ([P1 (30)], [P1 (47)]) and alpha (0 for a discrete law without hysteresis). The others come
+// from the Riccati solutions.
+std::optional<std::vector<Rational>> closed_form_sector_values(const Json& spec, const std::string& field) {
+  if (field == "alpha")
+    return std::vector<Rational>{optional(spec, "alpha") ? detail::spec_scalar(spec, "alpha") : Rational(0)};
+  if (field != "Delta" && field != "Delta_d") return std::nullopt;
+  const Rational r = detail::spec_scalar(spec, "r");
+  const proofs::Matrix Q = detail::spec_matrix(require(spec, "Q"));
+  std::vector<Rational> out;
+  for (std::size_t i = 0; i < Q.rows(); ++i)
+    for (std::size_t j = 0; j < Q.cols(); ++j) out.push_back(r * Q(i, j));
+  return out;
 }
 
 const GainField& field_of(const std::vector<GainsRecord>& records, const std::string& core, const std::string& name) {
@@ -54,9 +71,13 @@ proofs::DeployedGainsInput deployed_input(const Json& spec, Law law, const std::
   for (const GainsRecord& r : expected) {
     for (const GainField& f : r.fields) {
       DeployedCoefficient c{r.core, f.name, field_of(given, r.core, f.name).exact, {}};
-      for (const Rational& v : f.exact) {
-        const Rational half_width = abs(v) * guard;
-        c.exact.push_back({v - half_width, v + half_width});
+      if (const auto values = closed_form_sector_values(spec, f.name)) {
+        for (const Rational& v : *values) c.exact.push_back(proofs::Interval::point(v));
+      } else {
+        for (const Rational& v : f.exact) {
+          const Rational half_width = abs(v) * guard;
+          c.exact.push_back({v - half_width, v + half_width});
+        }
       }
       in.coefficients.push_back(std::move(c));
     }

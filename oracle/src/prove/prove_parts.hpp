@@ -10,6 +10,7 @@
 #include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/proofs/obligations.hpp"
+#include "imsmc/proofs/rational.hpp"
 
 namespace imsmc::oracle::detail {
 
@@ -40,6 +41,8 @@ std::vector<GainsRecord> read_given_gains(const Json& gains, const std::vector<G
 
 /// The exact value of a spec entry ("10.1", or an integer).
 proofs::Rational spec_scalar(const Json& spec, const char* key);
+/// The exact value of a spec matrix as written (decimal text read exactly). @pre validated.
+proofs::Matrix spec_matrix(const Json& j);
 
 }  // namespace imsmc::oracle::detail
 
