@@ -33,7 +33,8 @@ if(IMSMC_BUILD_FUZZ)
   imsmc_fuzz_objects(certificates proofs/src/certificate_json.cc proofs/src/certificate_recheck.cc
                      proofs/src/obligations_paper1.cc proofs/src/obligations_paper2.cc
                      proofs/src/matrix_exp.cc proofs/src/kernel.cc proofs/src/rational.cc
-                     proofs/src/obligations.cc proofs/src/obligations_discrete_active.cc proofs/src/search.cc)
+                     proofs/src/obligations.cc proofs/src/obligations_discrete_active.cc proofs/src/search.cc
+                     proofs/src/obligations_deployed.cc proofs/src/deployed_gains_json.cc)
   imsmc_fuzz_objects(junits oracle/src/evidence/junit_reader.cc oracle/src/io/sha256.cc)
   target_link_libraries(imsmc_fuzz_junits PUBLIC OpenSSL::Crypto)
   set(fuzz_objects_junit numbers json junits)
