@@ -17,6 +17,7 @@ const EvalRegistry& eval_registry() {
     register_design_ops(r);
     register_motor_ops(r);
     register_law_ops(r);
+    register_sector_general_ops(r);
     return r;
   }();
   return registry;

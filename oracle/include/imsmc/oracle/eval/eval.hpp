@@ -19,6 +19,7 @@ using EvalRegistry = std::map<std::string, EvalHandler>;
 void register_design_ops(EvalRegistry& registry);  ///< zoh, care, dare, design (ops_design.cc)
 void register_motor_ops(EvalRegistry& registry);   ///< motor.* (ops_motor.cc)
 void register_law_ops(EvalRegistry& registry);     ///< *.step (ops_laws.cc)
+void register_sector_general_ops(EvalRegistry& registry);  ///< sector.general (ops_sector_general.cc)
 
 /// All ops.
 const EvalRegistry& eval_registry();
