@@ -88,6 +88,9 @@ template Vec2<float> inverse_park<float>(const Vec2<float>&, const Rotation<floa
 template Vec2<double> inverse_park<double>(const Vec2<double>&, const Rotation<double>&) noexcept;
 template Vec2<float> inverse_park<float>(const Vec2<float>&, float) noexcept;
 template Vec2<double> inverse_park<double>(const Vec2<double>&, double) noexcept;
+// field_weakening.hpp
+template FluxReference<float> field_weakening_flux_reference<float>(float, float, float) noexcept;
+template FluxReference<double> field_weakening_flux_reference<double>(double, double, double) noexcept;
 
 }  // namespace imsmc::production
 

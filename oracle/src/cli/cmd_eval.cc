@@ -18,6 +18,7 @@ const EvalRegistry& eval_registry() {
     register_motor_ops(r);
     register_law_ops(r);
     register_sector_general_ops(r);
+    register_foc_ops(r);
     return r;
   }();
   return registry;

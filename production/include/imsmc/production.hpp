@@ -12,5 +12,6 @@
 #include "imsmc/production/flux_load_observer.hpp"
 #include "imsmc/production/motor_discrete.hpp"
 #include "imsmc/production/transforms.hpp"
+#include "imsmc/production/field_weakening.hpp"
 
 #endif  // IMSMC_PRODUCTION_HPP

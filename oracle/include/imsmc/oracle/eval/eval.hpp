@@ -20,6 +20,7 @@ void register_design_ops(EvalRegistry& registry);  ///< zoh, care, dare, design 
 void register_motor_ops(EvalRegistry& registry);   ///< motor.* (ops_motor.cc)
 void register_law_ops(EvalRegistry& registry);     ///< *.step (ops_laws.cc)
 void register_sector_general_ops(EvalRegistry& registry);  ///< sector.general (ops_sector_general.cc)
+void register_foc_ops(EvalRegistry& registry);     ///< foc.flux_reference (ops_foc.cc)
 
 /// All ops.
 const EvalRegistry& eval_registry();
