@@ -9,3 +9,6 @@ imsmc_add_test(NAME laws_property_tests
 # identities and the Riccati special case on generated inputs (property).
 imsmc_add_test(NAME general_sector_tests SOURCES general_sector_test.cc LABELS unit)
 imsmc_add_test(NAME general_sector_property_tests SOURCES general_sector_properties_test.cc LABELS property)
+# Paper 1 sec. 5.1: the discrete sector against the continuous one as Ts -> 0 (containment and
+# rate), on the paper's design, a sequence of Ts and generated designs.
+imsmc_add_test(NAME sector_sampling_tests SOURCES sector_sampling_test.cc LABELS property)

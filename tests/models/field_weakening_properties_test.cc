@@ -74,6 +74,7 @@ void check_production(const Case& c) {
   const Mp50 gamma2 = 2 * u / (1 - 2 * u);
   using std::abs;
   RC_ASSERT(abs(Mp50(p1.psi_ref) - exact) <= (gamma2 + Mp50("1e-45")) * exact);
+  RC_TAG(std::fabs(w1) > wr ? "weakened" : "rated flux");
 }
 
 RC_GTEST_PROP(FieldWeakeningProp, ProductionFloatMatchesReferenceWithinGamma2, ()) { check_production<float>(gen_case()); }
