@@ -11,3 +11,11 @@ set_tests_properties(repo.layers PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME repo.layers_selftest
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_selftest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.layers_selftest PROPERTIES LABELS unit TIMEOUT 60)
+
+# Sizes a reader can hold: no source file over 600 lines, no function over 100 (docs/architecture.md).
+add_test(NAME repo.sizes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo.sizes PROPERTIES LABELS unit TIMEOUT 120)
+add_test(NAME repo.sizes_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sizes_selftest.sh)
+set_tests_properties(repo.sizes_selftest PROPERTIES LABELS unit TIMEOUT 60)

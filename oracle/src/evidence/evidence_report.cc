@@ -27,6 +27,10 @@ const Trace kTraceability[] = {
     {"[P1 (47)] DARE, S_d", "reference::dare, design_discrete_sector", "PrSectorDiscreteGains", "tests/design/*, tests/oracle/deployment_test.cc"},
     {"[P1 (47)] discrete law", "reference::pr_sector_discrete_step", "production::PrSectorDiscrete",
      "tests/laws/sector_*, tests/production/pr_sector_discrete_test.cc, tests/oracle/check_test.cc, campaign"},
+    {"[P1 (11)-(24)] general PR-sliding sector", "reference::general_sector", "(design only)",
+     "tests/laws/general_sector*, eval sector.general"},
+    {"[P1 field weakening] flux reference above rated speed", "reference::field_weakening_flux_reference",
+     "production::field_weakening_flux_reference", "tests/models/field_weakening*, eval foc.flux_reference"},
     {"[P1 (1)], [P1 (2)-(4)], [P1 (6)] dq model, FOC, position model", "reference/motor_paper1.hpp", "production/transforms.hpp",
      "tests/models/paper1_test.cc, tests/production/transforms_test.cc"},
     {"[P2 (1)] alpha-beta model", "reference::paper2_continuous_rhs / continuous_flow", "(plant)", "tests/models/*"},
@@ -45,6 +49,8 @@ const char* kErrata[] = {
     "inequality; the paper's K = 45 with Q = 100 I violates it (K_min = 913.7) - see the design record K_ok = false.",
     "[P1 errata 11], [P1 errata 12]: 0 <= Kd <= 1 does not guarantee one-step sector entry; alpha is unused by "
     "the printed discrete law.",
+    "[P1 errata 14]: the discrete sector is not a subset of the continuous one (sec. 5.1), not even on the "
+    "paper's design; it approaches it at O(Ts) (tests/laws/sector_sampling_test.cc).",
     "[P2 errata 1]: spurious M in the omega/theta updates of (4) and in c1; the derived c1 = (mu/alpha)(1-a) is "
     "used (tests/models/paper2_test.cc measures the discrepancy against the integrated current-fed model).",
     "[P2 errata 5], [P2 errata 6], [P2 errata 8], [P2 errata 9]: B1_bar order, missing squares in f1_bar, "
