@@ -43,6 +43,19 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED)  # SHA-256 of specs and evidence files (libcrypto)
 
+# Production coverage (scripts/coverage, docs/coverage.md): IMSMC_COVERAGE=gcov (g++ --coverage)
+# or mcdc (clang -fcoverage-mcdc) builds the production cores' unit tests instrumented, and
+# nothing else of the tree (no reference, proofs or oracle library: a small build).
+set(IMSMC_COVERAGE "" CACHE STRING "Instrumented production-only build: gcov (g++) or mcdc (clang)")
+if(IMSMC_COVERAGE)
+  add_subdirectory(production)
+  enable_testing()
+  find_package(GTest 1.12 REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests/coverage/suite)
+  return()
+endif()
+
 # Layers (dependencies point one way: production <- nothing; reference <- nothing of ours).
 add_subdirectory(production)
 add_subdirectory(reference)

@@ -5,14 +5,9 @@
 # seed); its RapidCheck suites are named *Prop and carry the label `property`, everything else
 # `unit`. (imsmc_add_test gives one label list to the whole binary, and a two-item list does not
 # survive gtest_discover_tests' PROPERTIES, so the binary registers its two halves itself.)
-add_executable(production_unit_tests
-  pr_sector_discrete_test.cc
-  pr_sector_continuous_test.cc
-  block_control_test.cc
-  motor_observer_test.cc
-  transforms_test.cc
-  instantiate_all_test.cc)
-target_link_libraries(production_unit_tests PRIVATE test_support)
+include(unit_sources.cmake)
+add_executable(production_unit_tests ${IMSMC_PRODUCTION_UNIT_TEST_SOURCES})
+target_link_libraries(production_unit_tests PRIVATE test_support imsmc_production_c)
 imsmc_project_warnings(production_unit_tests)
 gtest_discover_tests(production_unit_tests
   TEST_FILTER "-*Prop.*"
@@ -25,7 +20,7 @@ gtest_discover_tests(production_unit_tests
 
 # Own binary: it replaces the global operator new to count allocations.
 imsmc_add_test(NAME production_no_heap_tests
-  SOURCES zero_allocation_test.cc
+  SOURCES ${IMSMC_PRODUCTION_NO_HEAP_TEST_SOURCES}
   LABELS unit)
 imsmc_add_test(NAME production_hysteresis_stateful_tests SOURCES hysteresis_stateful_test.cc LABELS property)
 

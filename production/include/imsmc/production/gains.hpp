@@ -113,7 +113,8 @@ struct PrSectorDiscreteGains {
     if (S_d_Gamma == T(0)) return Status::kSingularGain;
     if (!(kd_over_abs_sg >= T(0))) return Status::kInvalidGains;
     if (!internal::symmetric_with_nonnegative_diagonal(Delta_d)) return Status::kInvalidGains;
-    if (hysteresis && !(alpha > T(0) && alpha < T(1))) return Status::kInvalidGains;
+    // One flat decision (alpha is finite here): MC/DC tools do not measure a negated nested one.
+    if (hysteresis && (!(alpha > T(0)) || !(alpha < T(1)))) return Status::kInvalidGains;
     return Status::kOk;
   }
 
