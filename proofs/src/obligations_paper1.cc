@@ -240,6 +240,9 @@ void validate(const DiscreteSectorCertificateInput& in) {
   require_shape(in.Delta, n, n, "Delta");
   require_shape(in.R, n, n, "R");
   require_margin(in.eps);
+  if (in.F) require_shape(*in.F, 1, n, "F");
+  if (in.kd_over_abs_sg && *in.kd_over_abs_sg < 0)
+    throw InputError("out_of_range", "kd_over_abs_sg", "needs K_d/|S_d Gamma| >= 0");
   if (in.Phi_gap_bound < 0)
     throw InputError("out_of_range", "Phi_gap_bound", "a norm bound must be >= 0");
 }
@@ -282,6 +285,7 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   dec.witness["rounding_cover"] = json_exact(cover);
   dec.witness["rounding_cover_approx"] = approx(cover);
   out.push_back(std::move(dec));
+  out.push_back(prove_discrete_active_decrease(in));
   return out;
 }
 

@@ -146,6 +146,12 @@ TEST(Prove, MalformedCertificateExits2NamingTheField) {
   EXPECT_EQ(r.report["error"]["field"], "inputs.l2");
   c.erase("inputs");
   EXPECT_EQ(recheck_through_cli(c).report["error"]["field"], "inputs");
+  // The discrete law's row F must be 1 x n: a 2 x 2 one is malformed, not a failed proof.
+  Json d = prove(kPaper1DiscreteSpec, "double").cert;
+  d["inputs"]["F"] = d["inputs"]["Phi"];
+  const RecheckRun bad_F = recheck_through_cli(d);
+  EXPECT_EQ(bad_F.exit_code, 2);
+  EXPECT_EQ(bad_F.report["error"]["field"], "inputs.F");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -192,6 +198,49 @@ TEST(ProveRecheck, EverySingleDeletionFromAnAllProvedCertificateIsCaught) {
       EXPECT_EQ(r.report["missing"], Json::array({cert["obligations"][i]["id"]}));
     }
   }
+}
+
+// The stability claims where the laws act ([P1 (47)] discrete decrease, [P2 (12)] reaching
+// under saturation) are part of the complete set: a certificate without them, with a forged
+// multiplier, or without the law's coefficients they were decided on, does not re-check.
+Json& obligation_named(Json& cert, const std::string& id) {
+  for (Json& o : cert["obligations"])
+    if (o["id"] == id) return o;
+  throw std::runtime_error("no obligation " + id);
+}
+
+TEST(ProveRecheck, TheActiveStabilityClaimsAreRequiredAndRechecked) {
+  for (const auto& [spec, id] : {std::pair{kPaper1DiscreteSpec, "pr_discrete.active_decrease"},
+                                 std::pair{kPaper2BlockControlSpec, "block_control.saturated_reaching"}}) {
+    const Json cert = prove(spec, "float").cert;
+    Json c = cert;
+    ASSERT_EQ(obligation_named(c, id)["status"], "proved") << id;
+    Json kept = Json::array();
+    for (const Json& o : cert["obligations"])
+      if (o["id"] != id) kept.push_back(o);
+    c["obligations"] = kept;
+    const RecheckRun r = recheck_through_cli(c);
+    EXPECT_EQ(r.exit_code, 1) << id;
+    EXPECT_EQ(r.report["missing"], Json::array({id}));
+  }
+  // A forged Young parameter theta: Delta L's bound at theta = 2^-200 has a huge delta^2/theta
+  // term, so the carried tau no longer certifies it.
+  Json forged = prove(kPaper1DiscreteSpec, "double").cert;
+  obligation_named(forged, "pr_discrete.active_decrease")["witness"]["theta"] = "1/" + std::string("1606938044258990275541962092341162602522202993782792835301376");
+  RecheckRun r = recheck_through_cli(forged);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"pr_discrete.active_decrease"}));
+  // Without the law's coefficients the proved verdict has nothing to stand on.
+  Json stripped = prove(kPaper1DiscreteSpec, "double").cert;
+  stripped["inputs"].erase("F");
+  r = recheck_through_cli(stripped);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"pr_discrete.active_decrease"}));
+  Json no_sigma = prove(kPaper2BlockControlSpec, "double").cert;
+  no_sigma["inputs"].erase("sigma_over_T");
+  r = recheck_through_cli(no_sigma);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.report["failed"], Json::array({"block_control.saturated_reaching"}));
 }
 
 TEST(ProveRecheck, AnObligationRenamedToAnothersIdIsCaught) {
