@@ -219,6 +219,10 @@ CLI::App* add_evidence_command(CLI::App& app, EvidenceOptions& o) {
                            "JUnit XML of the test suite (scripts/test writes build/release/junit.xml): the result of "
                            "each requirement in traceability.json and the report (without it: not_run)")
       ->excludes("--verify");
+  evidence_cmd->add_option("--coverage", o.coverage_dir,
+                           "Output directory of scripts/coverage: its coverage.json joins the bundle, with a table "
+                           "in the report")
+      ->excludes("--verify");
   return evidence_cmd;
 }
 
@@ -278,6 +282,9 @@ std::optional<int> parse(CLI::App& app, const CommandLine& cl, int argc, char** 
   }
   if (cl.evidence_cmd->get_option("--junit")->count() > 0 && cl.evidence.junit_path.empty()) {
     return report_error(kExitInvalidInput, "usage", "--junit", "empty file name");
+  }
+  if (cl.evidence_cmd->get_option("--coverage")->count() > 0 && cl.evidence.coverage_dir.empty()) {
+    return report_error(kExitInvalidInput, "usage", "--coverage", "empty directory name");
   }
   const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &cl.design.emit_gains},
                                                                  {"--emit-header", &cl.design.emit_header}};

@@ -12,7 +12,8 @@ namespace imsmc::oracle {
 
 int run_evidence(const EvidenceOptions& options) {
   const EvidenceOutcome outcome =
-      write_evidence_bundle({options.out_dir, options.seed, options.cases, options.force, options.junit_path});
+      write_evidence_bundle(
+      {options.out_dir, options.seed, options.cases, options.force, options.junit_path, options.coverage_dir});
   std::cout << Json{{"out", options.out_dir}, {"files", outcome.files}, {"mismatches", outcome.any_mismatch},
                     {"certificates_rechecked", outcome.all_rechecked}}.dump()
             << std::endl;

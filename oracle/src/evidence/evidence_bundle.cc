@@ -9,6 +9,8 @@
 //                         summary.json, plots.gp and the PNG figures
 // DIR/report.md, .html    designs, errata, certificates, campaign table, scenarios with their
 //                         figures, traceability
+// DIR/coverage.json       with --coverage C: C/coverage.json of scripts/coverage, unchanged (its
+//                         table in the report)
 // DIR/manifest.json       SHA-256 of every file, tool and library versions, seeds
 // The bundle is built in a staging directory and renamed into place: a failed run leaves
 // nothing. Same inputs give the same bytes, except manifest.json's "created" timestamp.
@@ -26,6 +28,7 @@
 #include "imsmc/oracle/deploy/paper_specs.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/oracle/eval/eval.hpp"
+#include "imsmc/oracle/evidence/coverage_section.hpp"
 #include "imsmc/oracle/evidence/traceability.hpp"
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
@@ -196,6 +199,7 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   reference::ScopedDigits digits(kDefaultDigits);
   StagedDirectory out(request.out_dir, request.force);  // refuses a bad --out before any work
   const TraceabilityReport traceability = traceability_report_for(request.junit_path);  // a bad --junit: exit 2
+  const CoverageSection coverage = CoverageSection::load(request.coverage_dir);  // a bad --coverage: exit 2
   BundleFiles b{out.staging()};
   EvidenceOutcome outcome;
   ReportContent report;
@@ -211,6 +215,9 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   }
   report.requirements_markdown = traceability.markdown;
   report.requirements_html = traceability.html;
+  if (!coverage.empty()) b.put("coverage.json", coverage.text());
+  report.coverage_markdown = coverage.markdown();
+  report.coverage_html = coverage.html();
   progress("report and manifest");
   b.put("report.md", evidence::report_markdown(report));
   b.put("report.html", evidence::report_html(report));

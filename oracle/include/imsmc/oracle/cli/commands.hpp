@@ -83,6 +83,7 @@ struct EvidenceOptions {
   bool force = false;       ///< --force: replace an existing --out directory imsmc did not write
   std::string verify_dir;   ///< --verify DIR: re-hash an existing bundle instead of building one
   std::string junit_path;   ///< --junit FILE: test results for the requirements (empty: none, all not_run)
+  std::string coverage_dir; ///< --coverage DIR: DIR/coverage.json of scripts/coverage (empty: none)
 };
 int run_evidence(const EvidenceOptions& options);
 

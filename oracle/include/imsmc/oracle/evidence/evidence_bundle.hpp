@@ -16,6 +16,7 @@ struct EvidenceRequest {
   std::uint64_t cases = 0;
   bool force = false;  ///< replace an existing DIR imsmc did not write
   std::string junit_path;  ///< JUnit XML of the test suite: each requirement's result (empty: not_run)
+  std::string coverage_dir;  ///< scripts/coverage's output: coverage.json joins the bundle (empty: none)
 };
 
 /// What the bundle found.
