@@ -17,6 +17,7 @@
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
 #include "support/generators.hpp"
+#include "support/sector_generators.hpp"
 
 namespace imsmc::test::laws {
 namespace {
@@ -28,39 +29,13 @@ using reference::Vec;
 
 const Mp50 kRound("1e-44");
 
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
 
-Mat<Mp50> to_mp(const Eigen::MatrixXd& M) { return M.cast<Mp50>(); }
-Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
-Mp50 max_abs(const Mat<Mp50>& M) { return M.cwiseAbs().maxCoeff(); }
-
-/// A continuous spec with n in {2, 3}; designs the core rejects (uncontrollable) are discarded.
+/// A continuous design with n in {2, 3}; designs the core rejects (uncontrollable) are discarded.
 reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
-  const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::ContinuousSectorSpec<Mp50> spec;
-  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
-  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
-  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.alpha = Mp50(*full_range(gen_real(0.1, 0.9)));
-  spec.K = Mp50(1);
-  try {
-    return reference::design_continuous_sector(spec);
-  } catch (const InputError& e) {  // uncontrollable (A, B): not a design the law can run on
-    RC_DISCARD(e.what());
-  } catch (const NumericalError& e) {
-    RC_DISCARD(e.what());
-  }
-  throw std::logic_error("unreachable");
+  return design_or_discard([] { return reference::design_continuous_sector(gen_continuous_sector_spec()); });
 }
 
-Vec<Mp50> gen_state(Eigen::Index n) {
-  const Eigen::MatrixXd x = *full_range(gen_matrix(static_cast<int>(n), 1, -5.0, 5.0));
-  return Vec<Mp50>(x.cast<Mp50>());
-}
+Vec<Mp50> gen_state(Eigen::Index n) { return gen_sector_state(n); }
 
 /// ||A^T P + P A - P B B^T P + Q||_F, formed at Mp50.
 Mp50 care_residual_norm(const reference::ContinuousSectorDesign<Mp50>& d) {
@@ -110,22 +85,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ActiveControlDecreasesLyapunovAboveKmin,
 }
 
 reference::DiscreteSectorDesign<Mp50> gen_discrete_design() {
-  const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::DiscreteSectorSpec<Mp50> spec;
-  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
-  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
-  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
-  spec.Ts = Mp50(*full_range(gen_real(0.005, 0.3)));
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.Kd = Mp50(*full_range(gen_real(0.0, 1.0)));
-  try {
-    return reference::design_discrete_sector(spec);
-  } catch (const InputError& e) {  // uncontrollable (A, B) or (Phi, Gamma)
-    RC_DISCARD(e.what());
-  } catch (const NumericalError& e) {
-    RC_DISCARD(e.what());
-  }
-  throw std::logic_error("unreachable");
+  return design_or_discard([] { return reference::design_discrete_sector(gen_discrete_sector_spec()); });
 }
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteLyapunovDecreasesInsideSector, ()) {

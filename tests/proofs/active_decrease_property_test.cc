@@ -22,6 +22,7 @@
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
 #include "support/generators.hpp"
+#include "support/sector_generators.hpp"
 
 namespace imsmc::test::proofs_props {
 namespace {
@@ -33,13 +34,6 @@ using reference::Vec;
 
 const Mp50 kRound("1e-44");  // ~2e6 unit roundoffs of Mp50
 
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-Mat<Mp50> to_mp(const Eigen::MatrixXd& M) { return M.cast<Mp50>(); }
-Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
-Mp50 max_abs(const Mat<Mp50>& M) { return M.cwiseAbs().maxCoeff(); }
 
 proofs::Matrix exact(const Mat<Mp50>& M) {
   proofs::Matrix out(static_cast<std::size_t>(M.rows()), static_cast<std::size_t>(M.cols()));
@@ -49,10 +43,7 @@ proofs::Matrix exact(const Mat<Mp50>& M) {
   return out;
 }
 
-Vec<Mp50> gen_state(Eigen::Index n) {
-  const Eigen::MatrixXd x = *full_range(gen_matrix(static_cast<int>(n), 1, -5.0, 5.0));
-  return Vec<Mp50>(x.cast<Mp50>());
-}
+Vec<Mp50> gen_state(Eigen::Index n) { return gen_sector_state(n); }
 
 // ---------------------------------------------------------------------------------------------
 // Discrete law
@@ -74,22 +65,8 @@ reference::DiscreteSectorDesign<Mp50> deployed_in_double(reference::DiscreteSect
 }
 
 reference::DiscreteSectorDesign<Mp50> gen_discrete_design() {
-  const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::DiscreteSectorSpec<Mp50> spec;
-  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
-  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
-  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
-  spec.Ts = Mp50(*full_range(gen_real(0.005, 0.3)));
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.Kd = Mp50(*full_range(gen_real(0.0, 1.0)));
-  try {
-    return deployed_in_double(reference::design_discrete_sector(spec));
-  } catch (const InputError& e) {  // uncontrollable (A, B) or (Phi, Gamma)
-    RC_DISCARD(e.what());
-  } catch (const NumericalError& e) {
-    RC_DISCARD(e.what());
-  }
-  throw std::logic_error("unreachable");
+  return design_or_discard(
+      [] { return deployed_in_double(reference::design_discrete_sector(gen_discrete_sector_spec())); });
 }
 
 // The obligation's inputs, exactly the design's Mp50 values; the law's F and kappa are formed
@@ -241,25 +218,10 @@ SampledStep sampled_step(const reference::ContinuousSectorDesign<Mp50>& d, const
 }
 
 reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
-  const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::ContinuousSectorSpec<Mp50> spec;
-  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
-  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
-  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.alpha = Mp50(*full_range(gen_real(0.1, 0.9)));
-  spec.K = Mp50(1);
-  try {
-    auto d = reference::design_continuous_sector(spec);
-    d.spec.K = d.K_min * Mp50(*full_range(gen_real(1.01, 4.0)));  // the certified range K > K_min
-    d.K_ok = true;
-    return d;
-  } catch (const InputError& e) {  // uncontrollable (A, B)
-    RC_DISCARD(e.what());
-  } catch (const NumericalError& e) {
-    RC_DISCARD(e.what());
-  }
-  throw std::logic_error("unreachable");
+  auto d = design_or_discard([] { return reference::design_continuous_sector(gen_continuous_sector_spec()); });
+  d.spec.K = d.K_min * Mp50(*full_range(gen_real(1.01, 4.0)));  // the certified range K > K_min
+  d.K_ok = true;
+  return d;
 }
 
 RC_GTEST_PROP(ActiveDecrease, SampledContinuousLawStaysWithinItsTaylorBound, ()) {

@@ -1,0 +1,83 @@
+// RapidCheck generators of paper 1 sector designs at Mp50 for the property tests of the laws
+// and of the proofs: specs with n in {2, 3} drawn over the whole size range, and the states
+// the laws are evaluated at. Values are doubles, exact in Mp50.
+#ifndef IMSMC_TESTS_SUPPORT_SECTOR_GENERATORS_HPP
+#define IMSMC_TESTS_SUPPORT_SECTOR_GENERATORS_HPP
+
+#include <rapidcheck.h>
+
+#include <stdexcept>
+#include <utility>
+
+#include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/scalar.hpp"
+#include "imsmc/reference/sector_design.hpp"
+#include "support/generators.hpp"
+
+namespace imsmc::test {
+
+/// `gen` at RapidCheck's nominal size: values spread over the whole range from the first case
+/// on, not crowded at the small end.
+template <typename G>
+auto full_range(G gen) {
+  return rc::gen::resize(rc::kNominalSize, std::move(gen));
+}
+
+inline reference::Mat<reference::Mp50> to_mp(const Eigen::MatrixXd& M) { return M.cast<reference::Mp50>(); }
+inline reference::Mp50 quad(const reference::Mat<reference::Mp50>& M, const reference::Vec<reference::Mp50>& x) {
+  return x.dot(M * x);
+}
+inline reference::Mp50 max_abs(const reference::Mat<reference::Mp50>& M) { return M.cwiseAbs().maxCoeff(); }
+
+/// A state with entries in [-5, 5].
+inline reference::Vec<reference::Mp50> gen_sector_state(Eigen::Index n) {
+  const Eigen::MatrixXd x = *full_range(gen_matrix(static_cast<int>(n), 1, -5.0, 5.0));
+  return reference::Vec<reference::Mp50>(x.cast<reference::Mp50>());
+}
+
+/// A continuous spec: A in [-3, 3], B in [-2, 2], Q >= 0.2 I, r in [0.1, 0.95], alpha in
+/// [0.1, 0.9], K = 1 (callers set the K they study).
+inline reference::ContinuousSectorSpec<reference::Mp50> gen_continuous_sector_spec() {
+  using reference::Mp50;
+  const int n = *full_range(rc::gen::inRange(2, 4));
+  reference::ContinuousSectorSpec<Mp50> spec;
+  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
+  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
+  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
+  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
+  spec.alpha = Mp50(*full_range(gen_real(0.1, 0.9)));
+  spec.K = Mp50(1);
+  return spec;
+}
+
+/// A discrete spec: A, B, Q as above, Ts in [0.005, 0.3] s, r in [0.1, 0.95], Kd in [0, 1].
+inline reference::DiscreteSectorSpec<reference::Mp50> gen_discrete_sector_spec() {
+  using reference::Mp50;
+  const int n = *full_range(rc::gen::inRange(2, 4));
+  reference::DiscreteSectorSpec<Mp50> spec;
+  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
+  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
+  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
+  spec.Ts = Mp50(*full_range(gen_real(0.005, 0.3)));
+  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
+  spec.Kd = Mp50(*full_range(gen_real(0.0, 1.0)));
+  return spec;
+}
+
+/// The design `design()` returns; a spec the design rejects (uncontrollable, no stabilising
+/// solution) is discarded, not a failure.
+template <typename Design>
+auto design_or_discard(Design&& design) -> decltype(design()) {
+  try {
+    return design();
+  } catch (const InputError& e) {
+    RC_DISCARD(e.what());
+  } catch (const NumericalError& e) {
+    RC_DISCARD(e.what());
+  }
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace imsmc::test
+
+#endif  // IMSMC_TESTS_SUPPORT_SECTOR_GENERATORS_HPP
