@@ -226,6 +226,10 @@ CLI::App* add_evidence_command(CLI::App& app, EvidenceOptions& o) {
                            "Output directory of scripts/coverage: its coverage.json joins the bundle, with a table "
                            "in the report")
       ->excludes("--verify");
+  evidence_cmd->add_option("--pil", o.pil_dir,
+                           "Output directory of scripts/pil: its pil-report.json joins the bundle, with a "
+                           "target-in-the-loop table in the report (a failed run: exit 1)")
+      ->excludes("--verify");
   return evidence_cmd;
 }
 
@@ -288,6 +292,9 @@ std::optional<int> parse(CLI::App& app, const CommandLine& cl, int argc, char** 
   }
   if (cl.evidence_cmd->get_option("--coverage")->count() > 0 && cl.evidence.coverage_dir.empty()) {
     return report_error(kExitInvalidInput, "usage", "--coverage", "empty directory name");
+  }
+  if (cl.evidence_cmd->get_option("--pil")->count() > 0 && cl.evidence.pil_dir.empty()) {
+    return report_error(kExitInvalidInput, "usage", "--pil", "empty directory name");
   }
   const std::pair<const char*, const std::string*> emitted[] = {{"--emit-gains", &cl.design.emit_gains},
                                                                  {"--emit-header", &cl.design.emit_header}};

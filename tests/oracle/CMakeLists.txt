@@ -42,6 +42,7 @@ imsmc_add_test(NAME diff_campaign_tests SOURCES diff_pr_sector_test.cc LABELS di
 imsmc_add_test(NAME check_tests SOURCES check_test.cc LABELS differential)
 imsmc_add_test(NAME evidence_tests SOURCES evidence_test.cc LABELS unit)
 imsmc_add_test(NAME evidence_coverage_tests SOURCES evidence_coverage_test.cc LABELS unit)
+imsmc_add_test(NAME evidence_pil_tests SOURCES evidence_pil_test.cc LABELS unit)
 imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differential)
 imsmc_add_test(NAME diff_closed_loop_tests SOURCES diff_closed_loop_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME prove_tests SOURCES prove_test.cc LABELS proof)

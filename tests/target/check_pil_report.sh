@@ -47,8 +47,17 @@ done < <(grep '"core": ' "$report")
 # The float traces come from the M4, the double ones from the M7.
 [[ $(grep -c '"target": "cortex-m4", "board": "mps2-an386", "scalar": "float"' "$report") -eq 10 ]] || bad "M4 runs are not float on mps2-an386"
 [[ $(grep -c '"target": "cortex-m7", "board": "mps2-an500", "scalar": "double"' "$report") -eq 10 ]] || bad "M7 runs are not double on mps2-an500"
+# The report joins an evidence bundle (imsmc evidence --pil): every run re-derived as a pass.
+rm -rf "$work/evidence"
+if "$imsmc" evidence --cases 20 --seed 1 --pil "$work/out" --out "$work/evidence" > "$work/evidence.json"; then
+  cmp -s "$report" "$work/evidence/pil-report.json" || bad "the bundle's pil-report.json is not the report"
+  passes=$(grep -c '^| [a-z_]* | cortex-m[47] | .* | caught | pass |$' "$work/evidence/report.md" || true)
+  [[ $passes -eq 20 ]] || bad "the bundle's target-in-the-loop table has $passes passing runs, not 20"
+else
+  bad "imsmc evidence --pil exited $? ($(cat "$work/evidence.json"))"
+fi
 if [[ $errors -ne 0 ]]; then
   echo "check_pil_report: $errors error(s); report: $report" >&2
   exit 1
 fi
-echo "check_pil_report: 20 runs ok, 10 fault injections caught"
+echo "check_pil_report: 20 runs ok, 10 fault injections caught, the evidence bundle agrees"

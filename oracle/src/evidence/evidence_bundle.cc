@@ -29,6 +29,7 @@
 #include "imsmc/oracle/diff/diff.hpp"
 #include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/oracle/evidence/coverage_section.hpp"
+#include "imsmc/oracle/evidence/pil_section.hpp"
 #include "imsmc/oracle/evidence/traceability.hpp"
 #include "imsmc/oracle/io/contract.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
@@ -200,6 +201,7 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   StagedDirectory out(request.out_dir, request.force);  // refuses a bad --out before any work
   const TraceabilityReport traceability = traceability_report_for(request.junit_path);  // a bad --junit: exit 2
   const CoverageSection coverage = CoverageSection::load(request.coverage_dir);  // a bad --coverage: exit 2
+  const PilSection pil = PilSection::load(request.pil_dir);  // a bad --pil: exit 2
   BundleFiles b{out.staging()};
   EvidenceOutcome outcome;
   ReportContent report;
@@ -218,6 +220,10 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   if (!coverage.empty()) b.put("coverage.json", coverage.text());
   report.coverage_markdown = coverage.markdown();
   report.coverage_html = coverage.html();
+  if (!pil.empty()) b.put("pil-report.json", pil.text());
+  report.pil_markdown = pil.markdown();
+  report.pil_html = pil.html();
+  outcome.failed_target_runs = pil.failed_runs();
   progress("report and manifest");
   b.put("report.md", evidence::report_markdown(report));
   b.put("report.html", evidence::report_html(report));

@@ -161,7 +161,7 @@ std::string report_markdown(const ReportContent& c) {
     for (const std::string& png : pngs) md << "![" << png << "](" << png << ")\n";
     md << "\n";
   }
-  md << "## Traceability\n\n" << trace.markdown() << c.requirements_markdown << c.coverage_markdown;
+  md << "## Traceability\n\n" << trace.markdown() << c.requirements_markdown << c.coverage_markdown << c.pil_markdown;
   return md.str();
 }
 
@@ -183,7 +183,7 @@ std::string report_html(const ReportContent& c) {
     for (const std::string& png : pngs) html << "<img src=\"" << png << "\" alt=\"" << png << "\" width=\"480\">\n";
     html << "</p>\n";
   }
-  html << "<h2>Traceability</h2>\n" << trace.html() << c.requirements_html << c.coverage_html << "</body></html>\n";
+  html << "<h2>Traceability</h2>\n" << trace.html() << c.requirements_html << c.coverage_html << c.pil_html << "</body></html>\n";
   return html.str();
 }
 

@@ -33,6 +33,7 @@ struct ReportContent {
   std::vector<std::pair<std::string, std::vector<std::string>>> figures;  ///< scenario -> PNG paths
   std::string requirements_markdown, requirements_html;  ///< the requirement results (traceability.hpp)
   std::string coverage_markdown, coverage_html;  ///< structural coverage (coverage_section.hpp), or empty
+  std::string pil_markdown, pil_html;  ///< target-in-the-loop runs (pil_section.hpp), or empty
 };
 
 std::string report_markdown(const ReportContent& c);

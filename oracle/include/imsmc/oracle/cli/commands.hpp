@@ -85,6 +85,7 @@ struct EvidenceOptions {
   std::string verify_dir;   ///< --verify DIR: re-hash an existing bundle instead of building one
   std::string junit_path;   ///< --junit FILE: test results for the requirements (empty: none, all not_run)
   std::string coverage_dir; ///< --coverage DIR: DIR/coverage.json of scripts/coverage (empty: none)
+  std::string pil_dir;      ///< --pil DIR: DIR/pil-report.json of scripts/pil (empty: none)
 };
 int run_evidence(const EvidenceOptions& options);
 

@@ -17,6 +17,7 @@ struct EvidenceRequest {
   bool force = false;  ///< replace an existing DIR imsmc did not write
   std::string junit_path;  ///< JUnit XML of the test suite: each requirement's result (empty: not_run)
   std::string coverage_dir;  ///< scripts/coverage's output: coverage.json joins the bundle (empty: none)
+  std::string pil_dir;  ///< scripts/pil's output: pil-report.json joins the bundle (empty: none)
 };
 
 /// What the bundle found.
@@ -24,6 +25,7 @@ struct EvidenceOutcome {
   std::size_t files = 0;        ///< files in the bundle, the manifest included
   bool any_mismatch = false;    ///< the campaign found a mismatch
   bool all_rechecked = true;    ///< every certificate re-checked by the kernel
+  std::size_t failed_target_runs = 0;  ///< --pil runs with a mismatch or an uncaught fault injection
 };
 
 /// Builds the bundle in a staging directory and renames it into place; progress lines on
