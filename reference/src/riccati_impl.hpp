@@ -242,17 +242,18 @@ Mat<T> hewer(const Mat<T>& Phi, const Mat<T>& Gamma, const Mat<T>& Q, Mat<T> X) 
 /// on products of G = B B^T (CARE) or Gamma Gamma^T (DARE) with Q (the Hamiltonian, I + G H), so
 /// the solution's small entries carry absolute errors of about kappa u, kappa = ||G||_1 ||Q||_1.
 /// Without this check a spec such as B = [1e30; 182.655] at 50 digits is reported as "not
-/// stabilisable" though it is controllable (docs/testing.md, "Riccati data beyond the working
-/// precision"). The limit kappa u <= 1e-6 keeps six digits of margin below the measured
-/// breakdown (kappa u ~ 1e2 for the DARE, more for the CARE).
+/// stabilisable" though it is controllable (docs/testing.md, "What was found"). Measured at 50,
+/// 100 and 200 digits, the DARE designs up to kappa u ~ 60 and breaks down from ~6e3 (the CARE
+/// much later); the limit kappa u <= 1e-2 stays more than three orders below the largest value
+/// that designs, and every accepted design still passes its residual check.
 template <typename T>
 void check_riccati_scale(const Mat<T>& B, const Mat<T>& Q, const std::string& b_name) {
   const T kappa = norm1<T>(B * B.transpose()) * norm1<T>(Q);
   const T u = unit_roundoff<T>();
-  if (kappa * u <= T(1e-6)) return;
+  if (kappa * u <= T(1e-2)) return;
   using std::ceil;
   using std::log10;
-  const long digits_needed = static_cast<long>(static_cast<double>(ceil(log10(kappa) + T(6.5))));
+  const long digits_needed = static_cast<long>(static_cast<double>(ceil(log10(kappa) + T(2.5))));
   throw InputError("precision_insufficient", b_name,
                    "the Riccati data spans too many orders of magnitude for the working precision (" +
                        std::to_string(working_digits<T>()) + " digits): ||" + b_name + " " + b_name +

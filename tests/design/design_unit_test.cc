@@ -300,8 +300,8 @@ TEST(RiccatiScale, DataBeyondTheWorkingPrecisionIsRefusedNotCalledUnstabilisable
   expect_refused([&] { dare<T>(Phi, mat<T>({{"1e28"}, {"1.83"}}), Q); }, "Gamma");
 
   // The digits the message names suffice: kappa = ||Gamma Gamma^T||_1 ||Q||_1 ~ 1.09e58,
-  // so 58 + 6.5 -> 65 digits.
-  const ScopedDigits digits(65);
+  // so ceil(58.04 + 2.5) = 61 digits.
+  const ScopedDigits digits(61);
   const Mat<MpDyn> PhiD = mat<MpDyn>({{"1.0003", "0.01"}, {"0.05", "0.9993"}});
   const Mat<MpDyn> GammaD = mat<MpDyn>({{"1e28"}, {"1.83"}});
   const RiccatiSolution<MpDyn> sol = dare<MpDyn>(PhiD, GammaD, mat<MpDyn>({{"100", "0"}, {"0", "109"}}));
