@@ -2,12 +2,11 @@
 // copied into the bundle unchanged, and summarised as a table in report.md / report.html.
 #include "imsmc/oracle/evidence/coverage_section.hpp"
 
-#include <filesystem>
-
 #include "evidence_report.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "tool_output.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -66,20 +65,8 @@ const char* const kNote =
 CoverageSection CoverageSection::load(const std::string& dir) {
   CoverageSection section;
   if (dir.empty()) return section;
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw InputError("io_error", "--coverage",
-                     sanitize_text(dir, 300) + ": not a directory (expected the --out directory of scripts/coverage)");
-  }
-  const std::string path = (std::filesystem::path(dir) / "coverage.json").string();
-  std::string text = read_input_file(path, kMaxJsonTextBytes);
-  try {
-    section.rows_ = validated_rows(parse_json_exact(text));
-  } catch (const InputError& e) {
-    // The field stays the JSON path inside the file; the message names the file.
-    throw InputError(e.code(), e.field(), sanitize_text(path, 300) + ": " + e.message());
-  }
-  section.text_ = std::move(text);
+  section.text_ = evidence::read_tool_output(dir, "--coverage", "coverage.json", "scripts/coverage",
+                                             [&](const Json& doc) { section.rows_ = validated_rows(doc); });
   return section;
 }
 

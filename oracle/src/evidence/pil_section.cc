@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <filesystem>
 
 #include "evidence_report.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "tool_output.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -85,14 +85,7 @@ const char* const kNote =
 PilSection PilSection::load(const std::string& dir) {
   PilSection section;
   if (dir.empty()) return section;
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw InputError("io_error", "--pil", sanitize_text(dir, 300) + ": not a directory (expected the --out directory of scripts/pil)");
-  }
-  const std::string path = (std::filesystem::path(dir) / "pil-report.json").string();
-  std::string text = read_input_file(path, kMaxJsonTextBytes);
-  try {
-    const Json doc = parse_json_exact(text);
+  section.text_ = evidence::read_tool_output(dir, "--pil", "pil-report.json", "scripts/pil", [&](const Json& doc) {
     require_object(doc, "");
     const Json& runs = require(doc, "runs");
     if (!runs.is_array() || runs.empty() || runs.size() > kMaxRuns) {
@@ -103,10 +96,7 @@ PilSection PilSection::load(const std::string& dir) {
       section.rows_.push_back(run_row(runs[i], "runs[" + std::to_string(i) + "]", pass));
       if (!pass) ++section.failed_;
     }
-  } catch (const InputError& e) {
-    throw InputError(e.code(), e.field(), sanitize_text(path, 300) + ": " + e.message());
-  }
-  section.text_ = std::move(text);
+  });
   return section;
 }
 
