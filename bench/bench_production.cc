@@ -119,26 +119,33 @@ Eigen::VectorXd vec2(double a, double b) {
   return e;
 }
 
+/// The `n`-state sector sweep as the production cores' scalar T takes it.
+template <typename T>
+std::vector<prod::Vector<T, 2>> production_sector_states(int n) {
+  std::vector<prod::Vector<T, 2>> v;
+  for (const auto& x : sector_states(n)) v.push_back({T(x[0]), T(x[1])});
+  return v;
+}
+
+/// The same sweep as the Eigen baseline takes it.
+std::vector<Eigen::VectorXd> baseline_sector_states(int n) {
+  std::vector<Eigen::VectorXd> v;
+  for (const auto& x : sector_states(n)) v.push_back(vec2(x[0], x[1]));
+  return v;
+}
+
 // ---- adapters: one per (core, impl); each has Input, inputs(), step(const Input&) -----------
 template <typename T>
 struct DiscreteProd {
   using Input = prod::Vector<T, 2>;
   prod::PrSectorDiscrete<T, 2> core{prod::PrSectorDiscreteGains<T, 2>::from_design(kPhi, kGamma, kSd, kDeltaD, 0.012).gains};
-  static std::vector<Input> inputs() {
-    std::vector<Input> v;
-    for (const auto& x : sector_states(40)) v.push_back({T(x[0]), T(x[1])});
-    return v;
-  }
+  static std::vector<Input> inputs() { return production_sector_states<T>(40); }
   auto step(const Input& x) { return core.step(x); }
 };
 struct DiscreteBase {
   using Input = Eigen::VectorXd;
   base::PrSectorDiscrete core{to_eigen(kPhi), to_eigen(kDeltaD), to_eigen(kGamma), to_eigen(kSd).transpose(), 0.012};
-  static std::vector<Input> inputs() {
-    std::vector<Input> v;
-    for (const auto& x : sector_states(40)) v.push_back(vec2(x[0], x[1]));
-    return v;
-  }
+  static std::vector<Input> inputs() { return baseline_sector_states(40); }
   double step(const Input& x) { return core.step(x); }
 };
 
@@ -146,21 +153,13 @@ template <typename T>
 struct ContinuousProd {
   using Input = prod::Vector<T, 2>;
   prod::PrSectorContinuous<T, 2> core{prod::PrSectorContinuousGains<T, 2>::from_design(kA, kB, kSc, kDeltaC, 45.0, 0.28).gains};
-  static std::vector<Input> inputs() {
-    std::vector<Input> v;
-    for (const auto& x : sector_states(12)) v.push_back({T(x[0]), T(x[1])});
-    return v;
-  }
+  static std::vector<Input> inputs() { return production_sector_states<T>(12); }
   auto step(const Input& x) { return core.step(x); }
 };
 struct ContinuousBase {
   using Input = Eigen::VectorXd;
   base::PrSectorContinuous core{to_eigen(kA), to_eigen(kDeltaC), to_eigen(kB), to_eigen(kSc).transpose(), 45.0, 0.28};
-  static std::vector<Input> inputs() {
-    std::vector<Input> v;
-    for (const auto& x : sector_states(12)) v.push_back(vec2(x[0], x[1]));
-    return v;
-  }
+  static std::vector<Input> inputs() { return baseline_sector_states(12); }
   double step(const Input& x) { return core.step(x); }
 };
 

@@ -9,16 +9,10 @@
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 
-namespace {
-
 constexpr const char* kTarget = "certificate";
 
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+  return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto report = imsmc::proofs::recheck_certificate(imsmc::oracle::parse_json_exact(text));
     const imsmc::oracle::Json answer{{"obligations", report.obligations},
                                      {"failed", report.failed},
@@ -26,5 +20,4 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                      {"rechecked", report.ok()}};
     imsmc::fuzz::require_dumpable(kTarget, answer, "the recheck report");
   });
-  return 0;
 }

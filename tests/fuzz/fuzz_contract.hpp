@@ -77,6 +77,16 @@ bool expect_success_or_input_error(const char* target, F&& parse, bool numerical
   }
 }
 
+/// The body of a harness whose input is text: records the input, and runs `body(text)` under
+/// expect_success_or_input_error. Returns libFuzzer's 0.
+template <typename F>
+int run_text_target(const char* target, const std::uint8_t* data, std::size_t size, F&& body) {
+  set_current_input(data, size);
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  expect_success_or_input_error(target, [&] { body(text); });
+  return 0;
+}
+
 }  // namespace imsmc::fuzz
 
 #endif  // IMSMC_TESTS_FUZZ_FUZZ_CONTRACT_HPP

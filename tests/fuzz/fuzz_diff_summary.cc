@@ -7,21 +7,14 @@
 #include "fuzz_contract.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
 
-namespace {
-
 constexpr const char* kTarget = "diff_summary";
 
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+  return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto summary =
         imsmc::oracle::CampaignSummary::from_json(imsmc::oracle::parse_summary_text(text, "summary.json"), "summary.json");
     imsmc::fuzz::require_dumpable(kTarget, summary.to_json(), "the summary");
     const auto merged = imsmc::oracle::merge_summaries({summary});
     imsmc::fuzz::require_dumpable(kTarget, merged.to_json(), "the merged summary");
   });
-  return 0;
 }

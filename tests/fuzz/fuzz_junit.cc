@@ -7,20 +7,13 @@
 #include "fuzz_contract.hpp"
 #include "imsmc/oracle/evidence/traceability.hpp"
 
-namespace {
-
 constexpr const char* kTarget = "junit";
 
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
+  return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto results = imsmc::oracle::parse_junit(text, "junit.xml");
     imsmc::oracle::Json names = imsmc::oracle::Json::array();
     for (const auto& [name, outcome] : results.outcomes) names.push_back({name, static_cast<int>(outcome)});
     imsmc::fuzz::require_dumpable(kTarget, names, "the test cases");
   });
-  return 0;
 }

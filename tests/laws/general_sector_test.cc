@@ -16,6 +16,7 @@
 #include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/reference/general_sector.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "support/eval_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test::laws {
@@ -106,45 +107,37 @@ TEST(GeneralSector, CliEvalServesTheOp) {
   EXPECT_EQ(out.at("in_sector"), true);
 }
 
-void expect_error(const Json& request, const std::string& code, const std::string& field) {
-  const reference::ScopedDigits digits(50);
-  const Json out = oracle::evaluate_line(request.dump());
-  ASSERT_EQ(out.at("ok"), false) << out.dump();
-  EXPECT_EQ(out.at("error").at("code"), code) << out.dump();
-  EXPECT_EQ(out.at("error").at("field"), field) << out.dump();
-}
-
 TEST(GeneralSector, InputErrorsNameTheField) {
   Json r = example_request();
   r["A"] = matrix({{"0", "1"}});
-  expect_error(r, "bad_dimension", "A");  // 1 x 2, not square
+  expect_eval_error(r, "bad_dimension", "A");  // 1 x 2, not square
   r = example_request();
   r["P"] = matrix({{"1"}});
-  expect_error(r, "bad_dimension", "P");  // 1 x 1 against a 2 x 2 A
+  expect_eval_error(r, "bad_dimension", "P");  // 1 x 1 against a 2 x 2 A
   r = example_request();
   r["P"][0][1] = "0.1";
-  expect_error(r, "not_symmetric", "P");
+  expect_eval_error(r, "not_symmetric", "P");
   r = example_request();
   r["P"][1][1] = "-1";
-  expect_error(r, "not_positive_definite", "P");
+  expect_eval_error(r, "not_positive_definite", "P");
   r = example_request();
   r["R"] = matrix({{"1", "0", "0"}, {"0", "0", "0"}, {"0", "0", "0"}});
-  expect_error(r, "bad_dimension", "R");
+  expect_eval_error(r, "bad_dimension", "R");
   r = example_request();
   r["R"][1][0] = "0.5";
-  expect_error(r, "not_symmetric", "R");
+  expect_eval_error(r, "not_symmetric", "R");
   r = example_request();
   r["R"][1][1] = "-1e-10";  // far above the rounding level 64 n u ||R||_F ~ 1e-47
-  expect_error(r, "not_positive_semidefinite", "R");
+  expect_eval_error(r, "not_positive_semidefinite", "R");
   r = example_request();
   r["x"] = Json::array({"1", "2", "3"});
-  expect_error(r, "wrong_dimension", "x");
+  expect_eval_error(r, "wrong_dimension", "x");
   r = example_request();
   r["C"] = matrix({{"1", "0"}});
-  expect_error(r, "unknown_field", "C");
+  expect_eval_error(r, "unknown_field", "C");
   r = example_request();
   r.erase("R");
-  expect_error(r, "missing_field", "R");
+  expect_eval_error(r, "missing_field", "R");
 }
 
 // A negative eigenvalue of R at the rounding level is accepted (R is PSD to working precision).

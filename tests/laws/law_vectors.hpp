@@ -13,8 +13,11 @@
 
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
+#include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/design_records.hpp"
 #include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/observers.hpp"
+#include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/test_data.hpp"
 
@@ -84,6 +87,79 @@ reference::DiscreteSectorDesign<T> discrete_design_from(const VectorLine& v) {
   d.R = (T(1) - d.spec.r) * d.spec.Q;
   d.riccati_residual = T(0);
   return d;
+}
+
+/// The outputs of a discrete PR-sector step as the `pr_sector_discrete.step` op writes them.
+template <typename Step>
+Json pr_sector_discrete_outputs(const Step& step) {
+  return Json{{"u", oracle::write_scalar(step.u)},
+              {"s", oracle::write_scalar(step.s)},
+              {"delta", oracle::write_scalar(step.delta)},
+              {"in_sector", step.in_sector}};
+}
+
+/// The outputs of a continuous PR-sector step as the `pr_sector_continuous.step` op writes them.
+template <typename Step>
+Json pr_sector_continuous_outputs(const Step& step) {
+  return Json{{"u", oracle::write_scalar(step.u)},
+              {"sigma", step.sigma},
+              {"s", oracle::write_scalar(step.s)},
+              {"delta", oracle::write_scalar(step.delta)},
+              {"region", reference::sector_region_name(step.region)}};
+}
+
+/// A `block_control.step` vector's request read at scalar T: the spec, the state and the
+/// reference sequences ([P2 steps]).
+template <typename T>
+struct BlockControlRequest {
+  reference::BlockControlSpec<T> spec;
+  reference::BlockControlInput<T> in;
+  reference::BlockControlRefs<T> refs;
+};
+
+template <typename T>
+BlockControlRequest<T> read_block_control_request(const Json& request) {
+  BlockControlRequest<T> r{oracle::read_block_control_spec<T>(request.at("spec"), "spec"), {}, {}};
+  const Json& x = request.at("x");
+  auto read = [](const Json& j, const std::string& field) { return oracle::read_scalar<T>(j, field); };
+  r.in.omega = read(x.at("omega"), "x.omega");
+  r.in.psi = reference::AlphaBetaVec<T>(read(x.at("psi_alpha"), "x.psi_alpha"), read(x.at("psi_beta"), "x.psi_beta"));
+  r.in.i = reference::AlphaBetaVec<T>(read(x.at("i_alpha"), "x.i_alpha"), read(x.at("i_beta"), "x.i_beta"));
+  r.in.TL = read(request.at("TL"), "TL");
+  r.in.Im_hat = read(request.at("Im_hat"), "Im_hat");
+  for (std::size_t k = 0; k < 3; ++k) {
+    r.refs.omega_r[k] = read(request.at("refs").at("omega_r")[k], "refs.omega_r");
+    r.refs.psi_r[k] = read(request.at("refs").at("psi_r")[k], "refs.psi_r");
+  }
+  return r;
+}
+
+/// The outputs of a block-control step as the `block_control.step` op writes them.
+template <typename T>
+Json block_control_outputs(const reference::BlockControlStep<T>& step) {
+  return Json{{"u", oracle::write_vector(step.u)},
+              {"u_eq", oracle::write_vector(step.u_eq)},
+              {"saturated", step.saturated},
+              {"Im_hat_next", oracle::write_scalar(step.Im_hat_next)},
+              {"S", oracle::write_vector(step.S)}};
+}
+
+/// A `flux_load_observer.step` vector stepped through the reference at scalar T ([P2 (15)]),
+/// its outputs as the op writes them.
+template <typename T>
+Json flux_load_observer_outputs(const Json& request) {
+  const auto spec = oracle::read_block_control_spec<T>(request.at("spec"), "spec");
+  const auto c = reference::paper2_constants(spec.motor, spec.T_s);
+  const auto i = oracle::read_vector<T>(request.at("i"), "i");
+  const auto psi_hat = oracle::read_vector<T>(request.at("psi_hat"), "psi_hat");
+  const reference::FluxLoadEstimate<T> est{oracle::read_scalar<T>(request.at("omega_hat"), "omega_hat"),
+                                           oracle::read_scalar<T>(request.at("TL_hat"), "TL_hat"),
+                                           reference::AlphaBetaVec<T>(psi_hat(0), psi_hat(1))};
+  const auto next = reference::flux_load_observer_step(spec, c, oracle::read_scalar<T>(request.at("omega"), "omega"),
+                                                       reference::AlphaBetaVec<T>(i(0), i(1)), est);
+  return Json{{"omega_hat", oracle::write_scalar(next.omega_hat)},
+              {"TL_hat", oracle::write_scalar(next.TL_hat)},
+              {"psi_hat", oracle::write_vector(next.psi_hat)}};
 }
 
 /// Compares `actual` with `expected` field by field: numbers (decimal strings) by max-norm

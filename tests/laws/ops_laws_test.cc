@@ -11,6 +11,7 @@
 
 #include "imsmc/oracle/eval/eval.hpp"
 #include "law_vectors.hpp"
+#include "support/eval_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test::laws {
@@ -57,57 +58,49 @@ Json request_of(const std::string& op) {
   return vectors.empty() ? Json::object() : vectors.front().request;
 }
 
-void expect_error(const Json& request, const std::string& code, const std::string& field) {
-  const reference::ScopedDigits digits(50);
-  const Json out = oracle::evaluate_line(request.dump());
-  ASSERT_EQ(out.at("ok"), false) << out.dump();
-  EXPECT_EQ(out.at("error").at("code"), code) << out.dump();
-  EXPECT_EQ(out.at("error").at("field"), field) << out.dump();
-}
-
 TEST(LawOps, InputErrorsNameTheField) {
   Json r = request_of("pr_sector_continuous.step");
   r.erase("sigma_prev");
-  expect_error(r, "missing_field", "sigma_prev");
+  expect_eval_error(r, "missing_field", "sigma_prev");
   r = request_of("pr_sector_continuous.step");
   r["sigma_prev"] = 2;
-  expect_error(r, "out_of_range", "sigma_prev");
+  expect_eval_error(r, "out_of_range", "sigma_prev");
   r = request_of("pr_sector_continuous.step");
   r["x"] = Json::array({"1", "2", "3"});
-  expect_error(r, "wrong_dimension", "x");
+  expect_eval_error(r, "wrong_dimension", "x");
   r = request_of("pr_sector_continuous.step");
   r["spec"] = request_of("pr_sector_discrete.step").at("spec");
-  expect_error(r, "wrong_law", "spec.law");
+  expect_eval_error(r, "wrong_law", "spec.law");
   r = request_of("pr_sector_discrete.step");
   r["sigma_prev"] = 0;  // meaningless without spec.alpha
-  expect_error(r, "unexpected_field", "sigma_prev");
+  expect_eval_error(r, "unexpected_field", "sigma_prev");
   r = request_of("pr_sector_discrete.step");
   r["spec"]["alpha"] = "0.28";  // hysteresis needs the previous sigma
-  expect_error(r, "missing_field", "sigma_prev");
+  expect_eval_error(r, "missing_field", "sigma_prev");
   r = request_of("pr_sector_discrete.step");
   r["xx"] = 1;
-  expect_error(r, "unknown_field", "xx");
+  expect_eval_error(r, "unknown_field", "xx");
 
   r = request_of("block_control.step");
   r["refs"]["omega_r"] = Json::array({"1", "2"});
-  expect_error(r, "wrong_dimension", "refs.omega_r");
+  expect_eval_error(r, "wrong_dimension", "refs.omega_r");
   r = request_of("block_control.step");
   r["x"]["psi_alpha"] = "0";
   r["x"]["psi_beta"] = "0";
-  expect_error(r, "singular_flux", "x");
+  expect_eval_error(r, "singular_flux", "x");
   r = request_of("block_control.step");
   r["x"].erase("theta");
-  expect_error(r, "missing_field", "x.theta");
+  expect_eval_error(r, "missing_field", "x.theta");
   r = request_of("block_control.step");
   r["spec"]["u0"] = "-1";  // (k_i outside (0, 1) is deliberately not an input error: validate.cc)
-  expect_error(r, "out_of_range", "spec.u0");
+  expect_eval_error(r, "out_of_range", "spec.u0");
 
   r = request_of("flux_load_observer.step");
   r["psi_hat"] = Json::array({"1"});
-  expect_error(r, "wrong_dimension", "psi_hat");
+  expect_eval_error(r, "wrong_dimension", "psi_hat");
   r = request_of("flux_load_observer.step");
   r["u"].erase("u_beta");
-  expect_error(r, "missing_field", "u.u_beta");
+  expect_eval_error(r, "missing_field", "u.u_beta");
 }
 
 // With spec.alpha the discrete op reports sigma and holds it in the band between alpha delta and

@@ -21,39 +21,17 @@ namespace {
 using reference::AlphaBetaVec;
 using reference::Mp50;
 
-AlphaBetaVec<Mp50> pair_from(const Json& j, const char* a, const char* b, const std::string& field) {
-  return AlphaBetaVec<Mp50>(oracle::read_scalar<Mp50>(j.at(a), field + "." + a),
-                            oracle::read_scalar<Mp50>(j.at(b), field + "." + b));
-}
-
 TEST(BlockControlVectors, MatchEveryVector) {
   const reference::ScopedDigits digits(50);
   const auto vectors = load_vectors("block_control.step");
   ASSERT_EQ(vectors.size(), 4u);
   int saturated = 0, observer_mode = 0;
   for (const auto& v : vectors) {
-    const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
-    const Json& x = v.request.at("x");
-    reference::BlockControlInput<Mp50> in;
-    in.omega = oracle::read_scalar<Mp50>(x.at("omega"), "x.omega");
-    in.psi = pair_from(x, "psi_alpha", "psi_beta", "x");
-    in.i = pair_from(x, "i_alpha", "i_beta", "x");
-    in.TL = oracle::read_scalar<Mp50>(v.request.at("TL"), "TL");
-    in.Im_hat = oracle::read_scalar<Mp50>(v.request.at("Im_hat"), "Im_hat");
-    reference::BlockControlRefs<Mp50> refs;
-    for (std::size_t k = 0; k < 3; ++k) {
-      refs.omega_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("omega_r")[k], "refs.omega_r");
-      refs.psi_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("psi_r")[k], "refs.psi_r");
-    }
-    const auto step = reference::block_control_step(spec, in, refs);
-    const Json actual{{"u", oracle::write_vector(step.u)},
-                      {"u_eq", oracle::write_vector(step.u_eq)},
-                      {"saturated", step.saturated},
-                      {"Im_hat_next", oracle::write_scalar(step.Im_hat_next)},
-                      {"S", oracle::write_vector(step.S)}};
-    expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
+    const auto r = read_block_control_request<Mp50>(v.request);
+    const auto step = reference::block_control_step(r.spec, r.in, r.refs);
+    expect_fields_match(block_control_outputs(step), v.expected, v.tolerance, "line " + std::to_string(v.line_number));
     saturated += step.saturated ? 1 : 0;
-    observer_mode += spec.mode == reference::BlockControlMode::kObserver ? 1 : 0;
+    observer_mode += r.spec.mode == reference::BlockControlMode::kObserver ? 1 : 0;
   }
   EXPECT_EQ(saturated, 1);      // the vectors cover both branches of step 16 ...
   EXPECT_EQ(observer_mode, 1);  // ... and both modes of step 5
@@ -64,19 +42,8 @@ TEST(FluxLoadObserverVectors, MatchEveryVector) {
   const auto vectors = load_vectors("flux_load_observer.step");
   ASSERT_EQ(vectors.size(), 3u);
   for (const auto& v : vectors) {
-    const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
-    const auto c = reference::paper2_constants(spec.motor, spec.T_s);
-    const auto i = oracle::read_vector<Mp50>(v.request.at("i"), "i");
-    const auto psi_hat = oracle::read_vector<Mp50>(v.request.at("psi_hat"), "psi_hat");
-    const reference::FluxLoadEstimate<Mp50> est{oracle::read_scalar<Mp50>(v.request.at("omega_hat"), "omega_hat"),
-                                                oracle::read_scalar<Mp50>(v.request.at("TL_hat"), "TL_hat"),
-                                                AlphaBetaVec<Mp50>(psi_hat(0), psi_hat(1))};
-    const auto next = reference::flux_load_observer_step(
-        spec, c, oracle::read_scalar<Mp50>(v.request.at("omega"), "omega"), AlphaBetaVec<Mp50>(i(0), i(1)), est);
-    const Json actual{{"omega_hat", oracle::write_scalar(next.omega_hat)},
-                      {"TL_hat", oracle::write_scalar(next.TL_hat)},
-                      {"psi_hat", oracle::write_vector(next.psi_hat)}};
-    expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
+    expect_fields_match(flux_load_observer_outputs<Mp50>(v.request), v.expected, v.tolerance,
+                        "line " + std::to_string(v.line_number));
   }
 }
 
@@ -87,21 +54,10 @@ TEST(FluxLoadObserverVectors, MatchEveryVector) {
 TEST(BlockControlVectors, PrintedBbar1OrderContradictsTheVectors) {
   const reference::ScopedDigits digits(50);
   const auto v = load_vectors("block_control.step").front();  // full state, not saturated
-  const auto spec = oracle::read_block_control_spec<Mp50>(v.request.at("spec"), "spec");
+  const auto r = read_block_control_request<Mp50>(v.request);
+  const auto& spec = r.spec;
   const auto c = reference::paper2_constants(spec.motor, spec.T_s);
-  const Json& x = v.request.at("x");
-  reference::BlockControlInput<Mp50> in;
-  in.omega = oracle::read_scalar<Mp50>(x.at("omega"), "x.omega");
-  in.psi = pair_from(x, "psi_alpha", "psi_beta", "x");
-  in.i = pair_from(x, "i_alpha", "i_beta", "x");
-  in.TL = oracle::read_scalar<Mp50>(v.request.at("TL"), "TL");
-  in.Im_hat = oracle::read_scalar<Mp50>(v.request.at("Im_hat"), "Im_hat");
-  reference::BlockControlRefs<Mp50> refs;
-  for (std::size_t k = 0; k < 3; ++k) {
-    refs.omega_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("omega_r")[k], "refs.omega_r");
-    refs.psi_r[k] = oracle::read_scalar<Mp50>(v.request.at("refs").at("psi_r")[k], "refs.psi_r");
-  }
-  const auto step = reference::block_control_step(spec, c, in, refs);
+  const auto step = reference::block_control_step(spec, c, r.in, r.refs);
   const Eigen::Matrix<Mp50, 2, 2> D = AlphaBetaVec<Mp50>(c.c1, c.c2).asDiagonal();
   const Eigen::Matrix<Mp50, 2, 2> W1 = reference::block_W(step.psi_next);
   const AlphaBetaVec<Mp50> rhs = D * W1 * step.x2d_next;  // = -f1bar + K1 z1_{k+1}

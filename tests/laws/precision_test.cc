@@ -24,9 +24,7 @@ void check_all_laws_at(const std::string& tol) {
     const auto d = discrete_design_from<T>(design_vector("pr_sector_discrete", "100"));
     for (const auto& v : load_vectors("pr_sector_discrete.step")) {
       const auto step = reference::pr_sector_discrete_step(d, oracle::read_vector<T>(v.request.at("x"), "x"));
-      expect_fields_match(Json{{"u", oracle::write_scalar(step.u)}, {"s", oracle::write_scalar(step.s)},
-                               {"delta", oracle::write_scalar(step.delta)}, {"in_sector", step.in_sector}},
-                          v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
+      expect_fields_match(pr_sector_discrete_outputs(step), v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
     }
   }
   {
@@ -34,46 +32,17 @@ void check_all_laws_at(const std::string& tol) {
     for (const auto& v : load_vectors("pr_sector_continuous.step")) {
       const auto step = reference::pr_sector_continuous_step(d, oracle::read_vector<T>(v.request.at("x"), "x"),
                                                              oracle::read_flag(v.request.at("sigma_prev"), "sigma_prev"));
-      expect_fields_match(Json{{"u", oracle::write_scalar(step.u)}, {"sigma", step.sigma},
-                               {"s", oracle::write_scalar(step.s)}, {"delta", oracle::write_scalar(step.delta)},
-                               {"region", reference::sector_region_name(step.region)}},
-                          v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
+      expect_fields_match(pr_sector_continuous_outputs(step), v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
     }
   }
   for (const auto& v : load_vectors("block_control.step")) {
-    const auto spec = oracle::read_block_control_spec<T>(v.request.at("spec"), "spec");
-    const Json& x = v.request.at("x");
-    auto rd = [](const Json& j) { return oracle::read_scalar<T>(j, "v"); };
-    reference::BlockControlInput<T> in{rd(x.at("omega")),
-                                       {rd(x.at("psi_alpha")), rd(x.at("psi_beta"))},
-                                       {rd(x.at("i_alpha")), rd(x.at("i_beta"))},
-                                       rd(v.request.at("TL")),
-                                       rd(v.request.at("Im_hat"))};
-    reference::BlockControlRefs<T> refs;
-    for (std::size_t k = 0; k < 3; ++k) {
-      refs.omega_r[k] = rd(v.request.at("refs").at("omega_r")[k]);
-      refs.psi_r[k] = rd(v.request.at("refs").at("psi_r")[k]);
-    }
-    const auto step = reference::block_control_step(spec, in, refs);
-    expect_fields_match(Json{{"u", oracle::write_vector(step.u)}, {"u_eq", oracle::write_vector(step.u_eq)},
-                             {"saturated", step.saturated}, {"Im_hat_next", oracle::write_scalar(step.Im_hat_next)},
-                             {"S", oracle::write_vector(step.S)}},
-                        v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
+    const auto r = read_block_control_request<T>(v.request);
+    expect_fields_match(block_control_outputs(reference::block_control_step(r.spec, r.in, r.refs)), v.expected, tol,
+                        reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
   }
   for (const auto& v : load_vectors("flux_load_observer.step")) {
-    const auto spec = oracle::read_block_control_spec<T>(v.request.at("spec"), "spec");
-    const auto c = reference::paper2_constants(spec.motor, spec.T_s);
-    const auto i = oracle::read_vector<T>(v.request.at("i"), "i");
-    const auto ph = oracle::read_vector<T>(v.request.at("psi_hat"), "psi_hat");
-    const reference::FluxLoadEstimate<T> est{oracle::read_scalar<T>(v.request.at("omega_hat"), "omega_hat"),
-                                             oracle::read_scalar<T>(v.request.at("TL_hat"), "TL_hat"),
-                                             reference::AlphaBetaVec<T>(ph(0), ph(1))};
-    const auto next = reference::flux_load_observer_step(spec, c, oracle::read_scalar<T>(v.request.at("omega"), "omega"),
-                                                         reference::AlphaBetaVec<T>(i(0), i(1)), est);
-    expect_fields_match(Json{{"omega_hat", oracle::write_scalar(next.omega_hat)},
-                             {"TL_hat", oracle::write_scalar(next.TL_hat)},
-                             {"psi_hat", oracle::write_vector(next.psi_hat)}},
-                        v.expected, tol, reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
+    expect_fields_match(flux_load_observer_outputs<T>(v.request), v.expected, tol,
+                        reference::scalar_name<T>() + " line " + std::to_string(v.line_number));
   }
 }
 

@@ -28,10 +28,7 @@ TEST(PrSectorDiscreteVectors, LawAsPrintedMatchesEveryVector) {
     ASSERT_EQ(v.request.at("spec"), design_v.request.at("spec")) << "vector line " << v.line_number;
     const auto x = oracle::read_vector<Mp50>(v.request.at("x"), "x");
     const auto step = reference::pr_sector_discrete_step(design, x);
-    const Json actual{{"u", oracle::write_scalar(step.u)},
-                      {"s", oracle::write_scalar(step.s)},
-                      {"delta", oracle::write_scalar(step.delta)},
-                      {"in_sector", step.in_sector}};
+    const Json actual = pr_sector_discrete_outputs(step);
     expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
     EXPECT_EQ(step.sigma, step.in_sector ? 0 : 1);
   }
@@ -48,11 +45,7 @@ TEST(PrSectorContinuousVectors, LawWithHysteresisMatchesEveryVector) {
     const auto x = oracle::read_vector<Mp50>(v.request.at("x"), "x");
     const int sigma_prev = oracle::read_flag(v.request.at("sigma_prev"), "sigma_prev");
     const auto step = reference::pr_sector_continuous_step(design, x, sigma_prev);
-    const Json actual{{"u", oracle::write_scalar(step.u)},
-                      {"sigma", step.sigma},
-                      {"s", oracle::write_scalar(step.s)},
-                      {"delta", oracle::write_scalar(step.delta)},
-                      {"region", reference::sector_region_name(step.region)}};
+    const Json actual = pr_sector_continuous_outputs(step);
     expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
   }
 }

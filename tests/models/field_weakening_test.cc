@@ -15,6 +15,7 @@
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/field_weakening.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "support/eval_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::test::models {
@@ -127,24 +128,16 @@ Json request(const char* psi, const char* wr, const char* w) {
   return Json{{"id", 1}, {"op", "foc.flux_reference"}, {"psi_rated", psi}, {"omega_rated", wr}, {"omega", w}};
 }
 
-void expect_op_error(const Json& r, const std::string& code, const std::string& field) {
-  const reference::ScopedDigits digits(50);
-  const Json out = oracle::evaluate_line(r.dump());
-  ASSERT_EQ(out.at("ok"), false) << out.dump();
-  EXPECT_EQ(out.at("error").at("code"), code) << out.dump();
-  EXPECT_EQ(out.at("error").at("field"), field) << out.dump();
-}
-
 TEST(FieldWeakening, EvalOpInputErrorsNameTheField) {
-  expect_op_error(request("0", "150", "1"), "out_of_range", "psi_rated");
-  expect_op_error(request("1", "-150", "1"), "out_of_range", "omega_rated");
-  expect_op_error(request("1", "150", "x"), "not_a_number", "omega");
+  expect_eval_error(request("0", "150", "1"), "out_of_range", "psi_rated");
+  expect_eval_error(request("1", "-150", "1"), "out_of_range", "omega_rated");
+  expect_eval_error(request("1", "150", "x"), "not_a_number", "omega");
   Json r = request("1", "150", "1");
   r.erase("omega");
-  expect_op_error(r, "missing_field", "omega");
+  expect_eval_error(r, "missing_field", "omega");
   r = request("1", "150", "1");
   r["psi"] = "1";
-  expect_op_error(r, "unknown_field", "psi");
+  expect_eval_error(r, "unknown_field", "psi");
 }
 
 // Through the binary at its default 50 digits: 0.5 at twice rated speed, psi_rated below it,

@@ -18,13 +18,8 @@
 namespace imsmc::oracle {
 namespace {
 
-struct Files {
-  std::string dir = test::make_temp_dir("check_paper2");
-  ~Files() { std::filesystem::remove_all(dir); }
-  std::string put(const std::string& name, const std::string& text) {
-    test::write_text(dir + "/" + name, text);
-    return dir + "/" + name;
-  }
+struct Files : test::TempDir {
+  Files() : TempDir("check_paper2") {}
 };
 
 std::string observer_mode_spec() {

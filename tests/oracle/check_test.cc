@@ -20,13 +20,8 @@
 namespace imsmc::oracle {
 namespace {
 
-struct Files {
-  std::string dir = test::make_temp_dir("check");
-  ~Files() { std::filesystem::remove_all(dir); }
-  std::string put(const std::string& name, const std::string& text) {
-    test::write_text(dir + "/" + name, text);
-    return dir + "/" + name;
-  }
+struct Files : test::TempDir {
+  Files() : TempDir("check") {}
 };
 
 // Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of

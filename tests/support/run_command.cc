@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 extern char** environ;
 
@@ -42,6 +43,16 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 std::string read_text(const std::string& path) { return slurp(path); }
+
+TempDir::~TempDir() {
+  std::error_code ignored;  // a destructor does not throw; a leftover scratch dir is harmless
+  std::filesystem::remove_all(dir, ignored);
+}
+
+std::string TempDir::put(const std::string& name, const std::string& text) const {
+  write_text(dir + "/" + name, text);
+  return dir + "/" + name;
+}
 
 namespace {
 

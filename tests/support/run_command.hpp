@@ -32,6 +32,17 @@ std::string make_temp_dir(const std::string& tag);
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 
+/// A scratch directory (make_temp_dir) removed with everything in it when the object goes.
+struct TempDir {
+  explicit TempDir(const std::string& tag) : dir(make_temp_dir(tag)) {}
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  /// Writes `text` to DIR/name and returns that path.
+  std::string put(const std::string& name, const std::string& text) const;
+  const std::string dir;
+};
+
 }  // namespace imsmc::test
 
 #endif  // IMSMC_TESTS_SUPPORT_RUN_COMMAND_HPP
