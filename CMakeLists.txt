@@ -42,6 +42,16 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED)  # SHA-256 of specs and evidence files (libcrypto)
+# Arb (ball arithmetic; Debian libflint-arb-dev, on top of FLINT): the oracle's rigorous room
+# encloses the deployed laws with it (docs/rigorous.md).
+find_path(IMSMC_ARB_INCLUDE_DIR arb.h)
+find_library(IMSMC_ARB_LIBRARY NAMES flint-arb arb)
+find_library(IMSMC_FLINT_LIBRARY NAMES flint)
+if(NOT IMSMC_ARB_INCLUDE_DIR OR NOT IMSMC_ARB_LIBRARY OR NOT IMSMC_FLINT_LIBRARY)
+  message(FATAL_ERROR "Arb not found (arb.h: ${IMSMC_ARB_INCLUDE_DIR}, library flint-arb or arb: "
+                      "${IMSMC_ARB_LIBRARY}, flint: ${IMSMC_FLINT_LIBRARY}). On Debian 12 install "
+                      "libflint-arb-dev (scripts/install-deps does).")
+endif()
 
 # Production coverage (scripts/coverage, docs/coverage.md): IMSMC_COVERAGE=gcov (g++ --coverage)
 # or mcdc (clang -fcoverage-mcdc) builds the production cores' unit tests instrumented, and

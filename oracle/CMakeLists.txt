@@ -22,7 +22,9 @@ target_include_directories(imsmc_oracle PUBLIC
 target_include_directories(imsmc_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(imsmc_oracle PUBLIC imsmc_reference imsmc_production imsmc_proofs
                       nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE OpenSSL::Crypto)
+                      PRIVATE OpenSSL::Crypto ${IMSMC_ARB_LIBRARY} ${IMSMC_FLINT_LIBRARY})
+# Arb's headers are private to the rigorous room's sources (its public headers do not include them).
+target_include_directories(imsmc_oracle PRIVATE ${IMSMC_ARB_INCLUDE_DIR})
 target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
 imsmc_project_warnings(imsmc_oracle)
 

@@ -20,11 +20,12 @@ declare -A room_allows=(
   [deploy]="deploy compare io"
   [diff]="diff deploy compare io"
   [check]="check diff deploy compare io"
-  [eval]="eval deploy compare io"
+  [rigorous]="rigorous deploy compare io"
+  [eval]="eval rigorous deploy compare io"
   [prove]="prove deploy compare io"
   [scenarios]="scenarios deploy compare io"
-  [evidence]="evidence scenarios diff check eval prove deploy compare io"
-  [cli]="cli evidence scenarios diff check eval prove deploy compare io"
+  [evidence]="evidence scenarios diff check eval rigorous prove deploy compare io"
+  [cli]="cli evidence scenarios diff check eval rigorous prove deploy compare io"
 )
 violations=0
 report() { echo "layers: $1"; violations=$((violations + 1)); }

@@ -181,10 +181,10 @@ Json observer_step(const Json& request) {
 }  // namespace
 
 void register_law_ops(EvalRegistry& registry) {
-  registry["pr_sector_discrete.step"] = discrete_step;
-  registry["pr_sector_continuous.step"] = continuous_step;
-  registry["block_control.step"] = block_step;
-  registry["flux_load_observer.step"] = observer_step;
+  registry["pr_sector_discrete.step"] = with_enclosure("pr_sector_discrete.step", discrete_step);
+  registry["pr_sector_continuous.step"] = with_enclosure("pr_sector_continuous.step", continuous_step);
+  registry["block_control.step"] = with_enclosure("block_control.step", block_step);
+  registry["flux_load_observer.step"] = with_enclosure("flux_load_observer.step", observer_step);
 }
 
 }  // namespace imsmc::oracle

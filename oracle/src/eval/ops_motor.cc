@@ -51,7 +51,7 @@ Json write_state(const MotorState2<MpDyn>& x) {
 }  // namespace
 
 void register_motor_ops(EvalRegistry& registry) {
-  registry["motor.discrete_step"] = [](const Json& request) {
+  registry["motor.discrete_step"] = with_enclosure("motor.discrete_step", [](const Json& request) {
     reject_unknown_fields(request, {"op", "id", "motor", "T", "x", "u", "TL"}, "");
     const auto motor = read_motor<MpDyn>(require(request, "motor"), "motor");
     const MpDyn T = read_period(request);
@@ -59,7 +59,7 @@ void register_motor_ops(EvalRegistry& registry) {
     const auto u = read_voltage(request);
     const MpDyn TL = read_scalar<MpDyn>(require(request, "TL"), "TL");
     return Json{{"x", write_state(reference::paper2_discrete_step(motor, T, x, u, TL))}};
-  };
+  });
   registry["motor.continuous_rhs"] = [](const Json& request) {
     reject_unknown_fields(request, {"op", "id", "motor", "x", "u", "TL"}, "");
     const auto motor = read_motor<MpDyn>(require(request, "motor"), "motor");

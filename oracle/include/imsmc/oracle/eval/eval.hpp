@@ -22,6 +22,10 @@ void register_law_ops(EvalRegistry& registry);     ///< *.step (ops_laws.cc)
 void register_sector_general_ops(EvalRegistry& registry);  ///< sector.general (ops_sector_general.cc)
 void register_foc_ops(EvalRegistry& registry);     ///< foc.flux_reference (ops_foc.cc)
 
+/// `plain` with the "enclose" option (ops_enclose.cc): a request with "enclose": true and
+/// "gains": "float"|"double" is answered by the rigorous enclosure of the deployed law.
+EvalHandler with_enclosure(const std::string& op, EvalHandler plain);
+
 /// All ops.
 const EvalRegistry& eval_registry();
 

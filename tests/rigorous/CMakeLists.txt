@@ -1,0 +1,9 @@
+# Rigorous enclosures of the deployed laws (docs/rigorous.md): containment of independent
+# 100-digit MPFR values and the width bound on generated inputs (property), through the real
+# binary with hostile requests (unit).
+imsmc_add_test(NAME rigorous_property_tests
+  SOURCES enclosure_property_test.cc laws_at_100_digits.cc
+  LABELS property)
+imsmc_add_test(NAME rigorous_cli_tests
+  SOURCES enclosure_cli_test.cc laws_at_100_digits.cc
+  LABELS unit)
