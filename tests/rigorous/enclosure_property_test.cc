@@ -120,16 +120,22 @@ RC_GTEST_PROP(RigorousEnclosure, BlockControlContainsTheReference, ()) {
   const rig::GainsScalar s = *gen_scalar();
   const rig::DeployedCoefficients g = paper2("block_control", s, *rc::gen::arbitrary<bool>());
   rig::BlockInput in;
+  // Fluxes down to below the guard psi2_min; references anywhere, or near the state (small
+  // errors, so that both saturation branches are reached).
+  const double flux = *rc::gen::element(1e-4, 1.0);
+  const double current = *rc::gen::element(0.1, 10.0);
+  const bool near = *rc::gen::arbitrary<bool>();
   in.omega = gen_value(-150.0, 150.0, s);
-  in.psi_alpha = gen_value(-1.0, 1.0, s);
-  in.psi_beta = gen_value(-1.0, 1.0, s);
-  in.i_alpha = gen_value(-10.0, 10.0, s);
-  in.i_beta = gen_value(-10.0, 10.0, s);
+  in.psi_alpha = gen_value(-flux, flux, s);
+  in.psi_beta = gen_value(-flux, flux, s);
+  in.i_alpha = gen_value(-current, current, s);
+  in.i_beta = gen_value(-current, current, s);
   in.TL = gen_value(-5.0, 5.0, s);
   in.Im_hat = gen_value(0.0, 10.0, s);
+  const double psi2 = in.psi_alpha * in.psi_alpha + in.psi_beta * in.psi_beta;
   for (std::size_t k = 0; k < 3; ++k) {
-    in.omega_r[k] = gen_value(-150.0, 150.0, s);
-    in.psi_r[k] = gen_value(0.0, 1.0, s);
+    in.omega_r[k] = near ? as_scalar(in.omega + *gen_real(-0.1, 0.1), s) : gen_value(-150.0, 150.0, s);
+    in.psi_r[k] = near ? as_scalar(psi2 * (1 + *gen_real(-1e-3, 1e-3)), s) : gen_value(0.0, 1.0, s);
   }
   const rig::EnclosedStep e = rig::enclose_block_control(g, in);
   RC_ASSERT(e.decision("flux_too_small") != rig::Decision::kUndecided);
@@ -162,37 +168,27 @@ RC_GTEST_PROP(RigorousEnclosure, MotorContainsTheReference, ()) {
 namespace imsmc::test::rigorous {
 namespace {
 
-// Saturation near its boundary: omega_r at t + T bisected (in doubles, by the MPFR law) until
-// ||u_eq||^2 - u0^2 changes sign between neighbouring doubles. At the default schedule the
-// decision is certain and equals MPFR's (the margin, ~1e-13 relative, is far above the
-// tolerance); with the working precision capped at 24 bits (balls ~1e-7 wide) it is undecided
-// and u is the hull of both branches: it contains u_eq and u0 u_eq / ||u_eq||.
+// Saturation near its boundary: the deployed u0^2 replaced by the largest double below this
+// sample's ||u_eq||^2 (by the MPFR law), so the margin is about one ulp of u0^2, ~1e-16
+// relative. At the default schedule the decision is certain and true (the margin is far above
+// the tolerance); with the working precision capped at 24 bits (balls ~1e-7 wide) it is
+// undecided and u is the hull of both branches: it contains u_eq and u0 u_eq / ||u_eq||.
 TEST(RigorousEnclosure, SaturationNearItsBoundaryIsUndecidedAtLowPrecisionAndHullsBothBranches) {
   const reference::ScopedDigits digits(50);
-  const rig::DeployedCoefficients g = paper2("block_control", rig::GainsScalar::kDouble, false);
-  const MpCoefficients c(g);
+  rig::DeployedCoefficients g = paper2("block_control", rig::GainsScalar::kDouble, false);
   rig::BlockInput in;
   in.omega = 10, in.psi_alpha = 0.5, in.psi_beta = -0.25, in.i_alpha = 1.5, in.i_beta = -2, in.TL = 0.5, in.Im_hat = 1;
   in.omega_r = {20, 20, 20};
   in.psi_r = {0.25, 0.25, 0.25};
-  auto margin = [&](double t) {
-    rig::BlockInput probe = in;
-    probe.omega_r[1] = t;
-    const MpStep r = mp_block(c, probe);
-    return r.margins.count("saturated") != 0 ? r.margins.at("saturated") : Mp(0);
-  };
-  double lo = 20, hi = 20;
-  while (margin(hi) <= 0 && hi < 1e6) hi *= 2;
-  if (margin(lo) > 0) lo = -1e6;
-  ASSERT_LE(margin(lo), 0);
-  ASSERT_GT(margin(hi), 0);
-  for (int k = 0; k < 200 && std::nextafter(lo, hi) != hi; ++k) {
-    const double mid = lo + (hi - lo) / 2;
-    (margin(mid) > 0 ? hi : lo) = mid;
-  }
-  in.omega_r[1] = hi;
-  const MpStep ref = mp_block(c, in);
+  const MpStep base = mp_block(MpCoefficients(g), in);
+  const Mp n2 = base.margins.at("saturated") + g.at("u0_sq");
+  double u0_sq = static_cast<double>(n2);
+  if (Mp(u0_sq) >= n2) u0_sq = std::nextafter(u0_sq, 0.0);
+  g.values["u0_sq"] = {u0_sq};
+  g.values["u0"] = {std::sqrt(u0_sq)};
+  const MpStep ref = mp_block(MpCoefficients(g), in);
   ASSERT_TRUE(ref.decisions.at("saturated"));
+  ASSERT_LT(ref.margins.at("saturated"), Mp("1e-10") * n2);
   const rig::EnclosedStep full = rig::enclose_block_control(g, in);
   EXPECT_EQ(full.decision("saturated"), rig::Decision::kTrue);
   rig::EncloseOptions low;

@@ -10,7 +10,7 @@ using V2 = std::array<Mp, 2>;
 V2 rotation(const Mp& t, const V2& q) { return {cos(t) * q[0] - sin(t) * q[1], sin(t) * q[0] + cos(t) * q[1]}; }
 Mp norm2(const V2& v) { return v[0] * v[0] + v[1] * v[1]; }
 
-/// x2d = (1/|p|^2) W(p) (v0/c1, v1/c2) with v the speed and flux errors ([P2 steps 8-13]).
+/// x2d = (1/|p|^2) W(p) (v0/c1, v1/c2) with v the speed and flux errors ([P2 step 8] to [P2 step 13]).
 V2 desired(const MpCoefficients& c, const V2& p, const Mp& p2, const Mp& w, const Mp& load, const Mp& i2,
            const Mp& wr_now, const Mp& wr_next, const Mp& pr_now, const Mp& pr_next) {
   const Mp e_speed = c("k1") * (w - wr_now) - (w - load - wr_next);

@@ -38,7 +38,7 @@ class MpCoefficients {
   const oracle::rigorous::DeployedCoefficients& g_;
 };
 
-/// [P1 (47)] / [P1 (38)-(39)]: s, delta and the region quantities of a state.
+/// [P1 (47)], [P1 (38)], [P1 (39)]: s, delta and the region quantities of a state.
 inline MpStep mp_sector(const MpCoefficients& c, const std::vector<double>& x, bool discrete, int sigma_prev) {
   const char* Sn = discrete ? "S_d" : "S";
   const char* Dn = discrete ? "Delta_d" : "Delta";
@@ -106,7 +106,7 @@ inline MpStep mp_motor(const MpCoefficients& c, const oracle::rigorous::MotorInp
   return r;
 }
 
-/// [P2 steps 2-16]: the block controller (flux guard, saturation) from its input.
+/// [P2 steps]: the block controller (flux guard, saturation) from its input.
 MpStep mp_block(const MpCoefficients& c, const oracle::rigorous::BlockInput& in);
 
 }  // namespace imsmc::test::rigorous

@@ -54,7 +54,7 @@ bool positive_exact(Sign s) { return s == Sign::kPositive; }
 EnclosedStep enclose_pr_sector_discrete(const DeployedCoefficients& g, const SectorInput& in,
                                         const EncloseOptions& opt) {
   const SectorQuantities q = sector_quantities(g, in, "S_d", "F", "Delta_d");
-  // in_sector: |s| <= delta. With hysteresis ([P1 item 3]): off inside |s| <= alpha delta,
+  // in_sector: |s| <= delta. With hysteresis ([P1 (38)]): off inside |s| <= alpha delta,
   // kept in alpha delta < |s| <= delta, on outside.
   const bool in_sector = !positive_exact(q.outside);
   bool active = !in_sector;

@@ -90,7 +90,7 @@ struct MotorInput {
 /// with hysteresis, sigma (the active flag). @throws InputError on a size mismatch.
 EnclosedStep enclose_pr_sector_discrete(const DeployedCoefficients& g, const SectorInput& in,
                                         const EncloseOptions& opt = {});
-/// [P1 (38), (39)] as PrSectorContinuous evaluates it: outputs u, s, delta; decision sigma;
+/// [P1 (38)], [P1 (39)] as PrSectorContinuous evaluates it: outputs u, s, delta; decision sigma;
 /// region.
 EnclosedStep enclose_pr_sector_continuous(const DeployedCoefficients& g, const SectorInput& in,
                                           const EncloseOptions& opt = {});
