@@ -6,3 +6,4 @@ imsmc_add_test(NAME scenario_extension_tests SOURCES scenario_extensions_test.cc
 imsmc_add_test(NAME scenario_check_roundtrip_tests SOURCES simulate_check_roundtrip_test.cc LABELS unit)
 imsmc_add_test(NAME scenario_check_roundtrip_slow_tests SOURCES simulate_check_roundtrip_test.cc LABELS slow)
 target_compile_definitions(scenario_check_roundtrip_slow_tests PRIVATE IMSMC_ROUNDTRIP_FULL_LENGTH)
+imsmc_add_test(NAME scenario_field_weakening_tests SOURCES field_weakening_scenario_test.cc LABELS property)

@@ -67,6 +67,17 @@ TEST(SimulateCheckRoundTrip, EveryScenarioWithAControllerReplaysUnderCheck) {
   }
   fs::remove_all(dir);
 }
+
+// The field-weakening scenario at its full length: the shortened run above ends at 100 rad/s,
+// below rated speed, so only the full 3 s (300 samples) replays the law while the flux is
+// weakened (the law's input is the tracking error, its u excludes the feed-forward).
+TEST(SimulateCheckRoundTrip, FieldWeakeningScenarioReplaysAboveRatedSpeed) {
+  const std::string dir = make_temp_dir("sim-check-fw");
+  for (const char* impl : {"float", "double"}) {
+    round_trip(dir, "paper1-field-weakening-dq", "paper1-field-weakening-dq", impl, 300);
+  }
+  fs::remove_all(dir);
+}
 #else
 double number(const json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
 

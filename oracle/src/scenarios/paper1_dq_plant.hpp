@@ -42,10 +42,13 @@ class Paper1DqPlant {
   const reference::CurrentLoopGains<double>& gains() const { return gains_; }
   double h() const { return h_; }
   std::size_t substeps() const { return substeps_; }
-  double max_flux_deviation() const { return max_flux_dev_; }  ///< max over all RK4 nodes of |psi - psi_r*| [Wb]
+  double max_flux_deviation() const { return max_flux_dev_; }  ///< max over all RK4 nodes of |psi - psi_r*| (the held psi_r*) [Wb]
   double max_abs_psi_qr() const { return max_psi_qr_; }
   double min_psi_dr() const { return min_psi_dr_; }
   double max_psi_dr() const { return max_psi_dr_; }
+  double flux_reference() const { return psi_ref_; }  ///< the psi_r* of refs() and advance() [Wb]
+  /// Field weakening: psi_r* [Wb] (> 0) for the following refs(), voltage() and advance().
+  void set_flux_reference(double psi) { psi_ref_ = psi; }
 
   reference::FocReferences<double> refs(double i_qs_ref) const {
     return reference::foc_references_from_current(motor_, psi_ref_, i_qs_ref);

@@ -33,12 +33,112 @@ class Script {
     return "'trace.csv' skip 1 using " + col(x) + ":" + col(y) + " with " + style + " title \"" + title + "\"";
   }
   std::string text() const { return out_.str(); }
+  /// Script text as is (a second panel of a multiplot figure).
+  void raw(const std::string& text) { out_ << text; }
 
  private:
   const ScenarioTrace& trace_;
   std::vector<std::string>& files_;
   std::ostringstream out_;
 };
+
+/// Paper 1 sec. 3 above rated speed ([P1 field weakening]): speed against its set point and the
+/// rated speed, and the rotor flux against the weakened reference.
+/// The phase plane's ranges: x1 from x0 to 0, x2 over the run, padded (the sector lines would
+/// otherwise stretch the axes).
+std::string phase_plane_ranges(const ScenarioConfig& c, const ScenarioResult& r) {
+  double xmin = std::min(0.0, c.x0[0]), xmax = std::max(0.0, c.x0[0]);
+  if (xmax - xmin == 0.0) xmax = xmin + 1.0;
+  const double pad = 0.1 * (xmax - xmin);
+  const auto x2 = r.trace.values("x2 [rad/s]");
+  double ymin = 0.0, ymax = 0.0;
+  for (double v : x2) {
+    ymin = std::min(ymin, v);
+    ymax = std::max(ymax, v);
+  }
+  if (ymax - ymin == 0.0) ymax = ymin + 1.0;
+  const double ypad = 0.2 * (ymax - ymin);
+  std::ostringstream out;
+  out << "set xrange [" << xmin - pad << ":" << xmax + pad << "]\nset yrange [" << ymin - ypad << ":" << ymax + ypad
+      << "]\n";
+  return out.str();
+}
+
+/// A number for a legend or a title (6 significant digits, no trailing zeros).
+std::string short_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+void field_weakening_figures(Script& p, const ScenarioConfig& c, const std::string& f) {
+  std::vector<std::string> speed{p.data("t [s]", "omega_m [rad/s]", "omega_m"),
+                                 p.data("t [s]", "omega_ref [rad/s]", "omega_ref (set point " +
+                                                                            short_number(c.speed_set_point) + " rad/s)",
+                                        "lines dt 2")};
+  if (c.omega_rated > 0.0) {
+    speed.push_back(std::to_string(c.omega_rated) + " with lines dt 3 lc rgb 'red' title \"rated speed " +
+                    short_number(c.omega_rated) + " rad/s\"");
+  }
+  p.figure(f + "_fw_speed.png", "speed above rated (field weakening, dq plant)", "t [s]", "omega_m [rad/s]", speed,
+           "set autoscale y\nset key bottom right\n");
+  p.figure(f + "_fw_flux.png", "rotor flux and the field-weakening reference psi_r*(omega_m)", "t [s]", "[Wb]",
+           {p.data("t [s]", "psi_ref [Wb]", "psi_r* = psi_rated min(1, omega_rated/|omega_m|)", "steps dt 2"),
+            p.data("t [s]", "psi_norm [Wb]", "|psi_r|"), p.data("t [s]", "psi_dr [Wb]", "psi_dr", "lines dt 3"),
+            std::to_string(c.psi_r_ref) + " with lines dt 4 lc rgb 'gray' title \"psi_rated\""},
+           "set autoscale y\nset offsets 0, 0, 0.05, 0.05\nset key top right\n");
+  p.raw("set offsets 0, 0, 0, 0\n");
+}
+
+/// Paper 1 Fig. 1: the hysteresis characteristic sigma(s/delta) of [P1 (38)] with the inner sector
+/// |s| <= alpha delta and the outer band alpha delta < |s| <= delta, for the design's alpha; and
+/// the same sectors in the phase plane (the design's boundary lines) with the run's samples
+/// coloured by sigma.
+void sigma_characteristic_figure(Script& p, const ScenarioConfig& c, const ScenarioResult& r) {
+  const double alpha = r.summary.at("design").at("alpha").get<double>();
+  const std::string a = short_number(alpha);
+  std::ostringstream extra;
+  extra << "set multiplot layout 1,2 title \"Fig. 1: sigma characteristic (alpha = " << a
+        << ") and the sectors of the design\"\n"
+        << "set xrange [-1.6:1.6]\nset yrange [-0.2:1.3]\nset key bottom center\n"
+        << "set object 1 rect from -" << a << ",-0.2 to " << a << ",1.3 fc rgb '#c8e6c9' fs solid 0.6 behind\n"
+        << "set object 2 rect from " << a << ",-0.2 to 1,1.3 fc rgb '#fff3c4' fs solid 0.6 behind\n"
+        << "set object 3 rect from -1,-0.2 to -" << a << ",1.3 fc rgb '#fff3c4' fs solid 0.6 behind\n"
+        << "set label 1 'inner' at 0,1.22 center\nset label 2 'outer band' at " << (1.0 + alpha) / 2.0
+        << ",1.1 center\nset label 3 'outside' at 1.3,1.22 center\n"
+        << "set arrow 1 from 1,0 to 1,1 lw 2\nset arrow 2 from -1,0 to -1,1 lw 2\n"
+        << "set arrow 3 from " << a << ",1 to " << a << ",0 lw 2\nset arrow 4 from -" << a << ",1 to -" << a
+        << ",0 lw 2\n";
+  // The two branches: sigma = 0 on |s| <= delta (entered from the inner sector), sigma = 1 on
+  // |s| > alpha delta (entered from outside); the vertical arrows are the switches.
+  const std::string lower = "(abs(x) <= 1 ? 0 : 1/0) with lines lw 3 lc rgb 'blue' title \"sigma = 0 branch\"";
+  const std::string upper =
+      "(abs(x) >= " + a + " ? 1 : 1/0) with lines lw 3 lc rgb 'red' title \"sigma = 1 branch\"";
+  p.figure("fig1_sigma_characteristic.png", "sigma against s/delta (on at |s| > delta, off at |s| <= alpha delta)",
+           "s/delta [-]", "sigma [-]", {lower, upper}, extra.str() + "set samples 2001\n");
+  std::ostringstream plane;
+  plane << "unset object 1\nunset object 2\nunset object 3\n" << phase_plane_ranges(c, r)
+        << "set key top right\nset cbrange [0:1]\nset cblabel 'sigma'\nset palette defined (0 'blue', 1 'red')\n"
+        << "set title \"phase plane: |s| = delta (outer) and |s| = alpha delta (inner)\"\n"
+        << "set xlabel \"x1 [rad]\"\nset ylabel \"x2 [rad/s]\"\n";
+  std::string clauses = "plot '" + std::string("trace.csv") + "' skip 1 using " + p.col("x1 [rad]") + ":" +
+                        p.col("x2 [rad/s]") + ":" + p.col("sigma") + " with points pt 7 ps 0.5 palette title \"samples\"";
+  bool first = true;
+  for (double m : r.sector_slopes) {
+    clauses += ", " + std::to_string(m) + "*x with lines lw 2 lc rgb 'dark-orange' " +
+               (first ? "title \"|s| = delta\"" : "notitle");
+    first = false;
+  }
+  first = true;
+  for (double m : r.inner_sector_slopes) {
+    clauses += ", " + std::to_string(m) + "*x with lines lw 2 lc rgb 'dark-green' " +
+               (first ? "title \"|s| = alpha delta\"" : "notitle");
+    first = false;
+  }
+  p.raw(plane.str() + clauses + "\nunset multiplot\nunset cblabel\n");
+}
+
+void dq_figures(Script& p, const ScenarioConfig& c, const std::string& f);
 
 void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r) {
   const bool cont = c.kind == ScenarioKind::kPaper1Continuous;
@@ -51,19 +151,7 @@ void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r)
            {p.data("t [s]", "u [A]", "u", "steps")});
   std::vector<std::string> phase{p.data("x1 [rad]", "x2 [rad/s]", "trajectory", "linespoints pt 7 ps 0.3")};
   std::ostringstream extra;
-  double xmin = std::min(0.0, c.x0[0]), xmax = std::max(0.0, c.x0[0]);
-  if (xmax - xmin == 0.0) xmax = xmin + 1.0;
-  const double pad = 0.1 * (xmax - xmin);
-  const auto x2 = r.trace.values("x2 [rad/s]");
-  double ymin = 0.0, ymax = 0.0;
-  for (double v : x2) {
-    ymin = std::min(ymin, v);
-    ymax = std::max(ymax, v);
-  }
-  if (ymax - ymin == 0.0) ymax = ymin + 1.0;
-  const double ypad = 0.2 * (ymax - ymin);
-  extra << "set xrange [" << xmin - pad << ":" << xmax + pad << "]\nset yrange [" << ymin - ypad << ":"
-        << ymax + ypad << "]\nset samples 1000\n";
+  extra << phase_plane_ranges(c, r) << "set samples 1000\n";
   bool first = true;
   for (double m : r.sector_slopes) {
     phase.push_back(std::to_string(m) + "*x with lines dt 2 lc rgb 'red' " +
@@ -87,12 +175,18 @@ void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r)
            "set logscale y\n");
   p.figure(f + "_sigma.png", "hysteresis state sigma (1 = control active)", "t [s]", "sigma",
            {p.data("t [s]", "sigma", "sigma", "steps")}, "unset logscale y\nset yrange [-0.1:1.1]\n");
-  if (c.plant != "dq_pi") return;
+  if (c.plant == "dq_pi") dq_figures(p, c, f);
+  if (cont) sigma_characteristic_figure(p, c, r);  // last: its multiplot leaves ranges set
+}
+
+/// The dq plant's figures (paper 1 Fig. 2 g-h and the currents, torque and voltages).
+void dq_figures(Script& p, const ScenarioConfig& c, const std::string& f) {
   // dq plant (paper 1 Fig. 2 g-h: the rotor flux components held at psi_dr = 1 Wb, psi_qr = 0).
-  const std::string ref = std::to_string(c.psi_r_ref);
+  const bool moving = c.speed_set_point != 0.0 || c.omega_rated > 0.0;
+  const std::string ref = moving ? p.data("t [s]", "psi_ref [Wb]", "psi_r* (held over Ts)", "steps dt 2")
+                                 : std::to_string(c.psi_r_ref) + " with lines dt 2 title \"psi_r*\"";
   p.figure(f + "g_psi_dr.png", "(g) direct rotor flux psi_dr (dq plant, PI current loops)", "t [s]", "psi_dr [Wb]",
-           {p.data("t [s]", "psi_dr [Wb]", "psi_dr"), ref + " with lines dt 2 title \"psi_r*\""},
-           "set autoscale y\n");
+           {p.data("t [s]", "psi_dr [Wb]", "psi_dr"), ref}, "set autoscale y\n");
   p.figure(f + "h_psi_qr.png", "(h) quadrature rotor flux psi_qr (dq plant, PI current loops)", "t [s]",
            "psi_qr [Wb]", {p.data("t [s]", "psi_qr [Wb]", "psi_qr"), "0 with lines dt 2 title \"reference 0\""});
   p.figure(f + "_dq_currents.png", "stator currents and their references (dq frame)", "t [s]", "[A]",
@@ -102,6 +196,7 @@ void paper1_figures(Script& p, const ScenarioConfig& c, const ScenarioResult& r)
            "T_e [N m]", {p.data("t [s]", "T_e [N m]", "T_e")});
   p.figure(f + "_dq_voltages.png", "PI current-loop voltages (at t_k+, for the new reference)", "t [s]", "[V]",
            {p.data("t [s]", "v_ds [V]", "v_ds"), p.data("t [s]", "v_qs [V]", "v_qs")});
+  if (moving) field_weakening_figures(p, c, f);
 }
 
 void paper2_figures(Script& p, const ScenarioConfig& c) {

@@ -46,7 +46,7 @@ const char* scenario_kind_name(ScenarioKind kind) {
 std::vector<std::string> builtin_scenario_names() {
   return {"paper1-continuous", "paper1-continuous-certified", "paper1-discrete",  "paper2-full-state",
           "paper2-observer",   "paper2-open-loop",            "paper1-continuous-dq", "paper1-continuous-certified-dq",
-          "paper1-discrete-dq"};
+          "paper1-discrete-dq", "paper1-field-weakening-dq"};
 }
 
 /// Paper 2 Table 1 with f = 1e-3 N m s/rad (the paper-1 machine of [P1 defaults]).
@@ -57,6 +57,18 @@ ScenarioConfig builtin_scenario(const std::string& name) {
   ScenarioConfig c;
   c.name = name;
   c.motor = parse_json_exact(kPaper1DqMotor);
+  if (name == "paper1-field-weakening-dq") {
+    // Paper 1 sec. 3 above rated speed ([P1 field weakening]): the paper's continuous law on the
+    // dq plant, the speed reference ramped to twice the rated speed (psi_r* = 0.5 Wb there).
+    c.kind = ScenarioKind::kPaper1Continuous;
+    c.spec = parse_json_exact(kPaper1ContinuousSpec);
+    c.plant = "dq_pi";
+    c.omega_rated = 150.0;
+    c.speed_set_point = 300.0;
+    c.speed_ramp_time = 1.5;
+    c.duration = 3.0;
+    return c;
+  }
   const std::string dq_suffix = "-dq";
   const bool dq = name.size() > dq_suffix.size() && name.compare(name.size() - dq_suffix.size(), dq_suffix.size(), dq_suffix) == 0;
   const std::string base = dq ? name.substr(0, name.size() - dq_suffix.size()) : name;
@@ -142,7 +154,8 @@ ScenarioConfig read_scenario(const Json& j) {
                         {"scenario", "kind", "base", "spec", "duration", "Ts", "evaluation", "x0", "position_step",
                          "omega_r_amplitude", "omega_r_frequency", "psi_r_final", "psi_r_tau", "load_amplitude",
                          "load_period", "psi0", "open_loop_voltage", "open_loop_frequency", "plant", "motor",
-                         "psi_r_ref", "current_loop_omega_c", "plant_dt", "load_torque", "load_noise_std", "seed"},
+                         "psi_r_ref", "current_loop_omega_c", "plant_dt", "load_torque", "load_noise_std", "seed",
+                         "omega_rated", "speed_set_point", "speed_ramp_time"},
                         p);
   ScenarioConfig c;
   if (const Json* base = optional(j, "base", p)) {
@@ -214,6 +227,12 @@ ScenarioConfig read_scenario(const Json& j) {
   }
   if (const Json* v = optional(j, "plant_dt", p)) c.plant_dt = read_positive(*v, p + ".plant_dt");
   if (const Json* v = optional(j, "load_torque", p)) c.load_torque = read_finite(*v, p + ".load_torque");
+  if (const Json* v = optional(j, "omega_rated", p)) {
+    c.omega_rated = read_finite(*v, p + ".omega_rated");
+    if (c.omega_rated < 0.0) throw InputError("out_of_range", p + ".omega_rated", "must be >= 0 (0 = no field weakening)");
+  }
+  if (const Json* v = optional(j, "speed_set_point", p)) c.speed_set_point = read_finite(*v, p + ".speed_set_point");
+  if (const Json* v = optional(j, "speed_ramp_time", p)) c.speed_ramp_time = read_positive(*v, p + ".speed_ramp_time");
   if (const Json* v = optional(j, "load_noise_std", p)) {
     c.load_noise_std = read_finite(*v, p + ".load_noise_std");
     if (c.load_noise_std < 0.0) throw InputError("out_of_range", p + ".load_noise_std", "must be >= 0");
@@ -221,6 +240,12 @@ ScenarioConfig read_scenario(const Json& j) {
   if (const Json* v = optional(j, "seed", p)) c.seed = read_seed(*v, p + ".seed");
   if (c.plant == "dq_pi" && c.kind != ScenarioKind::kPaper1Continuous && c.kind != ScenarioKind::kPaper1Discrete) {
     throw InputError("invalid_value", p + ".plant", "plant dq_pi is for the paper-1 kinds only");
+  }
+  for (const char* f : {"omega_rated", "speed_set_point", "speed_ramp_time"}) {
+    if (c.plant != "dq_pi" && j.contains(f)) throw InputError("invalid_value", p + "." + f, "needs plant dq_pi");
+  }
+  if (c.plant != "dq_pi" && (c.omega_rated != 0.0 || c.speed_set_point != 0.0)) {
+    throw InputError("invalid_value", p + ".plant", "field weakening and a speed set point need plant dq_pi");
   }
   if (c.plant == "dq_pi" && c.evaluation != "sampled") {
     throw InputError("invalid_value", p + ".evaluation", "plant dq_pi needs evaluation \"sampled\"");

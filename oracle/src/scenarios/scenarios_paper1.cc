@@ -12,6 +12,7 @@
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/events.hpp"
 #include "imsmc/reference/expm.hpp"
+#include "imsmc/reference/field_weakening.hpp"
 #include "imsmc/reference/motor_paper1.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/scalar.hpp"
@@ -217,8 +218,63 @@ std::size_t run_event_located(const ScenarioConfig& c, Impl impl, const Paper1De
 /// How closely the dq drive follows the current reference at the samples.
 struct DqTracking {
   double max_sample_current_error = 0.0;  ///< |i_qs(t_k) - i_qs*_{k-1}| [A]
-  double max_torque_error = 0.0;          ///< |T_e(t_k) - Kt i_qs*_{k-1}| [N m]
+  double max_torque_error = 0.0;          ///< |T_e(t_k) - Kt (u + u_ff)_{k-1}| [N m]
 };
+
+/// The moving reference of the dq scenarios with a speed set point (scenarios.hpp): omega_ref(t)
+/// = omega_set min(t/t_ramp, 1), theta_ref(t) = position_step + its integral. Without a set
+/// point theta_ref = position_step and omega_ref = 0.
+struct MotionReference {
+  double theta, omega;
+};
+
+MotionReference motion_reference(const ScenarioConfig& c, double t) {
+  if (c.speed_set_point == 0.0) return {c.position_step, 0.0};
+  const double w = c.speed_set_point, tr = c.speed_ramp_time;
+  if (t < tr) return {c.position_step + 0.5 * w * t * t / tr, w * t / tr};
+  return {c.position_step + 0.5 * w * tr + w * (t - tr), w};
+}
+
+/// The feed-forward over [t_k, t_k + Ts) that makes the tracking error x = (theta - theta_ref,
+/// omega - omega_ref) obey the design model (6) on average over the period: b u_ff Ts =
+/// Delta omega_ref - A22 Delta theta_ref (dx2/dt = A22 x2 + b u + A22 omega_ref - d omega_ref/dt).
+double feed_forward(const ScenarioConfig& c, const Paper1Design& d, double t) {
+  if (c.speed_set_point == 0.0) return 0.0;
+  const MotionReference r0 = motion_reference(c, t), r1 = motion_reference(c, t + d.Ts);
+  return ((r1.omega - r0.omega) - d.A(1, 1) * (r1.theta - r0.theta)) / (d.B(1, 0) * d.Ts);
+}
+
+/// The dq columns at t_k: the state before the new reference acts, the PI voltages for the new
+/// reference (the loop's output at t_k+), and with a moving reference or field weakening the
+/// references; then the check columns. Sets the flux reference and returns i_qs*.
+double dq_sample(const ScenarioConfig& c, Impl impl, const Paper1Design& d, std::size_t k, const Vec<double>& x,
+                 const Paper1Sample& o, int sigma_prev, Paper1DqPlant& drive, std::vector<double>& row) {
+  const bool moving = c.speed_set_point != 0.0 || c.omega_rated > 0.0;
+  const auto& m = drive.state().motor;
+  double iqs_ref = o.u, u_ff = 0.0;
+  if (moving) {
+    // [P1 field weakening] on the measured speed; paper 1 (3): i_qs* = Lr T*/(np Lm psi_r*) with
+    // T* = Kt(psi_r_ref) (u + u_ff), i.e. (u + u_ff) psi_r_ref / psi_r*.
+    const double psi = c.omega_rated > 0.0
+                           ? reference::field_weakening_flux_reference(c.psi_r_ref, c.omega_rated, m.omega_m)
+                           : c.psi_r_ref;
+    drive.set_flux_reference(psi);
+    u_ff = feed_forward(c, d, static_cast<double>(k) * d.Ts);
+    iqs_ref = (o.u + u_ff) * (c.psi_r_ref / psi);
+  }
+  const auto refs = drive.refs(iqs_ref);
+  const auto v = drive.voltage(iqs_ref);
+  for (double value : {m.psi_dr, m.psi_qr, std::hypot(m.psi_dr, m.psi_qr), m.i_ds, m.i_qs, refs.i_ds, refs.i_qs,
+                       drive.torque(), m.omega_m, v.v_ds, v.v_qs}) {
+    row.push_back(value);
+  }
+  if (moving) {
+    const MotionReference r = motion_reference(c, static_cast<double>(k) * d.Ts);
+    for (double value : {r.theta, r.omega, drive.flux_reference(), u_ff, o.u + u_ff}) row.push_back(value);
+  }
+  add_paper1_check_values(row, impl, k, x, o.u, d.continuous, sigma_prev);
+  return iqs_ref;
+}
 
 /// The sampled law in closed loop: on the design model with exact ZOH, or on the dq drive.
 void run_sampled(const ScenarioConfig& c, Impl impl, const Paper1Design& d, const Paper1Controller& controller,
@@ -227,32 +283,29 @@ void run_sampled(const ScenarioConfig& c, Impl impl, const Paper1Design& d, cons
   Vec<double> x(2);
   x << c.x0[0], c.x0[1];
   int sigma_prev = 0;  // the continuous law's hysteresis state before sample k
+  double prev_iqs_ref = 0.0, prev_torque_ref = 0.0;
+  const double Kt = drive ? reference::paper1_torque_constant(drive->motor(), c.psi_r_ref) : 0.0;
   for (std::size_t k = 0; k < n_samples; ++k) {
     const double t = static_cast<double>(k) * d.Ts;
-    if (drive) x << drive->state().motor.theta_m - c.position_step, drive->state().motor.omega_m;
+    if (drive) {
+      const MotionReference r = motion_reference(c, t);
+      x << drive->state().motor.theta_m - r.theta, drive->state().motor.omega_m - r.omega;
+    }
     const Paper1Sample o = controller(x);
     const double L = (x.transpose() * d.P * x)(0, 0);
-    trace.rows.push_back({t, x(0) + c.position_step, x(0), x(1), o.u, o.s, o.delta, double(o.sigma),
+    trace.rows.push_back({t, x(0) + motion_reference(c, t).theta, x(0), x(1), o.u, o.s, o.delta, double(o.sigma),
                           double(o.region), o.in_sector ? 1.0 : 0.0, L});
     if (drive) {
-      // The dq columns at t_k: the state before the new reference acts, and the PI voltages for
-      // the new reference u_k (the loop's output at t_k+).
-      const auto& m = drive->state().motor;
-      const auto refs = drive->refs(o.u);
-      const auto v = drive->voltage(o.u);
-      const double Te = drive->torque();
       auto& row = trace.rows.back();
-      for (double value : {m.psi_dr, m.psi_qr, std::hypot(m.psi_dr, m.psi_qr), m.i_ds, m.i_qs, refs.i_ds, refs.i_qs, Te,
-                           m.omega_m, v.v_ds, v.v_qs}) {
-        row.push_back(value);
-      }
-      add_paper1_check_values(row, impl, k, x, o.u, d.continuous, sigma_prev);
+      const double i_qs = drive->state().motor.i_qs, Te = drive->torque();
+      const double iqs_ref = dq_sample(c, impl, d, k, x, o, sigma_prev, *drive, row);
       if (k > 0) {
-        dq.max_sample_current_error = std::max(dq.max_sample_current_error, std::abs(m.i_qs - trace.rows[k - 1][4]));
-        const double Kt = reference::paper1_torque_constant(drive->motor(), c.psi_r_ref);
-        dq.max_torque_error = std::max(dq.max_torque_error, std::abs(Te - Kt * trace.rows[k - 1][4]));
+        dq.max_sample_current_error = std::max(dq.max_sample_current_error, std::abs(i_qs - prev_iqs_ref));
+        dq.max_torque_error = std::max(dq.max_torque_error, std::abs(Te - Kt * prev_torque_ref));
       }
-      drive->advance(o.u);
+      prev_iqs_ref = iqs_ref;
+      prev_torque_ref = o.u + feed_forward(c, d, t);
+      drive->advance(iqs_ref);
     } else {
       add_paper1_check_values(trace.rows.back(), impl, k, x, o.u, d.continuous, sigma_prev);
       x = z.Phi * x + z.Gamma * o.u;
@@ -359,6 +412,31 @@ Json paper1_metrics(const ScenarioTrace& tr, double step, double duration) {
   return m;
 }
 
+/// The moving reference and the field weakening in the summary: the set point, the final speed
+/// and flux reference, and how closely |psi| followed psi_r* at the samples.
+void field_weakening_metrics(const ScenarioConfig& c, const ScenarioTrace& tr, Json& s) {
+  s["field_weakening"] = {{"omega_rated_rad_s", c.omega_rated},
+                          {"psi_rated_Wb", c.psi_r_ref},
+                          {"speed_set_point_rad_s", c.speed_set_point},
+                          {"speed_ramp_time_s", c.speed_ramp_time},
+                          {"flux_reference", c.omega_rated > 0.0 ? "psi_rated min(1, omega_rated/|omega_m(t_k)|), held over Ts"
+                                                                 : "psi_rated (field weakening off)"}};
+  const auto omega = tr.values("omega_m [rad/s]"), psi = tr.values("psi_norm [Wb]"), ref = tr.values("psi_ref [Wb]");
+  double max_err = 0.0, min_ref = ref.front(), max_omega = 0.0;
+  for (std::size_t k = 1; k < psi.size(); ++k) max_err = std::max(max_err, std::abs(psi[k] - ref[k - 1]));
+  for (std::size_t k = 0; k < psi.size(); ++k) {
+    min_ref = std::min(min_ref, ref[k]);
+    max_omega = std::max(max_omega, std::abs(omega[k]));
+  }
+  Json& m = s["metrics"];
+  m["final_omega_m_rad_s"] = omega.back();
+  m["max_abs_omega_m_rad_s"] = max_omega;
+  m["final_psi_ref_Wb"] = ref.back();
+  m["final_psi_norm_Wb"] = psi.back();
+  m["min_psi_ref_Wb"] = min_ref;
+  m["max_abs_psi_norm_minus_held_psi_ref_at_samples_Wb"] = max_err;  // |psi(t_k)| - psi_r*_{k-1}
+}
+
 }  // namespace
 
 ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
@@ -381,6 +459,11 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     for (const char* col : {"psi_dr [Wb]", "psi_qr [Wb]", "psi_norm [Wb]", "i_ds [A]", "i_qs [A]", "i_ds_ref [A]",
                             "i_qs_ref [A]", "T_e [N m]", "omega_m [rad/s]", "v_ds [V]", "v_qs [V]"}) {
       res.trace.columns.push_back(col);
+    }
+    if (c.speed_set_point != 0.0 || c.omega_rated > 0.0) {
+      for (const char* col : {"theta_ref [rad]", "omega_ref [rad/s]", "psi_ref [Wb]", "u_ff [A]", "u_total [A]"}) {
+        res.trace.columns.push_back(col);
+      }
     }
   }
   add_paper1_check_columns(res.trace, d.continuous);
@@ -415,6 +498,7 @@ ScenarioResult run_paper1(const ScenarioConfig& c, Impl impl, unsigned digits) {
     m["max_abs_psi_qr_Wb"] = drive->max_abs_psi_qr();
     m["max_abs_i_qs_error_at_samples_A"] = tracking.max_sample_current_error;
     m["max_abs_torque_error_at_samples_Nm"] = tracking.max_torque_error;
+    if (c.speed_set_point != 0.0 || c.omega_rated > 0.0) field_weakening_metrics(c, res.trace, s);
   }
   res.summary = s;
   res.sector_slopes = d.outer;

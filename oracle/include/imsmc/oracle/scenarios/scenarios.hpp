@@ -77,6 +77,16 @@ struct ScenarioConfig {
   double current_loop_omega_c = 3141.592653589793;  ///< dq_pi: PI bandwidth wc [rad/s] (2 pi 500)
   double plant_dt = 1e-5;                   ///< dq_pi: RK4 step [s]; Ts/plant_dt is rounded to an integer
   double load_torque = 0.0;                 ///< dq_pi: constant load T_L [N m]
+  /// dq_pi: field weakening [P1 field weakening] above this mechanical speed [rad/s]: psi_r* =
+  /// psi_r_ref up to it, psi_r_ref omega_rated/|omega_m| above it (omega_m measured at each
+  /// sample, psi_r* held over Ts), and i_qs* = (u + u_ff) psi_r_ref/psi_r* (paper 1 (3) at the
+  /// torque T* = Kt u_total of the rated flux). 0 = off (psi_r* = psi_r_ref).
+  double omega_rated = 0.0;
+  /// dq_pi: speed set point [rad/s] of the moving reference omega_ref(t) = omega_set min(t/t_ramp, 1),
+  /// theta_ref(t) = position_step + integral of omega_ref; the law sees x = (theta_m - theta_ref,
+  /// omega_m - omega_ref) and the feed-forward u_ff of the design model (6) is added. 0 = off.
+  double speed_set_point = 0.0;
+  double speed_ramp_time = 1.0;             ///< dq_pi: t_ramp [s] (> 0) of the speed reference
   // Paper 2.
   double omega_r_amplitude = 70.0;   ///< omega_r(t) = A sin(w t) [rad/s]
   double omega_r_frequency = 3.0;    ///< w [rad/s]
@@ -96,7 +106,8 @@ struct ScenarioConfig {
 };
 
 /// The built-in names of docs/scenarios.md, plus the dq-plant variants paper1-continuous-dq,
-/// paper1-continuous-certified-dq and paper1-discrete-dq (plant "dq_pi").
+/// paper1-continuous-certified-dq and paper1-discrete-dq (plant "dq_pi") and
+/// paper1-field-weakening-dq (the continuous law on the dq plant, speed set point above rated).
 std::vector<std::string> builtin_scenario_names();
 /// @throws InputError("unknown_scenario", "scenario", ...) for an unknown name.
 ScenarioConfig builtin_scenario(const std::string& name);
