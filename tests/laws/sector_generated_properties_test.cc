@@ -35,7 +35,11 @@ reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
   return design_or_discard([] { return reference::design_continuous_sector(gen_continuous_sector_spec()); });
 }
 
-Vec<Mp50> gen_state(Eigen::Index n) { return gen_sector_state(n); }
+/// Uniform states and states on the design's sector and band edges (sector_generators.hpp).
+template <typename Design>
+Vec<Mp50> gen_state(const Design& d) {
+  return gen_sector_state(d);
+}
 
 /// ||A^T P + P A - P B B^T P + Q||_F, formed at Mp50.
 Mp50 care_residual_norm(const reference::ContinuousSectorDesign<Mp50>& d) {
@@ -46,7 +50,7 @@ Mp50 care_residual_norm(const reference::ContinuousSectorDesign<Mp50>& d) {
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, ContinuousLyapunovDecreasesInsideSector, ()) {
   const auto d = gen_continuous_design();
-  const Vec<Mp50> x = gen_state(d.spec.A.rows());
+  const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 0);
   RC_PRE(step.region != SectorRegion::kOutside);
   RC_TAG(d.spec.A.rows());
@@ -64,7 +68,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ActiveControlDecreasesLyapunovAboveKmin,
   // K above K_min = max(SB/2, K0) by a generated factor; the record is re-derived for this K.
   d.spec.K = d.K_min * Mp50(*full_range(gen_real(1.01, 4.0)));
   d.K_ok = true;
-  const Vec<Mp50> x = gen_state(d.spec.A.rows());
+  const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 1);
   RC_PRE(step.region != SectorRegion::kInner);
   RC_ASSERT(step.sigma == 1);
@@ -90,7 +94,7 @@ reference::DiscreteSectorDesign<Mp50> gen_discrete_design() {
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteLyapunovDecreasesInsideSector, ()) {
   const auto d = gen_discrete_design();
-  const Vec<Mp50> x = gen_state(d.spec.A.rows());
+  const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_discrete_step(d, x);
   RC_PRE(step.in_sector);
   RC_ASSERT(step.u == Mp50(0));
@@ -108,7 +112,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteLyapunovDecreasesInsideSector, (
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteActiveStepLandsAtKdDelta, ()) {
   const auto d = gen_discrete_design();
-  const Vec<Mp50> x = gen_state(d.spec.A.rows());
+  const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_discrete_step(d, x);
   RC_PRE(step.sigma == 1);
   using std::abs;

@@ -43,7 +43,11 @@ proofs::Matrix exact(const Mat<Mp50>& M) {
   return out;
 }
 
-Vec<Mp50> gen_state(Eigen::Index n) { return gen_sector_state(n); }
+/// Uniform states and states on the design's sector and band edges (sector_generators.hpp).
+template <typename Design>
+Vec<Mp50> gen_state(const Design& d) {
+  return gen_sector_state(d);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Discrete law
@@ -132,7 +136,7 @@ RC_GTEST_PROP(ActiveDecrease, DiscreteLawAgreesWithItsObligation, ()) {
   RC_TAG(proofs::to_string(r.status));
   const Mp50 eps_mp("1e-6");
   for (int k = 0; k < 8; ++k) {
-    const Vec<Mp50> x = gen_state(d.spec.A.rows());
+    const Vec<Mp50> x = gen_state(d);
     const DiscreteStep step = discrete_step(d, x);
     if (!step.active) continue;
     const Mp50 tol = discrete_tol(d, x);
@@ -227,7 +231,7 @@ reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
 RC_GTEST_PROP(ActiveDecrease, SampledContinuousLawStaysWithinItsTaylorBound, ()) {
   const auto d = gen_continuous_design();
   const Mp50 Ts = Mp50(std::pow(10.0, *full_range(gen_real(-4.0, -1.0))));  // 1e-4 .. 0.1 s
-  const Vec<Mp50> x = gen_state(d.spec.A.rows());
+  const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 1);
   RC_PRE(step.sigma == 1);
   const SampledStep r = sampled_step(d, x, Ts, step.u);

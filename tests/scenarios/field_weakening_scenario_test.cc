@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "imsmc/oracle/scenarios/scenarios.hpp"
@@ -154,6 +155,31 @@ TEST(FieldWeakeningScenario, SpeedReachesTheAboveRatedSetPointWithinTheLyapunovB
     ::testing::Test::RecordProperty(std::string(impl_name(impl)) + "_speed_error_bound_rad_s", std::to_string(bound));
     // The bound itself: within 1 % of the distance between the set point and the rated speed.
     EXPECT_LT(bound, 0.01 * (kOmegaSet - kOmegaRated));
+  }
+}
+
+// The scenario-file fields of the moving reference: read by name, validated naming the field,
+// and only for plant dq_pi.
+TEST(FieldWeakeningScenario, ScenarioFileFieldsAreReadAndValidatedNamingTheField) {
+  const ScenarioConfig c = read_scenario(
+      Json::parse(R"({"base": "paper1-continuous-dq", "omega_rated": "100", "speed_set_point": -250, "speed_ramp_time": "2"})"));
+  EXPECT_EQ(c.omega_rated, 100.0);
+  EXPECT_EQ(c.speed_set_point, -250.0);
+  EXPECT_EQ(c.speed_ramp_time, 2.0);
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"base": "paper1-continuous-dq", "omega_rated": -1})", "scenario.omega_rated"},
+      {R"({"base": "paper1-continuous-dq", "speed_ramp_time": 0})", "scenario.speed_ramp_time"},
+      {R"({"base": "paper1-continuous-dq", "speed_set_point": "fast"})", "scenario.speed_set_point"},
+      {R"({"base": "paper1-continuous", "omega_rated": 150})", "scenario.omega_rated"},
+      {R"({"base": "paper1-field-weakening-dq", "plant": "design_model"})", "scenario.plant"},
+  };
+  for (const auto& [text, field] : bad) {
+    try {
+      (void)read_scenario(Json::parse(text));
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << text;
+    }
   }
 }
 

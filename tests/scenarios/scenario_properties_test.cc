@@ -1,13 +1,16 @@
 // Closed-loop properties of the papers' scenarios (docs/scenarios.md):
 // paper 1 position step, paper 2 full-state tracking, isolated hysteresis switches.
-// Expected values are the papers' claims and the project's stated bounds, not numbers from a
-// previous run.
+// Expected values are the papers' claims, identities of the laws (homogeneity in the state), and
+// measured values with a stated margin where no closed form exists; each says which.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
 
 #include "imsmc/oracle/scenarios/scenarios.hpp"
 
@@ -15,6 +18,23 @@ namespace imsmc::oracle {
 namespace {
 
 constexpr double kStep = 3.14;  // paper 1's position step [rad]
+constexpr double kTs = 0.01;    // paper 1's controller period [s]
+
+// The time from which |x1| stays below 1 % of the step (3 s runs, reference laws), measured:
+// paper1-continuous 1.74 s, paper1-continuous-certified 0.67 s, paper1-discrete 2.10 s (the
+// papers' 2 % settling 1.54 s, 0.56 s, 1.74 s in docs/scenarios.md). Margin one sample Ts: the
+// time is a sample instant, and after it the largest |x1| is 0.99783 %, 0.99053 %, 0.98962 % of
+// the step (2e-3 to 1e-2 relative below the band), while the production cores differ from the
+// reference by 4e-6 relative (float) in x1; so rounding of the gains can move the time by at
+// most the sample at which a tie would sit, and a law or design regression that slows the
+// settling by more than one sample fails.
+double one_percent_time(const std::string& name) {
+  if (name == "paper1-continuous") return 1.74;
+  if (name == "paper1-continuous-certified") return 0.67;
+  if (name == "paper1-discrete") return 2.10;
+  throw std::invalid_argument("no measured 1 % time for " + name);
+}
+constexpr double kOneSample = kTs * (1.0 + 1e-9);  // one sample, above the rounding of t_k = k Ts
 
 // Rounding allowance for L = x^T P x in double: the quadratic form of a 2-vector is a sum of 4
 // products (gamma_4 = 4u/(1-4u) relative to |x|^T |P| |x|). For the designs here P's off-diagonal
@@ -63,7 +83,7 @@ TEST_P(Paper1Step, SettlesWithin1PercentIn3sWithIdleIntervalsAndNonIncreasingPNo
   ASSERT_EQ(r.trace.rows.size(), 300u);  // 3 s at Ts = 0.01 s
   const Paper1Check c = check_paper1(r, kStep);
   EXPECT_GE(c.first_time_within_1pct_for_good, 0.0) << "|x1| not below 1 % of the step by t = 3 s";
-  EXPECT_LT(c.first_time_within_1pct_for_good, 3.0);
+  EXPECT_LE(c.first_time_within_1pct_for_good, one_percent_time(GetParam()) + kOneSample);
   EXPECT_GT(c.zero_u_samples, 0u) << "the control is never inactive (paper: 'sometimes inactive')";
   EXPECT_LE(c.max_L_increase_rel, kLRoundingRel) << "x^T P x increased along the sampled trajectory";
 }
@@ -78,7 +98,7 @@ TEST(Paper1StepProduction, DoubleAndFloatCoresSettleWithIdleIntervals) {
     for (Impl impl : {Impl::kDouble, Impl::kFloat}) {
       const Paper1Check c = check_paper1(run_step(name, kStep, impl), kStep);
       EXPECT_GE(c.first_time_within_1pct_for_good, 0.0) << name << " " << impl_name(impl);
-      EXPECT_LT(c.first_time_within_1pct_for_good, 3.0) << name << " " << impl_name(impl);
+      EXPECT_LE(c.first_time_within_1pct_for_good, one_percent_time(name) + kOneSample) << name << " " << impl_name(impl);
       EXPECT_GT(c.zero_u_samples, 0u) << name << " " << impl_name(impl);
     }
   }
@@ -86,20 +106,25 @@ TEST(Paper1StepProduction, DoubleAndFloatCoresSettleWithIdleIntervals) {
 
 // The continuous law evaluated continuously (switching events located by integrate_hybrid,
 // exact flows per mode): the same claims hold along the continuous trajectory sampled at Ts, and
-// the located events are few (a chattering loop would hit max_events).
+// the located events are few. Measured: 5 events (paper1-continuous) and 18 (certified), the
+// 1 % times 1.79 s and 0.63 s (the 2 % settling 1.60 s and 0.54 s of docs/scenarios.md). Margins:
+// one extra on/off pair (+2 events; a trajectory grazing |s| = delta or alpha delta within the
+// locator's tolerance can add or drop a pair, as the float core's one extra sampled pair shows),
+// and one sample on the 1 % time (see one_percent_time). A chattering loop would add O(100).
 TEST(Paper1ContinuousEventLocated, SettlesWithIdleIntervalsNonIncreasingPNormAndFewEvents) {
   for (const char* name : {"paper1-continuous", "paper1-continuous-certified"}) {
     ScenarioConfig c = builtin_scenario(name);
     c.evaluation = "event_located";
     const ScenarioResult r = run_scenario(c, Impl::kReference, 34);
     const Paper1Check chk = check_paper1(r, kStep);
+    const bool paper = std::string(name) == "paper1-continuous";
     EXPECT_GE(chk.first_time_within_1pct_for_good, 0.0) << name;
-    EXPECT_LT(chk.first_time_within_1pct_for_good, 3.0) << name;
+    EXPECT_LE(chk.first_time_within_1pct_for_good, (paper ? 1.82 : 0.63) + kOneSample) << name;
     EXPECT_GT(chk.zero_u_samples, 0u) << name;
     EXPECT_LE(chk.max_L_increase_rel, kLRoundingRel) << name;
     const auto events = r.summary.at("events").get<std::size_t>();
     EXPECT_GE(events, 1u) << name;
-    EXPECT_LE(events, 30u) << name;
+    EXPECT_LE(events, (paper ? 5u : 18u) + 2u) << name;
   }
 }
 
@@ -112,15 +137,23 @@ TEST(Paper1Continuous, SummaryFlagsTheGainCondition) {
 }
 
 // Property over step sizes (and both step signs): the laws' s and delta are homogeneous of
-// degree 1 in x, so the claims must hold for any step, not just 3.14 rad.
+// degree 1 in x and u is odd and homogeneous of degree 1 (continuous (39) and discrete (47)), the
+// plant is linear, so x(t; c x0) = c x(t; x0) for every real c != 0 and every sigma decision is
+// the same: the time from which |x1| < 1 % of the step is the nominal step's, exactly, unless a
+// sample of |x1|/step or of |s|/delta sat within rounding (1e-15 relative) of its threshold; the
+// nominal runs keep 2e-3 relative away (see one_percent_time). Steps from 0.05 to 4 rad at
+// RapidCheck's nominal size (spread over the whole range from the first case).
 RC_GTEST_PROP(Paper1StepProperty, AnyStepSettlesAndPNormNeverIncreases, ()) {
-  const double magnitude = *rc::gen::inRange(5, 400) / 100.0;  // 0.05 .. 4 rad
+  const double magnitude = *rc::gen::resize(rc::kNominalSize, rc::gen::inRange(5, 401)) / 100.0;  // 0.05 .. 4 rad
   const double step = *rc::gen::element(1.0, -1.0) * magnitude;
   const auto name = *rc::gen::element(std::string("paper1-continuous"), std::string("paper1-continuous-certified"),
                                       std::string("paper1-discrete"));
+  static std::map<std::string, double> nominal;  // the 3.14 rad step's 1 % time, per scenario
+  if (nominal.count(name) == 0) nominal[name] = check_paper1(run_step(name, kStep), kStep).first_time_within_1pct_for_good;
   const Paper1Check c = check_paper1(run_step(name, step), std::abs(step));
+  RC_TAG(name);
   RC_ASSERT(c.first_time_within_1pct_for_good >= 0.0);
-  RC_ASSERT(c.first_time_within_1pct_for_good < 3.0);
+  RC_ASSERT(std::abs(c.first_time_within_1pct_for_good - nominal[name]) <= 1e-12);
   RC_ASSERT(c.zero_u_samples > 0u);
   RC_ASSERT(c.max_L_increase_rel <= kLRoundingRel);
 }
@@ -129,6 +162,9 @@ RC_GTEST_PROP(Paper1StepProperty, AnyStepSettlesAndPNormNeverIncreases, ()) {
 // the sector boundary would toggle sigma on consecutive samples; the inner sector (alpha = 0.28)
 // must keep every on/off pair apart by at least 2 samples, and the number of switches on
 // [0, 3 s] must stay small (a chattering loop would switch O(100) times in 300 samples).
+// Measured 6 (paper1-continuous) and 19 (certified) switches; margin one on/off pair (+2): a
+// sample with |s| within rounding of delta or alpha delta can add or drop a pair, as the float
+// core does for the certified design (20).
 TEST(Paper1Hysteresis, SwitchesAreIsolatedOnZeroToThreeSeconds) {
   for (const char* name : {"paper1-continuous", "paper1-continuous-certified"}) {
     const ScenarioResult r = run_scenario(builtin_scenario(name), Impl::kReference, 34);
@@ -147,16 +183,19 @@ TEST(Paper1Hysteresis, SwitchesAreIsolatedOnZeroToThreeSeconds) {
       prev = s;
     }
     EXPECT_GE(switches, 1u) << name << ": starts outside S, so sigma must switch on";
-    EXPECT_LE(switches, 30u) << name;
+    EXPECT_LE(switches, (std::string(name) == "paper1-continuous" ? 6u : 19u) + 2u) << name;
     EXPECT_GE(min_gap, 0.02 - 1e-12) << name << ": two switches on consecutive samples";
   }
 }
 
-// Paper 2 full state (the project's bounds in docs/scenarios.md; paper 2 Figs. 4-7): over
-// t in [2, 4] s the speed error is <= 0.2 rad/s and the squared-flux error <= 0.01 Wb^2, and
-// ||u|| <= u0 = 330 V always. The
-// saturated u = u0 u_eq/||u_eq|| has norm u0 up to a few roundings (2-norm: sqrt and a division,
-// < 4u relative), hence the 330 (1 + 4u) bound.
+// Paper 2 full state (paper 2 Figs. 4-7: the speed "exactly tracks", the flux "with a slight
+// amount of error"): over t in [2, 4] s, measured max |e_omega| = 0.154415 rad/s and max |e_psi|
+// = 0.00557966 Wb^2 (reference and double agree to 1e-13 relative, float to 3e-5). Bounds: 0.155
+// rad/s and 0.0056 Wb^2, 0.4 % above the measured values: more than 100 times the spread between
+// the impls, so that libm or compiler differences (1e-16 relative per call, not amplified by the
+// contracting loop to 1e-3) pass while a law or design regression worsening the tracking by
+// 0.4 % fails. ||u|| <= u0 = 330 V always: the saturated u = u0 u_eq/||u_eq|| has norm u0 up to a
+// few roundings (2-norm: sqrt and a division, < 4u relative), hence the 330 (1 + 4u) bound.
 TEST(Paper2FullState, TracksSpeedAndFluxWithinBoundsAndRespectsVoltageLimit) {
   for (Impl impl : {Impl::kReference, Impl::kDouble}) {
     const ScenarioResult r = run_scenario(builtin_scenario("paper2-full-state"), impl, 34);
@@ -173,8 +212,8 @@ TEST(Paper2FullState, TracksSpeedAndFluxWithinBoundsAndRespectsVoltageLimit) {
         max_ep = std::max(max_ep, std::abs(ep[k]));
       }
     }
-    EXPECT_LE(max_ew, 0.2) << impl_name(impl);
-    EXPECT_LE(max_ep, 0.01) << impl_name(impl);
+    EXPECT_LE(max_ew, 0.155) << impl_name(impl);
+    EXPECT_LE(max_ep, 0.0056) << impl_name(impl);
     EXPECT_LE(max_u, 330.0 * (1.0 + 4.0 * std::numeric_limits<double>::epsilon())) << impl_name(impl);
   }
 }

@@ -1,6 +1,7 @@
 // RapidCheck generators of paper 1 sector designs at Mp50 for the property tests of the laws
 // and of the proofs: specs with n in {2, 3} drawn over the whole size range, and the states
-// the laws are evaluated at. Values are doubles, exact in Mp50.
+// the laws are evaluated at (uniform, and on the sector and band edges of the design). Values are
+// doubles, exact in Mp50, except the edge states (roots at Mp50).
 #ifndef IMSMC_TESTS_SUPPORT_SECTOR_GENERATORS_HPP
 #define IMSMC_TESTS_SUPPORT_SECTOR_GENERATORS_HPP
 
@@ -8,6 +9,7 @@
 
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/scalar.hpp"
@@ -33,6 +35,46 @@ inline reference::Mp50 max_abs(const reference::Mat<reference::Mp50>& M) { retur
 inline reference::Vec<reference::Mp50> gen_sector_state(Eigen::Index n) {
   const Eigen::MatrixXd x = *full_range(gen_matrix(static_cast<int>(n), 1, -5.0, 5.0));
   return reference::Vec<reference::Mp50>(x.cast<reference::Mp50>());
+}
+
+/// The band edges of a design: the outer sector boundary |s| = delta (c = 1) and, for a design
+/// with hysteresis, the inner sector boundary |s| = alpha delta (c = alpha) ([P1 (38)]).
+template <typename Design>
+std::vector<reference::Mp50> sector_edge_factors(const Design& d) {
+  std::vector<reference::Mp50> c{reference::Mp50(1)};
+  if constexpr (requires { d.spec.alpha.value(); }) {
+    if (d.spec.alpha) c.push_back(*d.spec.alpha);
+  } else {
+    c.push_back(d.spec.alpha);
+  }
+  return c;
+}
+
+/// A state for the laws of design `d`: half the cases uniform in [-5, 5]^n (gen_sector_state),
+/// the other half on a band edge (sector_edge_factors): x = v + lambda w with v, w uniform and
+/// lambda a root of (S x)^2 = c^2 x^T Delta x, exact up to Mp50 rounding, so the region is
+/// decided by the last digits and both sides of each edge occur. A line without a root (its
+/// quadratic has no real zero) keeps x = v.
+template <typename Design>
+reference::Vec<reference::Mp50> gen_sector_state(const Design& d) {
+  using reference::Mp50;
+  using std::sqrt;
+  const Eigen::Index n = d.spec.A.rows();
+  const reference::Vec<Mp50> v = gen_sector_state(n);
+  const auto edges = sector_edge_factors(d);
+  const std::size_t pick = *full_range(rc::gen::inRange<std::size_t>(0, 2 * edges.size()));
+  if (pick >= edges.size()) return v;
+  const reference::Vec<Mp50> w = gen_sector_state(n);
+  const Mp50 c2 = edges[pick] * edges[pick];
+  const Mp50 sv = d.S.dot(v.transpose()), sw = d.S.dot(w.transpose());
+  const Mp50 qa = sw * sw - c2 * quad(d.Delta, w);
+  const Mp50 qb = Mp50(2) * (sv * sw - c2 * v.dot(d.Delta * w));
+  const Mp50 qc = sv * sv - c2 * quad(d.Delta, v);
+  const Mp50 disc = qb * qb - Mp50(4) * qa * qc;
+  if (qa == Mp50(0) || disc < Mp50(0)) return v;
+  const Mp50 root = *full_range(rc::gen::arbitrary<bool>()) ? Mp50(1) : Mp50(-1);
+  const Mp50 lambda = (-qb + root * sqrt(disc)) / (Mp50(2) * qa);
+  return v + lambda * w;
 }
 
 /// A continuous spec: A in [-3, 3], B in [-2, 2], Q >= 0.2 I, r in [0.1, 0.95], alpha in

@@ -145,6 +145,33 @@ unsigned long long read_seed(const Json& j, const std::string& field) {
   }
 }
 
+/// The fields of plant dq_pi (docs/scenarios.md): the plant, the machine, the PI loops, the load,
+/// and the moving reference with field weakening.
+void read_dq_fields(const Json& j, const std::string& p, ScenarioConfig& c) {
+  if (const Json* v = optional(j, "plant", p)) {
+    if (!v->is_string() || (v->get<std::string>() != "design_model" && v->get<std::string>() != "dq_pi")) {
+      throw InputError("invalid_value", p + ".plant", "expected \"design_model\" or \"dq_pi\"");
+    }
+    c.plant = v->get<std::string>();
+  }
+  if (const Json* v = optional(j, "motor", p)) {
+    (void)read_motor<double>(*v, p + ".motor");  // validates now, naming the field
+    c.motor = *v;
+  }
+  if (const Json* v = optional(j, "psi_r_ref", p)) c.psi_r_ref = read_positive(*v, p + ".psi_r_ref");
+  if (const Json* v = optional(j, "current_loop_omega_c", p)) {
+    c.current_loop_omega_c = read_positive(*v, p + ".current_loop_omega_c");
+  }
+  if (const Json* v = optional(j, "plant_dt", p)) c.plant_dt = read_positive(*v, p + ".plant_dt");
+  if (const Json* v = optional(j, "load_torque", p)) c.load_torque = read_finite(*v, p + ".load_torque");
+  if (const Json* v = optional(j, "omega_rated", p)) {
+    c.omega_rated = read_finite(*v, p + ".omega_rated");
+    if (c.omega_rated < 0.0) throw InputError("out_of_range", p + ".omega_rated", "must be >= 0 (0 = no field weakening)");
+  }
+  if (const Json* v = optional(j, "speed_set_point", p)) c.speed_set_point = read_finite(*v, p + ".speed_set_point");
+  if (const Json* v = optional(j, "speed_ramp_time", p)) c.speed_ramp_time = read_positive(*v, p + ".speed_ramp_time");
+}
+
 }  // namespace
 
 ScenarioConfig read_scenario(const Json& j) {
@@ -211,28 +238,7 @@ ScenarioConfig read_scenario(const Json& j) {
   }
   if (const Json* v = optional(j, "open_loop_voltage", p)) c.open_loop_voltage = read_finite(*v, p + ".open_loop_voltage");
   if (const Json* v = optional(j, "open_loop_frequency", p)) c.open_loop_frequency = read_finite(*v, p + ".open_loop_frequency");
-  if (const Json* v = optional(j, "plant", p)) {
-    if (!v->is_string() || (v->get<std::string>() != "design_model" && v->get<std::string>() != "dq_pi")) {
-      throw InputError("invalid_value", p + ".plant", "expected \"design_model\" or \"dq_pi\"");
-    }
-    c.plant = v->get<std::string>();
-  }
-  if (const Json* v = optional(j, "motor", p)) {
-    (void)read_motor<double>(*v, p + ".motor");  // validates now, naming the field
-    c.motor = *v;
-  }
-  if (const Json* v = optional(j, "psi_r_ref", p)) c.psi_r_ref = read_positive(*v, p + ".psi_r_ref");
-  if (const Json* v = optional(j, "current_loop_omega_c", p)) {
-    c.current_loop_omega_c = read_positive(*v, p + ".current_loop_omega_c");
-  }
-  if (const Json* v = optional(j, "plant_dt", p)) c.plant_dt = read_positive(*v, p + ".plant_dt");
-  if (const Json* v = optional(j, "load_torque", p)) c.load_torque = read_finite(*v, p + ".load_torque");
-  if (const Json* v = optional(j, "omega_rated", p)) {
-    c.omega_rated = read_finite(*v, p + ".omega_rated");
-    if (c.omega_rated < 0.0) throw InputError("out_of_range", p + ".omega_rated", "must be >= 0 (0 = no field weakening)");
-  }
-  if (const Json* v = optional(j, "speed_set_point", p)) c.speed_set_point = read_finite(*v, p + ".speed_set_point");
-  if (const Json* v = optional(j, "speed_ramp_time", p)) c.speed_ramp_time = read_positive(*v, p + ".speed_ramp_time");
+  read_dq_fields(j, p, c);
   if (const Json* v = optional(j, "load_noise_std", p)) {
     c.load_noise_std = read_finite(*v, p + ".load_noise_std");
     if (c.load_noise_std < 0.0) throw InputError("out_of_range", p + ".load_noise_std", "must be >= 0");
