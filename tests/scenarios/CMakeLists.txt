@@ -6,3 +6,5 @@ imsmc_add_test(NAME scenario_extension_tests SOURCES scenario_extensions_test.cc
 imsmc_add_test(NAME scenario_check_roundtrip_tests SOURCES simulate_check_roundtrip_test.cc LABELS unit)
 imsmc_add_test(NAME scenario_check_roundtrip_slow_tests SOURCES simulate_check_roundtrip_test.cc LABELS slow)
 target_compile_definitions(scenario_check_roundtrip_slow_tests PRIVATE IMSMC_ROUNDTRIP_FULL_LENGTH)
+# The evidence bundle's production-against-reference overlays, through `imsmc evidence`.
+imsmc_add_test(NAME scenario_overlay_tests SOURCES overlay_evidence_test.cc LABELS unit)

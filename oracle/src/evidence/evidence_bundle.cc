@@ -6,7 +6,8 @@
 // DIR/certificates/*.json exact-rational certificates of the deployed gains (float, double),
 //                         each re-checked by the kernel from its own JSON before it is listed
 // DIR/scenarios/NAME/*    every built-in scenario with the reference controller: trace.csv,
-//                         summary.json, plots.gp and the PNG figures
+//                         summary.json, plots.gp and the PNG figures; overlay/ (controller
+//                         scenarios): production float and double against the MpDyn reference
 // DIR/report.md, .html    designs, errata, certificates, campaign table, scenarios with their
 //                         figures, traceability
 // DIR/coverage.json       with --coverage C: C/coverage.json of scripts/coverage, unchanged (its
@@ -36,6 +37,7 @@
 #include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/oracle/io/version_info.hpp"
 #include "imsmc/oracle/prove/prove.hpp"
+#include "imsmc/oracle/scenarios/overlay.hpp"
 #include "imsmc/oracle/scenarios/scenario_outputs.hpp"
 #include "imsmc/reference/scalar.hpp"
 
@@ -153,10 +155,25 @@ Table write_campaign(BundleFiles& b, std::uint64_t cases, std::uint64_t seed, bo
   return table;
 }
 
+/// scenarios/NAME/overlay/: the production cores in float and double against the reference laws
+/// at MpDyn (scenarios/overlay.hpp): figures, deviation.json, and a row per scalar in the table.
+void write_overlay(BundleFiles& b, ReportContent& report, const std::string& name, const ScenarioConfig& config) {
+  const std::string rel = "scenarios/" + name + "/overlay/";
+  const OverlayOutputs ov = write_overlay_outputs(b.root / rel, config, run_overlay(config, kDefaultDigits));
+  for (const std::string& f : ov.files) b.files.push_back(rel + f);
+  for (const char* impl : {"double", "float"}) {
+    report.scenarios.rows.push_back({name, std::string(impl) + " vs reference_mpdyn", overlay_summary(ov.deviations, impl)});
+  }
+  std::vector<std::string> pngs;
+  for (const std::string& f : ov.plots.files) pngs.push_back(rel + f);
+  report.figures.emplace_back(name + ": production (float, double) against the reference", pngs);
+}
+
 /// scenarios/NAME/: every built-in scenario with the reference controller (docs/scenarios.md).
 void write_scenarios(BundleFiles& b, ReportContent& report) {
   report.scenarios = Table{{"scenario", "impl", "metrics"}, {}};
-  progress("scenarios (" + std::to_string(builtin_scenario_names().size()) + ", reference controller)");
+  progress("scenarios (" + std::to_string(builtin_scenario_names().size()) +
+           ", reference controller; production float and double against the reference at MpDyn)");
   for (const std::string& name : builtin_scenario_names()) {
     const fs::path dir = b.root / "scenarios" / name;
     fs::create_directories(dir);
@@ -176,6 +193,7 @@ void write_scenarios(BundleFiles& b, ReportContent& report) {
     std::vector<std::string> pngs;
     for (const std::string& f : written.plots.files) pngs.push_back("scenarios/" + name + "/" + f);
     report.figures.emplace_back(name, pngs);
+    if (scenario_has_controller(config)) write_overlay(b, report, name, config);
   }
 }
 

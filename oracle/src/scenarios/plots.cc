@@ -182,10 +182,10 @@ std::string gnuplot_script(const ScenarioConfig& config, const ScenarioResult& r
   return p.text();
 }
 
-PlotOutcome write_plots(const std::filesystem::path& dir, const ScenarioConfig& config, const ScenarioResult& result) {
+PlotOutcome run_gnuplot(const std::filesystem::path& dir, const std::string& script,
+                        const std::vector<std::string>& files) {
   PlotOutcome outcome;
-  std::vector<std::string> files;
-  write_file_atomic(dir / "plots.gp", gnuplot_script(config, result, files));
+  const std::string log = std::filesystem::path(script).stem().string() + ".log";
   const char* env = std::getenv("IMSMC_GNUPLOT");
   const std::string exe_name = env != nullptr ? std::string(env) : std::string("gnuplot");
   if (exe_name.empty()) {
@@ -194,23 +194,29 @@ PlotOutcome write_plots(const std::filesystem::path& dir, const ScenarioConfig& 
   }
   const std::string exe = find_on_path(exe_name);
   if (exe.empty()) {
-    outcome.reason = "gnuplot not found on PATH; plots.gp written, PNGs skipped";
+    outcome.reason = "gnuplot not found on PATH; " + script + " written, PNGs skipped";
     return outcome;
   }
-  const std::string cmd =
-      "cd " + shell_quote(dir.string()) + " && " + shell_quote(exe) + " plots.gp > plots.log 2>&1";
+  const std::string cmd = "cd " + shell_quote(dir.string()) + " && " + shell_quote(exe) + " " + shell_quote(script) +
+                          " > " + shell_quote(log) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   bool all = rc == 0;
   for (const auto& f : files) all = all && std::filesystem::exists(dir / f);
   if (!all) {
-    outcome.reason = "gnuplot failed (exit " + std::to_string(rc) + "); see plots.log";
+    outcome.reason = "gnuplot failed (exit " + std::to_string(rc) + "); see " + log;
     return outcome;
   }
   std::error_code ec;
-  std::filesystem::remove(dir / "plots.log", ec);
+  std::filesystem::remove(dir / log, ec);
   outcome.written = true;
   outcome.files = files;
   return outcome;
+}
+
+PlotOutcome write_plots(const std::filesystem::path& dir, const ScenarioConfig& config, const ScenarioResult& result) {
+  std::vector<std::string> files;
+  write_file_atomic(dir / "plots.gp", gnuplot_script(config, result, files));
+  return run_gnuplot(dir, "plots.gp", files);
 }
 
 }  // namespace imsmc::oracle

@@ -26,6 +26,12 @@ std::string gnuplot_script(const ScenarioConfig& config, const ScenarioResult& r
 /// Writes plots.gp into `dir` (which must already hold trace.csv) and runs gnuplot there if it
 /// is on PATH (IMSMC_GNUPLOT overrides the executable; an empty value disables plotting).
 /// Never throws for a missing or failing gnuplot: the outcome says why plots were skipped.
+/// Runs gnuplot on the script file `script` in `dir` (IMSMC_GNUPLOT overrides the executable;
+/// an empty value disables plotting); gnuplot's output goes to `dir`/<script stem>.log, removed
+/// when every file of `files` exists afterwards. Never throws for a missing or failing gnuplot.
+PlotOutcome run_gnuplot(const std::filesystem::path& dir, const std::string& script,
+                        const std::vector<std::string>& files);
+
 PlotOutcome write_plots(const std::filesystem::path& dir, const ScenarioConfig& config,
                         const ScenarioResult& result);
 
