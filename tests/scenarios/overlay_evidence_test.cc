@@ -99,7 +99,7 @@ TEST(OverlayEvidence, EveryControllerScenarioHasOverlaysWithinTheDerivedBounds) 
       continue;
     }
     ++controller_scenarios;
-    const Json table = read_json_file(out + "/" + rel + "deviation.json");
+    const Json table = Json::parse(test::read_text(out + "/" + rel + "deviation.json"));  // numbers as doubles
     EXPECT_EQ(table["reference"], "reference_mpdyn");
     ASSERT_TRUE(table["plots"]["written"].get<bool>()) << name << ": " << table["plots"].dump();
     const bool paper1 = name.rfind("paper1-", 0) == 0;
