@@ -4,6 +4,7 @@
 // within the bound derived from the scalar's unit roundoff.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -126,7 +127,10 @@ TEST(OverlayEvidence, EveryControllerScenarioHasOverlaysWithinTheDerivedBounds) 
           << name << " " << dbl["signal"];
     }
     for (const char* impl : {"double", "float"}) {
-      EXPECT_NE(report.find("| " + name + " | " + impl + " vs reference_mpdyn |"), std::string::npos) << name << impl;
+      const std::size_t at = report.find("| " + name + " | " + impl + " vs reference_mpdyn |");
+      ASSERT_NE(at, std::string::npos) << name << " " << impl;
+      const std::string row = report.substr(at, report.find('\n', at) - at);
+      EXPECT_EQ(std::count(row.begin(), row.end(), '|'), 4) << "a row of three cells: " << row;
     }
   }
   EXPECT_GE(controller_scenarios, 8u);

@@ -182,7 +182,7 @@ Json overlay_json(const OverlayResult& o) {
 }
 
 std::string overlay_summary(const Json& deviations, const std::string& impl) {
-  std::string text = "max |" + impl + " - reference_mpdyn|: ";
+  std::string text = "largest deviation of " + impl + " from reference_mpdyn: ";  // no "|": a Markdown cell
   bool first = true;
   for (const Json& d : deviations["deviations"]) {
     if (d["impl"] != impl) continue;
