@@ -2,18 +2,31 @@
 file(GLOB _oracle_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cc)
 add_library(imsmc_oracle STATIC ${_oracle_sources})
 add_library(imsmc::oracle ALIAS imsmc_oracle)
-# The documents the evidence bundle carries (docs/requirements.json, docs/tool-qualification.md),
-# compiled in as byte arrays so `imsmc evidence` works from any directory.
-set(_embedded_docs ${PROJECT_SOURCE_DIR}/docs/requirements.json ${PROJECT_SOURCE_DIR}/docs/tool-qualification.md)
+# The documents the evidence bundle carries (docs/requirements.json, docs/tool-qualification.md)
+# and the report's prose (docs/report/report.md), compiled in as byte arrays so `imsmc evidence`
+# works from any directory.
+set(_embedded_names embedded_requirements_json embedded_tool_qualification_md embedded_report_template)
+set(_embedded_docs ${PROJECT_SOURCE_DIR}/docs/requirements.json ${PROJECT_SOURCE_DIR}/docs/tool-qualification.md
+                   ${PROJECT_SOURCE_DIR}/docs/report/report.md)
 set(_embedded_cc ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_docs.cc)
+string(REPLACE ";" "$<SEMICOLON>" _embedded_names_arg "${_embedded_names}")
+string(REPLACE ";" "$<SEMICOLON>" _embedded_docs_arg "${_embedded_docs}")
 add_custom_command(OUTPUT ${_embedded_cc}
   COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded_cc} -DNAMESPACE=imsmc::oracle
-          "-DNAMES=embedded_requirements_json$<SEMICOLON>embedded_tool_qualification_md"
-          "-DFILES=${PROJECT_SOURCE_DIR}/docs/requirements.json$<SEMICOLON>${PROJECT_SOURCE_DIR}/docs/tool-qualification.md"
+          "-DNAMES=${_embedded_names_arg}" "-DFILES=${_embedded_docs_arg}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${_embedded_docs} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  COMMENT "Embedding docs/requirements.json and docs/tool-qualification.md" VERBATIM)
+  COMMENT "Embedding the documents of the evidence bundle" VERBATIM)
 target_sources(imsmc_oracle PRIVATE ${_embedded_cc})
+# The git commit of the source, for the evidence manifest: re-read at every build, the file
+# rewritten (and the oracle relinked) only when the commit or the tree's state changes.
+set(_build_info_cc ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cc)
+add_custom_target(imsmc_build_info
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_build_info_cc} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DBUILD_TYPE=$<CONFIG> -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${_build_info_cc} COMMENT "Recording the source's git commit" VERBATIM)
+add_dependencies(imsmc_oracle imsmc_build_info)
+target_sources(imsmc_oracle PRIVATE ${_build_info_cc})
 set_target_properties(imsmc_oracle PROPERTIES EXPORT_NAME oracle POSITION_INDEPENDENT_CODE ON)
 target_include_directories(imsmc_oracle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -123,7 +123,7 @@ TEST(EvidenceCoverage, BundleCarriesTheFileAndTheTable) {
   EXPECT_TRUE(listed) << "coverage.json is not in the manifest";
   const std::string md = test::read_text(bundle + "/report.md");
   EXPECT_NE(md.find("| production (all measured files) | 97.5% | 88% | 100% |"), std::string::npos);
-  EXPECT_NE(test::read_text(bundle + "/report.html").find("<td>75.25%</td>"), std::string::npos);
+  EXPECT_NE(test::read_text(bundle + "/report.html").find("<td class=\"num\">75.25%</td>"), std::string::npos);
   EXPECT_EQ(test::run_imsmc({"evidence", "--verify", bundle}).exit_code, 0);
   fs::remove_all(cov);
 }

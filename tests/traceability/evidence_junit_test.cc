@@ -164,11 +164,17 @@ TEST(EvidenceJunit, WithoutJunitOnlyTheTraceabilityDiffers) {
     if (may_differ.count(rel) != 0) continue;
     EXPECT_EQ(read_text(entry.path().string()), read_text(dir + "/j/" + rel)) << rel;
   }
-  // The reports agree up to the new section.
+  // The reports agree from the designs up to the new section (the verdict before them counts
+  // the requirement results).
   const std::string a = read_text(dir + "/plain/report.md"), b = read_text(dir + "/j/report.md");
-  const std::size_t section = a.find("\n## Requirement results");
-  ASSERT_NE(section, std::string::npos);
-  EXPECT_EQ(a.substr(0, section), b.substr(0, section));
+  const auto middle = [](const std::string& report) {
+    const std::size_t designs = report.find("\n## Designs"), section = report.find("\n## Requirement results");
+    EXPECT_NE(designs, std::string::npos);
+    EXPECT_NE(section, std::string::npos);
+    return designs < section && section != std::string::npos ? report.substr(designs, section - designs) : "";
+  };
+  EXPECT_NE(middle(a), "");
+  EXPECT_EQ(middle(a), middle(b));
   fs::remove_all(dir);
 }
 

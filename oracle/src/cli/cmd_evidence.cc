@@ -22,7 +22,8 @@ int run_evidence(const EvidenceOptions& options) {
                               : outcome.failed_target_runs > 0 ? "a target-in-the-loop run failed (exit 1)"
                                                                : "no mismatch; every certificate re-checked";
   std::cerr << "imsmc evidence: bundle written to " << options.out_dir << " (" << outcome.files << " files); read "
-            << options.out_dir << "/report.html; " << verdict << "; check it later with imsmc evidence --verify "
+            << options.out_dir << "/report.html (verdict " << (outcome.report_pass ? "PASS" : "FAIL") << "); "
+            << verdict << "; check it later with imsmc evidence --verify "
             << options.out_dir << std::endl;
   // A certificate the kernel does not re-check is a defect of the tool, not of the design.
   if (!outcome.all_rechecked) return kExitInternal;

@@ -51,7 +51,7 @@ std::vector<std::vector<std::string>> validated_rows(const Json& doc) {
 }
 
 evidence::Table coverage_table(const std::vector<std::vector<std::string>>& rows) {
-  return evidence::Table{{"scope", "statements", "branches", "MC/DC"}, rows};
+  return evidence::Table{{"scope", "statements", "branches", "MC/DC"}, rows, "coverage", 1};
 }
 
 const char* const kNote =

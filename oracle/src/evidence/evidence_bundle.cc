@@ -7,11 +7,14 @@
 //                         each re-checked by the kernel from its own JSON before it is listed
 // DIR/scenarios/NAME/*    every built-in scenario with the reference controller: trace.csv,
 //                         summary.json, plots.gp and the PNG figures
-// DIR/report.md, .html    designs, errata, certificates, campaign table, scenarios with their
-//                         figures, traceability
+// DIR/report.md, .html    the verdict, designs, errata, findings, certificates with every
+//                         obligation, the campaign with its tolerance rules and boundary share,
+//                         scenarios with their figures, traceability: the prose of
+//                         docs/report/report.md with the run's numbers (report_template.hpp)
 // DIR/coverage.json       with --coverage C: C/coverage.json of scripts/coverage, unchanged (its
 //                         table in the report)
-// DIR/manifest.json       SHA-256 of every file, tool and library versions, seeds
+// DIR/manifest.json       SHA-256 of every file, tool version, git commit of its source, build
+//                         type, compiler and library versions, seeds
 // The bundle is built in a staging directory and renamed into place: a failed run leaves
 // nothing. Same inputs give the same bytes, except manifest.json's "created" timestamp.
 #include "imsmc/oracle/evidence/evidence_bundle.hpp"
@@ -23,7 +26,11 @@
 #include <iostream>
 #include <iterator>
 
+#include <openssl/opensslv.h>
+
+#include "evidence/embedded_docs.hpp"
 #include "evidence_report.hpp"
+#include "report_values.hpp"
 #include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/deploy/paper_specs.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
@@ -79,7 +86,7 @@ struct BundleFiles {
 Table write_designs(BundleFiles& b) {
   fs::create_directories(b.root / "designs");
   fs::create_directories(b.root / "gains");
-  Table designs{{"configuration", "law", "key results", "residual"}, {}};
+  Table designs{{"configuration", "law", "key results", "residual"}, {}, "design", 1};
   progress("design records and deployment gains of " + std::to_string(std::size(kDefaults)) + " configurations");
   for (const DefaultConfig& c : kDefaults) {
     const Json spec = parse_json_exact(c.spec);
@@ -111,51 +118,40 @@ Table write_designs(BundleFiles& b) {
 }
 
 /// certificates/: the certificates of what is deployed, each re-checked by the kernel from the
-/// JSON alone.
-Table write_certificates(BundleFiles& b, bool& all_rechecked) {
-  Table certificates{{"configuration", "scalar", "proved", "refuted", "unknown", "re-checked", "refuted obligations"}, {}};
+/// JSON alone; their table and every obligation's row go to the report.
+evidence::CertificateTally write_certificates(BundleFiles& b, ReportContent& report) {
+  report.certificates = Table{{"configuration", "scalar", "proved", "refuted", "unknown", "re-checked", "refuted obligations"},
+                              {}, "certificate", 2};
+  report.obligations = Table{{"configuration", "scalar", "obligation", "equation", "status", "epsilon", "rho"},
+                             {}, "obligation", 3};
+  evidence::CertificateTally tally;
   fs::create_directories(b.root / "certificates");
   progress("exact certificates (" + std::to_string(2 * std::size(kDefaults)) + ", each re-checked by the kernel)");
   for (const DefaultConfig& c : kDefaults) {
     for (const char* scalar : {"float", "double"}) {
       const Json cert = prove_certificate(parse_json_exact(c.spec), sha256_hex(c.spec), scalar);
       const Json recheck = recheck_report(cert);
-      all_rechecked = all_rechecked && recheck["rechecked"].get<bool>();
       b.put(std::string("certificates/") + c.name + "." + scalar + ".json", cert.dump(2) + "\n");
-      std::size_t proved = 0, refuted = 0, unknown = 0;
-      std::string refuted_ids;
-      for (const Json& o : cert["obligations"]) {
-        const std::string status = o["status"];
-        if (status == "proved") ++proved;
-        else if (status == "refuted") ++refuted, refuted_ids += (refuted_ids.empty() ? "" : ", ") + o["id"].get<std::string>();
-        else ++unknown;
-      }
-      certificates.rows.push_back({c.name, scalar, std::to_string(proved), std::to_string(refuted),
-                                   std::to_string(unknown), recheck["rechecked"].get<bool>() ? "yes" : "NO",
-                                   refuted_ids.empty() ? "-" : refuted_ids});
+      evidence::add_certificate(c.name, scalar, cert, recheck["rechecked"].get<bool>(), report, tally);
     }
   }
-  return certificates;
+  return tally;
 }
 
 /// campaign/diff.json: every production core against the reference.
-Table write_campaign(BundleFiles& b, std::uint64_t cases, std::uint64_t seed, bool& any_mismatch) {
+CampaignSummary write_campaign(BundleFiles& b, ReportContent& report) {
   fs::create_directories(b.root / "campaign");
-  progress("differential campaign, " + std::to_string(cases) + " cases per core, seed " + std::to_string(seed));
-  const CampaignSummary campaign = run_campaign(make_bindings(), "all", cases, seed, Shard{0, 1}, 0, {});
+  progress("differential campaign, " + std::to_string(report.cases) + " cases per core, seed " +
+           std::to_string(report.seed));
+  CampaignSummary campaign = run_campaign(make_bindings(), "all", report.cases, report.seed, Shard{0, 1}, 0, {});
   b.put("campaign/diff.json", campaign.to_json().dump(2) + "\n");
-  Table table{{"core", "scalar", "match", "boundary", "mismatch", "max error [ulps]", "max error / tolerance"}, {}};
-  for (const CoreSummary& r : campaign.results) {
-    table.rows.push_back({r.core, r.scalar, std::to_string(r.match), std::to_string(r.boundary),
-                          std::to_string(r.mismatch), fmt_double(r.max_error_ulps), fmt_double(r.max_error_ratio)});
-  }
-  any_mismatch = campaign.any_mismatch();
-  return table;
+  evidence::add_campaign(campaign, report);
+  return campaign;
 }
 
 /// scenarios/NAME/: every built-in scenario with the reference controller (docs/scenarios.md).
-void write_scenarios(BundleFiles& b, ReportContent& report) {
-  report.scenarios = Table{{"scenario", "impl", "metrics"}, {}};
+void write_scenarios(BundleFiles& b, ReportContent& report, evidence::RunCounts& counts) {
+  report.scenarios = Table{{"scenario", "impl", "metrics"}, {}, "scenario", 1};
   progress("scenarios (" + std::to_string(builtin_scenario_names().size()) + ", reference controller)");
   for (const std::string& name : builtin_scenario_names()) {
     const fs::path dir = b.root / "scenarios" / name;
@@ -170,19 +166,31 @@ void write_scenarios(BundleFiles& b, ReportContent& report) {
     for (const auto& [key, value] : metric_values.items()) {
       metrics += (metrics.empty() ? "" : ", ") + key + " = " + (value.is_number_float() ? fmt_double(value.get<double>()) : value.dump());
     }
+    counts.scenario_warnings += written.summary.contains("warning");
     if (written.summary.contains("warning")) metrics += ". WARNING: " + written.summary["warning"].get<std::string>();
     if (!written.plots.written) metrics += ". Plots skipped: " + written.plots.reason;
     report.scenarios.rows.push_back({name, "reference", metrics});
     std::vector<std::string> pngs;
     for (const std::string& f : written.plots.files) pngs.push_back("scenarios/" + name + "/" + f);
+    counts.figures += pngs.size();
+    counts.scenario_seeds[name] = config.seed;
     report.figures.emplace_back(name, pngs);
   }
+  counts.scenarios = builtin_scenario_names().size();
 }
 
-/// manifest.json: SHA-256 and size of every file, tool and library versions, seeds.
-void write_manifest(const BundleFiles& b, std::uint64_t seed, std::uint64_t cases) {
-  Json manifest{{"tool", "imsmc " + tool_version()}, {"versions", version_info()},
-                {"seeds", {{"campaign", seed}}}, {"cases_per_core", cases}, {"files", Json::array()}};
+/// manifest.json: SHA-256 and size of every file, the tool, its source and build, the compiler
+/// and library versions, seeds.
+void write_manifest(const BundleFiles& b, std::uint64_t seed, std::uint64_t cases, const Json& scenario_seeds) {
+  Json versions = version_info();
+  versions["openssl"] = OPENSSL_VERSION_TEXT;
+  Json manifest{{"tool", "imsmc " + tool_version()},
+                {"source", {{"git_commit", build_source_commit()}, {"git_tree", build_source_tree()}}},
+                {"build_type", build_type()},
+                {"versions", versions},
+                {"seeds", {{"campaign", seed}, {"scenarios", scenario_seeds}}},
+                {"cases_per_core", cases},
+                {"files", Json::array()}};
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
@@ -207,27 +215,31 @@ EvidenceOutcome write_evidence_bundle(const EvidenceRequest& request) {
   ReportContent report;
   report.seed = request.seed;
   report.cases = request.cases == 0 ? 200000 : request.cases;
+  report.root = b.root;
   report.designs = write_designs(b);
-  report.certificates = write_certificates(b, outcome.all_rechecked);
-  report.campaign = write_campaign(b, report.cases, report.seed, outcome.any_mismatch);
-  write_scenarios(b, report);
+  const evidence::CertificateTally tally = write_certificates(b, report);
+  outcome.all_rechecked = tally.all_rechecked;
+  const CampaignSummary campaign = write_campaign(b, report);
+  outcome.any_mismatch = campaign.any_mismatch();
+  evidence::RunCounts counts;
+  counts.designs = std::size(kDefaults);
+  write_scenarios(b, report, counts);
+  evidence::add_scenario_values(report);
   for (const auto& [rel, text] : traceability.files) {
     fs::create_directories((b.root / rel).parent_path());
     b.put(rel, text);
   }
-  report.requirements_markdown = traceability.markdown;
-  report.requirements_html = traceability.html;
+  report.requirements = {traceability.markdown, traceability.html};
   if (!coverage.empty()) b.put("coverage.json", coverage.text());
-  report.coverage_markdown = coverage.markdown();
-  report.coverage_html = coverage.html();
+  report.coverage = {coverage.markdown(), coverage.html()};
   if (!pil.empty()) b.put("pil-report.json", pil.text());
-  report.pil_markdown = pil.markdown();
-  report.pil_html = pil.html();
-  outcome.failed_target_runs = pil.failed_runs();
+  report.pil = {pil.markdown(), pil.html()};
+  outcome.failed_target_runs = counts.failed_target_runs = pil.failed_runs();
+  outcome.report_pass = evidence::add_verdict(tally, campaign, counts, report);
   progress("report and manifest");
   b.put("report.md", evidence::report_markdown(report));
   b.put("report.html", evidence::report_html(report));
-  write_manifest(b, report.seed, report.cases);
+  write_manifest(b, report.seed, report.cases, counts.scenario_seeds);
   out.commit();
   outcome.files = b.files.size() + 1;
   return outcome;

@@ -70,7 +70,7 @@ evidence::Table pil_table(const std::vector<std::vector<std::string>>& rows) {
   return evidence::Table{{"core", "target", "scalar", "fp_contract", "match", "boundary", "mismatch",
                           "instructions per step (min / median / max)", "text [B]", "data [B]", "stack [B]",
                           "fault injection (gain x (1 + 2^-12))", "verdict"},
-                         rows};
+                         rows, "pil", 4};
 }
 
 const char* const kNote =

@@ -26,6 +26,9 @@ struct EvidenceOutcome {
   bool any_mismatch = false;    ///< the campaign found a mismatch
   bool all_rechecked = true;    ///< every certificate re-checked by the kernel
   std::size_t failed_target_runs = 0;  ///< --pil runs with a mismatch or an uncaught fault injection
+  /// The report's overall verdict: no mismatch, every certificate re-checked, exactly the
+  /// expected obligations refuted, no failed requirement (--junit), no failed target run.
+  bool report_pass = false;
 };
 
 /// Builds the bundle in a staging directory and renames it into place; progress lines on
