@@ -17,10 +17,10 @@ namespace {
 // verdict in colour, figures scaled down to the page and opened at full size when clicked.
 const char* const kCss = R"(body { font-family: "DejaVu Sans", "Liberation Sans", Arial, sans-serif; max-width: 1250px;
   margin: 0 auto; padding: 1em 2em; line-height: 1.45; color: #1a1a1a; }
-h1 { border-bottom: 2px solid #333; }
+h1 { border-bottom: 2px solid #333333; }
 h2 { border-bottom: 1px solid #bbb; margin-top: 2em; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
-th, td { border: 1px solid #999; padding: 0.25em 0.6em; vertical-align: top; }
+th, td { border: 1px solid #999999; padding: 0.25em 0.6em; vertical-align: top; }
 th { background: #e4e8ee; text-align: left; }
 tr:nth-child(even) td { background: #f6f7f9; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
@@ -33,7 +33,7 @@ p.toc-title { font-weight: bold; margin: 0.3em 1em; }
 div.figures { display: flex; flex-wrap: wrap; gap: 1em; }
 figure { margin: 0; max-width: 100%; }
 figure img { max-width: 100%; width: 600px; height: auto; border: 1px solid #ccc; }
-figcaption { font-size: 0.85em; color: #444; }
+figcaption { font-size: 0.85em; color: #444444; }
 )";
 
 bool is_number_cell(const std::string& c) {
