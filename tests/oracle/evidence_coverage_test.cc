@@ -40,7 +40,7 @@ TEST(EvidenceCoverage, TableRowsAreTheHandmadeFigures) {
   EXPECT_NE(md.find("| production/include/imsmc/production/a.hpp | 100% | 75.25% | n/a |"), std::string::npos) << md;
   EXPECT_NE(md.find("| production/src/b.cc | 0% | 12.5% | 50% |"), std::string::npos) << md;
   const std::string html = s.html();
-  EXPECT_NE(html.find("<td>production/src/b.cc</td><td>0%</td><td>12.5%</td><td>50%</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>production/src/b.cc</td><td class=\"num\">0%</td><td class=\"num\">12.5%</td><td class=\"num\">50%</td>"), std::string::npos) << html;
   EXPECT_TRUE(CoverageSection::load("").empty());
   EXPECT_EQ(CoverageSection::load("").markdown(), "");
   fs::remove_all(dir);

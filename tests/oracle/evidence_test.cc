@@ -57,10 +57,13 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   const std::string report = test::read_text(dir + "/a/report.md");
   EXPECT_NE(report.find("pr_continuous.gain_hypothesis"), std::string::npos);
   EXPECT_EQ(report.find("| NO |"), std::string::npos) << "a certificate did not re-check";
-  // Every figure the report links exists in the bundle.
+  // Every figure the report links exists in the bundle, and every section link has its anchor
+  // in report.html.
+  const std::string html = test::read_text(dir + "/a/report.html");
   for (std::size_t at = report.find("]("); at != std::string::npos; at = report.find("](", at + 2)) {
     const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
-    EXPECT_TRUE(fs::exists(dir + "/a/" + link)) << link;
+    if (link.rfind('#', 0) == 0) EXPECT_NE(html.find("id=\"" + link.substr(1) + "\""), std::string::npos) << link;
+    else EXPECT_TRUE(fs::exists(dir + "/a/" + link)) << link;
   }
   EXPECT_NE(report.find("K_ok = false"), std::string::npos) << "paper 1's K = 45 with Q = 100 I is flagged";
   EXPECT_NE(report.find("Traceability"), std::string::npos);
