@@ -132,17 +132,23 @@ TEST_F(EvidenceReport, BoundaryShareIsTheCampaignsAndComesFromTheEdgeDrawnCases)
     else EXPECT_NEAR(ratio, 0.4, 0.15) << b;
   }
   EXPECT_EQ(checked, 2u);
-  // The tolerance rule of every output of the first core's worst sample is in its row.
-  const Json& first = diff["results"][0];
-  for (const auto& [name, check] : first["worst_input"]["outputs"].items()) {
-    const std::string rule = md_cell("|production - reference| <= " + check["tolerance_basis"].get<std::string>());
-    bool found = false;
+  // The tolerance rule of every output of each core's worst sample is in its campaign row.
+  for (const Json& r : diff["results"]) {
+    std::string row;
     std::istringstream lines(md_);
     for (std::string line; std::getline(lines, line);) {
-      found = found || (line.rfind("| " + first["core"].get<std::string>() + " | ", 0) == 0 && contains(line, name) &&
-                        contains(line, " | " + rule + " |"));
+      if (line.rfind("| " + r["core"].get<std::string>() + " | " + r["scalar"].get<std::string>() + " | ", 0) == 0) {
+        row = line;
+        break;
+      }
     }
-    EXPECT_TRUE(found) << name << ": " << rule;
+    ASSERT_FALSE(row.empty()) << r["core"];
+    const Json& worst = r["worst_input"];
+    if (!worst.is_object() || !worst.contains("outputs")) continue;  // a trajectory's detail nests them
+    for (const auto& [name, check] : worst["outputs"].items()) {
+      EXPECT_TRUE(contains(row, name)) << name;
+      EXPECT_TRUE(contains(row, md_cell(check["tolerance_basis"].get<std::string>()))) << name << " in " << row;
+    }
   }
 }
 

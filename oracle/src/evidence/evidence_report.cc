@@ -95,8 +95,8 @@ ReportInputs inputs_of(const ReportContent& c) {
   in.values["compiler"] = version_info()["compiler"].get<std::string>();
   in.blocks = {{"verdict", c.verdict.block()},     {"designs", c.designs.block()},
                {"certificates", c.certificates.block()}, {"obligations", c.obligations.block()},
-               {"campaign", c.campaign.block()},   {"tolerances", c.tolerances.block()},
-               {"boundary", c.boundary.block()},   {"scenarios", c.scenarios.block()},
+               {"campaign", c.campaign.block()},   {"boundary", c.boundary.block()},
+               {"scenarios", c.scenarios.block()},
                {"figures", figures_block(c)},      {"requirements", c.requirements},
                {"coverage", c.coverage},           {"pil", c.pil}};
   return in;

@@ -38,7 +38,7 @@ struct Table {
 struct ReportContent {
   std::uint64_t seed = 0, cases = 0;
   std::filesystem::path root;  ///< the bundle being written: its JSON files fill the prose
-  Table verdict, designs, certificates, obligations, campaign, tolerances, boundary, scenarios;
+  Table verdict, designs, certificates, obligations, campaign, boundary, scenarios;
   std::vector<std::pair<std::string, std::vector<std::string>>> figures;  ///< scenario -> figure paths
   Block requirements;  ///< the requirement results (traceability.hpp)
   Block coverage;      ///< structural coverage (coverage_section.hpp), or empty

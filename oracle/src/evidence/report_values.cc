@@ -71,7 +71,8 @@ std::string ratio(std::uint64_t part, std::uint64_t whole) {
   return s.str();
 }
 
-// The tolerance bases of every output and the decisions a sample's detail names, in order.
+// The tolerance basis of every output and the decisions ("" as their rule) a sample's detail
+// names, in order.
 void collect_rules(const Json& j, std::vector<std::pair<std::string, std::string>>& rules) {
   const auto add = [&](const std::string& name, const std::string& rule) {
     if (std::find(rules.begin(), rules.end(), std::make_pair(name, rule)) == rules.end()) rules.emplace_back(name, rule);
@@ -80,13 +81,12 @@ void collect_rules(const Json& j, std::vector<std::pair<std::string, std::string
     if (j.contains("outputs") && j["outputs"].is_object()) {
       for (const auto& [name, check] : j["outputs"].items()) {
         if (check.is_object() && check.contains("tolerance_basis") && check["tolerance_basis"].is_string()) {
-          add(name, "|production - reference| <= " + check["tolerance_basis"].get<std::string>());
+          add(name, check["tolerance_basis"].get<std::string>());
         }
       }
     }
     if (j.contains("decision") && j["decision"].is_string() && j.contains("sensitivity")) {
-      add("decision " + j["decision"].get<std::string>(),
-          "boundary sample when |margin| <= its rounding sensitivity (either branch accepted)");
+      add(j["decision"].get<std::string>(), "");  // a decision: no tolerance, a boundary rule
     }
     for (const auto& [key, member] : j.items()) {
       if (key != "outputs") collect_rules(member, rules);
@@ -106,10 +106,8 @@ long long boundary_aimed(const std::string& core, std::uint64_t cases) {
   return -1;
 }
 
-// The rules of one core, merged over its scalars: each rule with the outputs it applies to.
+// The rules of a sample's detail, each with the outputs it applies to ("" for the decisions).
 struct CoreRules {
-  std::string core;
-  std::vector<std::string> scalars;
   std::vector<std::pair<std::string, std::vector<std::string>>> rules;  ///< rule -> outputs
 };
 
@@ -196,27 +194,32 @@ void add_certificate(const std::string& configuration, const std::string& scalar
 
 void add_campaign(const CampaignSummary& campaign, ReportContent& report) {
   report.campaign = Table{{"core", "scalar", "cases", "samples per case", "match", "boundary", "boundary share",
-                           "mismatch", "max error [ulps]", "max error / tolerance"},
+                           "mismatch", "max error [ulps]", "max error / tolerance",
+                           "tolerance rule |production - reference| <= ... (worst sample); boundary decisions"},
                           {}, "campaign", 2};
-  report.tolerances = Table{{"core", "scalars", "outputs or decision", "rule (of the branch the worst sample took)"},
-                            {}, "", 0};
   report.boundary = Table{{"core", "scalar", "cases", "boundary", "boundary share", "cases aimed at a boundary",
                            "boundary / aimed"},
                           {}, "boundary", 2};
-  std::vector<CoreRules> rules;
   for (const CoreSummary& r : campaign.results) {
     const std::string key = r.core + "." + r.scalar;
     const std::uint64_t cases = r.match + r.boundary + r.mismatch;
+    std::vector<std::pair<std::string, std::string>> found;
+    collect_rules(r.worst_input, found);
+    CoreRules merged;
+    merge_rules(merged, found);
+    std::vector<std::string> rules, decisions;
+    for (const auto& [rule, outputs] : merged.rules) {
+      if (rule.empty()) decisions.push_back(fmt_list(outputs, "-"));
+      else rules.push_back(fmt_list(outputs, "-") + ": " + rule);
+    }
+    std::string rule_cell;
+    for (const std::string& rule : rules) rule_cell += (rule_cell.empty() ? "" : "; ") + rule;
+    if (!decisions.empty()) rule_cell += (rule_cell.empty() ? "" : "; ") + std::string("boundary decisions: ") + fmt_list(decisions, "-");
+    if (rule_cell.empty()) rule_cell = "-";
     report.campaign.rows.push_back({r.core, r.scalar, std::to_string(cases), std::to_string(r.samples_per_case),
                                     std::to_string(r.match), std::to_string(r.boundary), share(r.boundary, cases),
                                     std::to_string(r.mismatch), fmt_double(r.max_error_ulps),
-                                    fmt_double(r.max_error_ratio)});
-    std::vector<std::pair<std::string, std::string>> found;
-    collect_rules(r.worst_input, found);
-    auto core_rules = std::find_if(rules.begin(), rules.end(), [&](const CoreRules& c) { return c.core == r.core; });
-    if (core_rules == rules.end()) core_rules = rules.insert(rules.end(), CoreRules{r.core, {}, {}});
-    core_rules->scalars.push_back(r.scalar);
-    merge_rules(*core_rules, found);
+                                    fmt_double(r.max_error_ratio), rule_cell});
     const long long aimed = boundary_aimed(r.core, cases);
     const std::string aimed_text = aimed < 0 ? "-" : std::to_string(aimed);
     const std::string aimed_ratio = aimed < 0 ? "-" : ratio(r.boundary, static_cast<std::uint64_t>(aimed));
@@ -228,11 +231,6 @@ void add_campaign(const CampaignSummary& campaign, ReportContent& report) {
     if (r.boundary > 0 || aimed >= 0) {
       report.boundary.rows.push_back({r.core, r.scalar, std::to_string(cases), std::to_string(r.boundary),
                                       share(r.boundary, cases), aimed_text, aimed_ratio});
-    }
-  }
-  for (const CoreRules& c : rules) {
-    for (const auto& [rule, outputs] : c.rules) {
-      report.tolerances.rows.push_back({c.core, fmt_list(c.scalars, "-"), fmt_list(outputs, "-"), rule});
     }
   }
 }

@@ -25,8 +25,9 @@ struct CertificateTally {
 void add_certificate(const std::string& configuration, const std::string& scalar, const Json& certificate,
                      bool rechecked, ReportContent& report, CertificateTally& tally);
 
-/// The campaign, tolerance-rule and boundary tables, and the values boundary.CORE.SCALAR,
-/// samples.*, share.*, edge_cases.* and edge_ratio.* of every core.
+/// The campaign table (with each core's tolerance rules and boundary decisions, as its worst
+/// sample states them) and the boundary table, and the values boundary.CORE.SCALAR, samples.*,
+/// share.*, aimed.* and aimed_ratio.* of every core.
 void add_campaign(const CampaignSummary& campaign, ReportContent& report);
 
 /// The values the findings read from the scenarios' traces in the bundle (p1d_active_k, ...).
