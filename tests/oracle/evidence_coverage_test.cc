@@ -40,7 +40,7 @@ TEST(EvidenceCoverage, TableRowsAreTheHandmadeFigures) {
   EXPECT_NE(md.find("| production/include/imsmc/production/a.hpp | 100% | 75.25% | n/a |"), std::string::npos) << md;
   EXPECT_NE(md.find("| production/src/b.cc | 0% | 12.5% | 50% |"), std::string::npos) << md;
   const std::string html = s.html();
-  EXPECT_NE(html.find("<td>production/src/b.cc</td><td>0%</td><td>12.5%</td><td>50%</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>production/src/b.cc</td><td class=\"num\">0%</td><td class=\"num\">12.5%</td><td class=\"num\">50%</td>"), std::string::npos) << html;
   EXPECT_TRUE(CoverageSection::load("").empty());
   EXPECT_EQ(CoverageSection::load("").markdown(), "");
   fs::remove_all(dir);
@@ -123,7 +123,7 @@ TEST(EvidenceCoverage, BundleCarriesTheFileAndTheTable) {
   EXPECT_TRUE(listed) << "coverage.json is not in the manifest";
   const std::string md = test::read_text(bundle + "/report.md");
   EXPECT_NE(md.find("| production (all measured files) | 97.5% | 88% | 100% |"), std::string::npos);
-  EXPECT_NE(test::read_text(bundle + "/report.html").find("<td>75.25%</td>"), std::string::npos);
+  EXPECT_NE(test::read_text(bundle + "/report.html").find("<td class=\"num\">75.25%</td>"), std::string::npos);
   EXPECT_EQ(test::run_imsmc({"evidence", "--verify", bundle}).exit_code, 0);
   fs::remove_all(cov);
 }
