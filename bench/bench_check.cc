@@ -37,7 +37,7 @@ std::string discrete_trace_file(std::int64_t rows) {
                     ("imsmc_bench_check_" + std::to_string(::getpid()) + "_" + std::to_string(rows) + ".csv");
   if (written.count(rows) != 0) return path.string();
   imsmc::reference::ScopedDigits digits(50);
-  const auto records = oracle::deployment_records(oracle::parse_json_exact(oracle::kPaper1DiscreteSpec), "");
+  const auto records = oracle::deploy(oracle::parse_json_exact(oracle::kPaper1DiscreteSpec), "").records;
   imsmc::production::PrSectorDiscrete<double, 2> law(oracle::discrete_sector_gains<double, 2>(records[0]));
   // Phi, Gamma of the design model (6) with a_f = 0.1, b = 182.655, T = 0.01 (closed form).
   const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);

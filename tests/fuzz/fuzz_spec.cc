@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       kTarget,
       [&] {
         imsmc::fuzz::require_dumpable(kTarget, imsmc::oracle::design_record(spec, ""), "the design record");
-        const auto records = imsmc::oracle::deployment_records(spec, "");
+        const auto records = imsmc::oracle::deploy(spec, "").records;
         imsmc::fuzz::require_dumpable(kTarget, imsmc::oracle::gains_json(records, "double", "0"),
                                       "the gains JSON");
       },

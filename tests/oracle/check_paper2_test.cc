@@ -45,7 +45,7 @@ struct Traces {
 template <typename F>
 Traces closed_loop(bool observer_mode, int steps, int corrupt_k = -1) {
   reference::ScopedDigits d(50);
-  const auto rec = deployment_records(parse_json_exact(kPaper2BlockControlSpec), "");
+  const auto rec = deploy(parse_json_exact(kPaper2BlockControlSpec), "").records;
   auto bg = block_control_gains<F>(rec[0]);
   bg.mode = observer_mode ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
   production::BlockControl<F> law(bg);

@@ -34,7 +34,7 @@ struct Files {
 template <typename F>
 std::string discrete_trace(int steps, int corrupt_k = -1) {
   reference::ScopedDigits d(50);
-  const auto records = deployment_records(parse_json_exact(kPaper1DiscreteSpec), "");
+  const auto records = deploy(parse_json_exact(kPaper1DiscreteSpec), "").records;
   production::PrSectorDiscrete<F, 2> law(discrete_sector_gains<F, 2>(records[0]));
   const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);
   const double phi01 = (1 - e) / a, phi11 = e;

@@ -18,7 +18,7 @@ namespace imsmc::test {
 /// The cells after k of each row ("," x1 "," x2 "," u, hex floats), one entry per sample.
 inline std::vector<std::string> discrete_law_cycle() {
   reference::ScopedDigits digits(50);
-  const auto records = oracle::deployment_records(oracle::parse_json_exact(oracle::kPaper1DiscreteSpec), "");
+  const auto records = oracle::deploy(oracle::parse_json_exact(oracle::kPaper1DiscreteSpec), "").records;
   production::PrSectorDiscrete<double, 2> law(oracle::discrete_sector_gains<double, 2>(records[0]));
   const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);
   const double phi01 = (1 - e) / a, phi11 = e, g0 = b * (T - (1 - e) / a) / a, g1 = b * (1 - e) / a;

@@ -35,7 +35,7 @@ RC_GTEST_PROP(ProveGainsProperty, OneMovedEntryIsTheOnlyOneNotProved, ()) {
   const int k = *rc::gen::inRange(0, 7);
   reference::ScopedDigits digits(kDefaultDigits);
   const Json spec = parse_json_exact(spec_text);
-  const auto records = deployment_records(spec, "");
+  const auto records = deploy(spec, "").records;
   Json gains = gains_json(records, scalar, "");
   const std::size_t r = *rc::gen::inRange<std::size_t>(0, records.size());
   const GainField& f = records[r].fields[*rc::gen::inRange<std::size_t>(0, records[r].fields.size())];

@@ -131,7 +131,7 @@ TEST_F(ProveGains, EveryCoefficientOfTheDeploymentHasItsObligation) {
     reference::ScopedDigits digits(kDefaultDigits);
     const Json j = parse_json_exact(spec);
     std::vector<std::string> names;
-    for (const GainsRecord& r : deployment_records(j, ""))
+    for (const GainsRecord& r : deploy(j, "").records)
       for (const GainField& f : r.fields) names.push_back(r.core + "." + f.name);
     EXPECT_EQ(names, proofs::deployed_coefficient_names(j["law"])) << j["law"];
   }
@@ -143,7 +143,7 @@ TEST_F(ProveGains, EveryCoefficientOfTheDeploymentHasItsObligation) {
 TEST(ProveGainsExact, BlockControlEnclosuresContainTheReferenceValues) {
   reference::ScopedDigits digits(60);
   const Json spec = parse_json_exact(kPaper2BlockControlSpec);
-  const auto records = deployment_records(spec, "");
+  const auto records = deploy(spec, "").records;
   const proofs::BlockControlSpecValues s{Rational(14),       Rational(2, 5),  Rational(377, 1000), Rational(101, 10),
                                          Rational(516, 1250), Rational(2),    Rational(1, 100),    Rational(1, 1000),
                                          Rational(9, 10),    Rational(9, 10), Rational(330),       Rational(19, 10),
@@ -367,7 +367,7 @@ TEST_F(ProveGains, TamperedCertificatesAreRejected) {
 TEST(ProveGainsLibrary, TheOwnDeploymentProvesInProcess) {
   reference::ScopedDigits digits(kDefaultDigits);
   const Json spec = parse_json_exact(kPaper2BlockControlSpec);
-  const Json gains = gains_json(deployment_records(spec, ""), "double", "0");
+  const Json gains = gains_json(deploy(spec, "").records, "double", "0");
   const Json cert = prove_gains_certificate(spec, "spec-hash", gains, "gains-hash", "double");
   EXPECT_TRUE(cert["all_proved"].get<bool>());
   EXPECT_EQ(cert["obligations"].size(), proofs::obligation_ids("block_control").size() +

@@ -2,7 +2,7 @@
 // as the model: sequences of sampled states x are fed to
 //   (a) production::PrSectorContinuous (sampled continuous law (39) with its sigma state, [P1 (38)])
 //   (b) production::PrSectorDiscrete with the inner-sector hysteresis ([P1 (47)], alpha = 0.28)
-// at float and double, each running on its deployment gains (oracle::deployment_records of the
+// at float and double, each running on its deployment gains (oracle::deploy of the
 // paper-1 spec at 50 digits, rounded once to F: what `imsmc design --emit-gains` writes). At every
 // step the reference (reference::pr_sector_*_step at Mp50, with the reference's own design of the
 // same spec) is evaluated at the production's exact input (x converted exactly) and with the
@@ -128,7 +128,7 @@ struct Config {
     ref::ScopedDigits digits(50);
     if constexpr (L == Law::kContinuous) {
       const char* spec = oracle::kPaper1ContinuousCertifiedSpec;
-      gains = oracle::continuous_sector_gains<F, kN>(oracle::deployment_records(oracle::parse_json_exact(spec), "")[0]);
+      gains = oracle::continuous_sector_gains<F, kN>(oracle::deploy(oracle::parse_json_exact(spec), "").records[0]);
       cdesign = ref::design_continuous_sector(oracle::read_continuous_sector_spec<Mp>(oracle::parse_json_exact(spec)));
       const auto e = design_vector("pr_sector_continuous", "0.1");
       expect_design_value(cdesign.S(0), e["S"][0], "S[0]");
@@ -143,7 +143,7 @@ struct Config {
         for (std::size_t k = 0; k < kN; ++k) Delta[j][k] = cdesign.Delta(j, k);
       }
     } else {
-      const auto records = oracle::deployment_records(oracle::parse_json_exact(kDiscreteHysteresisSpec), "");
+      const auto records = oracle::deploy(oracle::parse_json_exact(kDiscreteHysteresisSpec), "").records;
       gains = oracle::discrete_sector_gains<F, kN>(records[0]);
       EXPECT_TRUE(gains.hysteresis);
       ddesign = ref::design_discrete_sector(oracle::read_discrete_sector_spec<Mp>(oracle::parse_json_exact(kDiscreteHysteresisSpec)));

@@ -28,7 +28,8 @@ int run_design(const DesignOptions& options) {
   if (!options.emit_gains.empty() || !options.emit_header.empty()) {
     // The hash is of the spec file's bytes: what a reviewer can recompute with sha256sum.
     const std::string spec_sha256 = sha256_file(options.spec_path);
-    const auto records = deployment_records(spec, "");
+    const Deployment deployment = deploy(spec, spec_sha256);
+    const std::vector<GainsRecord>& records = deployment.records;
     // Both texts are formed before either file is written, so a failure leaves neither.
     const std::string gains = gains_json(records, options.scalar, spec_sha256).dump(2) + "\n";
     const std::string header = options.lang == "c"

@@ -1,4 +1,5 @@
-// Deployment gains: reference coefficients (MpDyn) -> exact rationals -> one rounding to F.
+// Deployment records out and back: the gains JSON and C++ header emitters, gains files read
+// back, and the rounded production Gains of a record (deploy.cc forms the records).
 #include "imsmc/oracle/deploy/deployment.hpp"
 
 #include <algorithm>
@@ -17,79 +18,34 @@
 namespace imsmc::oracle {
 namespace {
 
-using reference::MpDyn;
 using reference::Rational;
-
-GainField scalar_field(const std::string& name, const MpDyn& v) {
-  return GainField{name, {}, {reference::to_rational(v, name)}};
-}
-
-template <typename Derived>
-GainField vector_field(const std::string& name, const Eigen::MatrixBase<Derived>& v) {
-  GainField f{name, {static_cast<std::size_t>(v.size())}, {}};
-  for (Eigen::Index i = 0; i < v.size(); ++i) f.exact.push_back(reference::to_rational(MpDyn(v(i)), name));
-  return f;
-}
-
-GainField matrix_field(const std::string& name, const reference::Mat<MpDyn>& M) {
-  GainField f{name, {static_cast<std::size_t>(M.rows()), static_cast<std::size_t>(M.cols())}, {}};
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j) f.exact.push_back(reference::to_rational(M(i, j), name));
-  return f;
-}
 
 template <typename F>
 F rounded(const GainField& f, std::size_t k = 0) {
   return reference::from_rational<F>(f.exact.at(k), f.name);
 }
 
-std::vector<GainsRecord> block_control_records(const reference::BlockControlSpec<MpDyn>& s) {
-  const auto c = reference::paper2_constants(s.motor, s.T_s);
-  const MpDyn T = s.T_s, one_minus_a = MpDyn(1) - c.a;
-  const MpDyn c_theta = c.mu / c.alpha * (T - one_minus_a / c.alpha);
-  const MpDyn c_load_theta = T * T / (MpDyn(2) * s.motor.J);
-  const MpDyn m_i = one_minus_a * s.motor.M;
-  const MpDyn phi_ii = MpDyn(1) - T * c.gamma, phi_ipsi = T * c.alpha * c.beta,
-              phi_wpsi = T * s.motor.np * c.beta;
-  GainsRecord block{"block_control", "BlockControlGains", 0, {}, false,
-                    s.mode == reference::BlockControlMode::kObserver ? "kObserver" : "kFullState"};
-  block.fields = {scalar_field("T_s", T),
-                  scalar_field("a", c.a),
-                  scalar_field("a2", c.a * c.a),
-                  scalar_field("c1", c.c1),
-                  scalar_field("inv_c1", MpDyn(1) / c.c1),
-                  scalar_field("inv_c2", MpDyn(1) / c.c2),
-                  scalar_field("T_over_J", T / s.motor.J),
-                  scalar_field("c_theta", c_theta),
-                  scalar_field("c_load_theta", c_load_theta),
-                  scalar_field("np", s.motor.np),
-                  scalar_field("npT", s.motor.np * T),
-                  scalar_field("m_i", m_i),
-                  scalar_field("m2", m_i * m_i),
-                  scalar_field("phi_ii", phi_ii),
-                  scalar_field("phi_ipsi", phi_ipsi),
-                  scalar_field("phi_wpsi", phi_wpsi),
-                  scalar_field("sigma_over_T", c.sigma / T),
-                  scalar_field("k1", s.k1),
-                  scalar_field("k2", s.k2),
-                  scalar_field("u0", s.u0),
-                  scalar_field("u0_sq", s.u0 * s.u0),
-                  scalar_field("g", s.g),
-                  // A production constant (not a design quantity): exactly the double it is.
-                  GainField{"psi2_min", {}, {reference::to_rational(production::kDefaultPsi2Min)}}};
-  GainsRecord observer{"flux_load_observer", "FluxLoadObserverGains", 0, {}, false, ""};
-  observer.fields = {scalar_field("c1", c.c1),  scalar_field("T_over_J", T / s.motor.J),
-                     scalar_field("l1", s.l1),  scalar_field("l2", s.l2),
-                     scalar_field("a", c.a),    scalar_field("m_i", m_i),
-                     scalar_field("npT", s.motor.np * T)};
-  GainsRecord motor{"motor_discrete", "MotorDiscreteGains", 0, {}, false, ""};
-  motor.fields = {scalar_field("T_s", T),           scalar_field("c1", c.c1),
-                  scalar_field("T_over_J", T / s.motor.J), scalar_field("c_theta", c_theta),
-                  scalar_field("c_load_theta", c_load_theta), scalar_field("np", s.motor.np),
-                  scalar_field("a", c.a),           scalar_field("m_i", m_i),
-                  scalar_field("phi_ii", phi_ii),   scalar_field("phi_ipsi", phi_ipsi),
-                  scalar_field("phi_wpsi", phi_wpsi), scalar_field("T_over_sigma", T / c.sigma)};
-  return {block, observer, motor};
+// A Gains member set from a record field, each value rounded once to F (row-major for a matrix).
+template <typename F>
+void assign_rounded(F& member, const GainField& f) {
+  member = rounded<F>(f);
+}
+template <typename F, std::size_t N>
+void assign_rounded(production::Vector<F, N>& member, const GainField& f) {
+  for (std::size_t i = 0; i < N; ++i) member[i] = rounded<F>(f, i);
+}
+template <typename F, std::size_t N>
+void assign_rounded(production::Matrix<F, N>& member, const GainField& f) {
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t k = 0; k < N; ++k) member[i][k] = rounded<F>(f, i * N + k);
+}
+
+// Every coefficient of G from the record's field of the same name (the Gains' own field list).
+template <typename G>
+G gains_from(const GainsRecord& r) {
+  G g{};
+  production::for_each_field(g, [&](const char* name, auto& member) { assign_rounded(member, r.field(name)); });
+  return g;
 }
 
 std::string hex_of(const Rational& v, const std::string& scalar) {
@@ -109,30 +65,6 @@ const GainField& GainsRecord::field(const std::string& name) const {
     if (f.name == name) return f;
   }
   throw InputError("missing_field", core + "." + name, "gains record lacks this coefficient");
-}
-
-std::vector<GainsRecord> deployment_records(const Json& spec, const std::string& path) {
-  const auto any = read_spec<MpDyn>(spec, path);
-  if (const auto* c = std::get_if<reference::ContinuousSectorSpec<MpDyn>>(&any)) {
-    const auto d = reference::design_continuous_sector(*c);
-    const reference::RowVec<MpDyn> G = (d.S * c->A + c->K * d.S) / d.SB;
-    GainsRecord r{"pr_sector_continuous", "PrSectorContinuousGains", static_cast<std::size_t>(c->A.rows()),
-                  {vector_field("S", d.S), vector_field("G", G), scalar_field("SB", d.SB),
-                   matrix_field("Delta", d.Delta), scalar_field("alpha", c->alpha)},
-                  false, ""};
-    return {r};
-  }
-  if (const auto* s = std::get_if<reference::DiscreteSectorSpec<MpDyn>>(&any)) {
-    const auto d = reference::design_discrete_sector(*s);
-    const reference::RowVec<MpDyn> F = (d.S * d.Phi) / d.SGamma;
-    GainsRecord r{"pr_sector_discrete", "PrSectorDiscreteGains", static_cast<std::size_t>(s->A.rows()),
-                  {vector_field("S_d", d.S), vector_field("F", F), scalar_field("S_d_Gamma", d.SGamma),
-                   scalar_field("kd_over_abs_sg", s->Kd / abs(d.SGamma)), matrix_field("Delta_d", d.Delta),
-                   scalar_field("alpha", s->alpha ? *s->alpha : MpDyn(0))},
-                  s->alpha.has_value(), ""};
-    return {r};
-  }
-  return block_control_records(std::get<reference::BlockControlSpec<MpDyn>>(any));
 }
 
 Json gains_json(const std::vector<GainsRecord>& records, const std::string& scalar,
@@ -318,15 +250,7 @@ production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord&
   if (r.core != "pr_sector_discrete" || r.n != N) {
     throw InputError("wrong_type", r.core, "not a pr_sector_discrete record of dimension " + std::to_string(N));
   }
-  production::PrSectorDiscreteGains<F, N> g{};
-  for (std::size_t i = 0; i < N; ++i) {
-    g.S_d[i] = rounded<F>(r.field("S_d"), i);
-    g.F[i] = rounded<F>(r.field("F"), i);
-    for (std::size_t k = 0; k < N; ++k) g.Delta_d[i][k] = rounded<F>(r.field("Delta_d"), i * N + k);
-  }
-  g.S_d_Gamma = rounded<F>(r.field("S_d_Gamma"));
-  g.kd_over_abs_sg = rounded<F>(r.field("kd_over_abs_sg"));
-  g.alpha = rounded<F>(r.field("alpha"));
+  auto g = gains_from<production::PrSectorDiscreteGains<F, N>>(r);
   g.hysteresis = r.hysteresis;
   return g;
 }
@@ -336,75 +260,24 @@ production::PrSectorContinuousGains<F, N> continuous_sector_gains(const GainsRec
   if (r.core != "pr_sector_continuous" || r.n != N) {
     throw InputError("wrong_type", r.core, "not a pr_sector_continuous record of dimension " + std::to_string(N));
   }
-  production::PrSectorContinuousGains<F, N> g{};
-  for (std::size_t i = 0; i < N; ++i) {
-    g.S[i] = rounded<F>(r.field("S"), i);
-    g.G[i] = rounded<F>(r.field("G"), i);
-    for (std::size_t k = 0; k < N; ++k) g.Delta[i][k] = rounded<F>(r.field("Delta"), i * N + k);
-  }
-  g.SB = rounded<F>(r.field("SB"));
-  g.alpha = rounded<F>(r.field("alpha"));
-  return g;
-}
-
-// The scalar members of a Gains type, by the record field that feeds each: one table per type,
-// applied by assign_scalars (every listed field must be in the record; @throws InputError
-// naming a missing one).
-template <typename G>
-struct ScalarMember {
-  const char* name;
-  typename std::remove_reference_t<decltype(std::declval<G&>().T_over_J)> G::*member;
-};
-
-template <typename F, typename G, std::size_t K>
-void assign_scalars(G& g, const GainsRecord& r, const std::array<ScalarMember<G>, K>& members) {
-  for (const auto& m : members) g.*(m.member) = rounded<F>(r.field(m.name));
+  return gains_from<production::PrSectorContinuousGains<F, N>>(r);
 }
 
 template <typename F>
 production::BlockControlGains<F> block_control_gains(const GainsRecord& r) {
-  using G = production::BlockControlGains<F>;
-  static constexpr std::array<ScalarMember<G>, 23> kMembers{{
-      {"T_s", &G::T_s},          {"a", &G::a},               {"a2", &G::a2},
-      {"c1", &G::c1},            {"inv_c1", &G::inv_c1},     {"inv_c2", &G::inv_c2},
-      {"T_over_J", &G::T_over_J}, {"c_theta", &G::c_theta},  {"c_load_theta", &G::c_load_theta},
-      {"np", &G::np},            {"npT", &G::npT},           {"m_i", &G::m_i},
-      {"m2", &G::m2},            {"phi_ii", &G::phi_ii},     {"phi_ipsi", &G::phi_ipsi},
-      {"phi_wpsi", &G::phi_wpsi}, {"sigma_over_T", &G::sigma_over_T}, {"k1", &G::k1},
-      {"k2", &G::k2},            {"u0", &G::u0},             {"u0_sq", &G::u0_sq},
-      {"g", &G::g},              {"psi2_min", &G::psi2_min}}};
-  G g{};
-  assign_scalars<F>(g, r, kMembers);
+  auto g = gains_from<production::BlockControlGains<F>>(r);
   g.mode = r.mode == "kObserver" ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
   return g;
 }
 
 template <typename F>
 production::FluxLoadObserverGains<F> flux_load_observer_gains(const GainsRecord& r) {
-  using G = production::FluxLoadObserverGains<F>;
-  static constexpr std::array<ScalarMember<G>, 7> kMembers{{{"c1", &G::c1},
-                                                            {"T_over_J", &G::T_over_J},
-                                                            {"l1", &G::l1},
-                                                            {"l2", &G::l2},
-                                                            {"a", &G::a},
-                                                            {"m_i", &G::m_i},
-                                                            {"npT", &G::npT}}};
-  G g{};
-  assign_scalars<F>(g, r, kMembers);
-  return g;
+  return gains_from<production::FluxLoadObserverGains<F>>(r);
 }
 
 template <typename F>
 production::MotorDiscreteGains<F> motor_discrete_gains(const GainsRecord& r) {
-  using G = production::MotorDiscreteGains<F>;
-  static constexpr std::array<ScalarMember<G>, 12> kMembers{{
-      {"T_s", &G::T_s},          {"c1", &G::c1},         {"T_over_J", &G::T_over_J},
-      {"c_theta", &G::c_theta},  {"c_load_theta", &G::c_load_theta}, {"np", &G::np},
-      {"a", &G::a},              {"m_i", &G::m_i},       {"phi_ii", &G::phi_ii},
-      {"phi_ipsi", &G::phi_ipsi}, {"phi_wpsi", &G::phi_wpsi}, {"T_over_sigma", &G::T_over_sigma}}};
-  G g{};
-  assign_scalars<F>(g, r, kMembers);
-  return g;
+  return gains_from<production::MotorDiscreteGains<F>>(r);
 }
 
 #define IMSMC_DEPLOYMENT_INSTANTIATE(F)                                                        \

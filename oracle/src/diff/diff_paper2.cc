@@ -37,15 +37,13 @@ using budget::Paper2Coefficients;
 
 constexpr const char* kBudgetBasis = "paper2_budget running error of the production sequence + 2^-50 E + 2^-100(1+|y|)";
 
-std::vector<GainsRecord> paper2_records() {
-  reference::ScopedDigits digits(50);
-  return deployment_records(parse_json_exact(kPaper2BlockControlSpec), "");
-}
+const Deployment& paper2_deployment() { return paper_deployment(kPaper2BlockControlSpec); }
 
 Ref exact_of(const GainsRecord& r, const char* name) { return reference::from_rational<Ref>(r.field(name).exact.at(0)); }
 
-Paper2Coefficients coefficients_of(const std::vector<GainsRecord>& rec) {
-  const GainsRecord &b = rec.at(0), &o = rec.at(1), &m = rec.at(2);
+Paper2Coefficients coefficients_of(const Deployment& d) {
+  const GainsRecord &b = d.record(Core::kBlockControl), &o = d.record(Core::kFluxLoadObserver),
+                    &m = d.record(Core::kMotorDiscrete);
   Paper2Coefficients k;
   k.T_s = exact_of(b, "T_s"), k.a = exact_of(b, "a"), k.a2 = exact_of(b, "a2"), k.c1 = exact_of(b, "c1");
   k.inv_c1 = exact_of(b, "inv_c1"), k.inv_c2 = exact_of(b, "inv_c2"), k.T_over_J = exact_of(b, "T_over_J");
@@ -102,9 +100,9 @@ template <typename F>
 class BlockControlBinding final : public CoreBinding {
  public:
   BlockControlBinding(int perturb, Paper2Perturbation which) {
-    const auto records = paper2_records();
-    coef_ = coefficients_of(records);
-    gains_ = block_control_gains<F>(records[0]);
+    const Deployment& deployment = paper2_deployment();
+    coef_ = coefficients_of(deployment);
+    gains_ = required(deployment.gains<F>().block_control, Core::kBlockControl);
     if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
     if (which == Paper2Perturbation::kInvC1) gains_.inv_c1 = nudge_ulps(gains_.inv_c1, perturb);
     if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
@@ -237,9 +235,9 @@ template <typename F>
 class FluxLoadObserverBinding final : public CoreBinding {
  public:
   FluxLoadObserverBinding(int perturb, Paper2Perturbation which) {
-    const auto records = paper2_records();
-    coef_ = coefficients_of(records);
-    gains_ = flux_load_observer_gains<F>(records[1]);
+    const Deployment& deployment = paper2_deployment();
+    coef_ = coefficients_of(deployment);
+    gains_ = required(deployment.gains<F>().flux_load_observer, Core::kFluxLoadObserver);
     if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
     if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
     spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
@@ -307,9 +305,9 @@ template <typename F>
 class MotorDiscreteBinding final : public CoreBinding {
  public:
   MotorDiscreteBinding(int perturb, Paper2Perturbation which) {
-    const auto records = paper2_records();
-    coef_ = coefficients_of(records);
-    gains_ = motor_discrete_gains<F>(records[2]);
+    const Deployment& deployment = paper2_deployment();
+    coef_ = coefficients_of(deployment);
+    gains_ = required(deployment.gains<F>().motor_discrete, Core::kMotorDiscrete);
     if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
     if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
     spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
@@ -535,11 +533,11 @@ reference::BlockControlStep<Ref> reference_block_control_step(const reference::B
 
 budget::Paper2Coefficients paper2_coefficients(const Json& spec) {
   reference::ScopedDigits digits(50);
-  return coefficients_of(deployment_records(spec, ""));
+  return coefficients_of(deploy(spec, ""));
 }
 
 const budget::Paper2Coefficients& paper2_reference_coefficients() {
-  static const budget::Paper2Coefficients k = coefficients_of(paper2_records());
+  static const budget::Paper2Coefficients k = coefficients_of(paper2_deployment());
   return k;
 }
 

@@ -34,11 +34,6 @@ namespace {
 
 constexpr std::size_t kN = 2;
 
-std::vector<GainsRecord> records_at_50_digits(const char* spec_text) {
-  reference::ScopedDigits digits(50);
-  return deployment_records(parse_json_exact(spec_text), "");
-}
-
 // Angles theta in [0, pi) where |S v| = sqrt(v^T Delta v), v = (cos, sin): the sector's edges.
 std::vector<double> sector_edges(const double S[2], const double D[2][2], double alpha) {
   auto f = [&](double t) {
@@ -119,7 +114,7 @@ template <typename F>
 class DiscreteSectorBinding final : public CoreBinding {
  public:
   explicit DiscreteSectorBinding(int perturb = 0) {
-    gains_ = discrete_sector_gains<F, kN>(records_at_50_digits(kPaper1DiscreteSpec)[0]);
+    gains_ = required(paper_deployment(kPaper1DiscreteSpec).gains<F>().pr_sector_discrete, Core::kPrSectorDiscrete);
     for (std::size_t i = 0; i < kN; ++i) {
       gains_.S_d[i] = nudge_ulps(gains_.S_d[i], perturb);
       gains_.F[i] = nudge_ulps(gains_.F[i], perturb);
@@ -207,7 +202,8 @@ template <typename F>
 class ContinuousSectorBinding final : public CoreBinding {
  public:
   explicit ContinuousSectorBinding(int perturb = 0) {
-    gains_ = continuous_sector_gains<F, kN>(records_at_50_digits(kPaper1ContinuousCertifiedSpec)[0]);
+    gains_ = required(paper_deployment(kPaper1ContinuousCertifiedSpec).gains<F>().pr_sector_continuous,
+                      Core::kPrSectorContinuous);
     for (std::size_t i = 0; i < kN; ++i) {
       gains_.S[i] = nudge_ulps(gains_.S[i], perturb);
       gains_.G[i] = nudge_ulps(gains_.G[i], perturb);

@@ -86,7 +86,8 @@ Table write_designs(BundleFiles& b) {
     const Json record = design_record(spec, "");
     b.put(std::string("designs/") + c.name + ".json", record.dump(2) + "\n");
     const std::string spec_hash = sha256_hex(c.spec);
-    const auto records = deployment_records(spec, "");
+    const Deployment deployment = deploy(spec, spec_hash);
+    const std::vector<GainsRecord>& records = deployment.records;
     for (const char* scalar : {"float", "double"}) {
       b.put(std::string("gains/") + c.name + "." + scalar + ".json", gains_json(records, scalar, spec_hash).dump(2) + "\n");
       // One namespace per header (imsmc_generated::paper1_discrete_float, ...), so a firmware

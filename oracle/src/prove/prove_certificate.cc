@@ -22,7 +22,6 @@
 #include "imsmc/proofs/matrix_exp.hpp"
 #include "imsmc/proofs/obligations.hpp"
 #include "imsmc/reference/errors.hpp"
-#include "imsmc/reference/sector_design.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -51,11 +50,11 @@ Proof decide(const Input& in, std::vector<proofs::ObligationResult> (*prove)(con
 }
 
 template <typename F>
-Proof prove_spec(const Json& spec, Law law, const std::vector<GainsRecord>& records) {
+Proof prove_spec(const Json& spec, const Deployment& deployment, const DeployedGains<F>& deployed) {
   const Rational eps = proofs::margin_for_scalar(std::is_same_v<F, float> ? "float" : "double");
-  if (law == Law::kBlockControl) {
-    const auto control = block_control_gains<F>(records.at(0));
-    const auto observer = flux_load_observer_gains<F>(records.at(1));
+  if (deployment.law == Law::kBlockControl) {
+    const auto& control = required(deployed.block_control, Core::kBlockControl);
+    const auto& observer = required(deployed.flux_load_observer, Core::kFluxLoadObserver);
     const Json& motor = require(spec, "motor");
     const Rational Rr = spec_scalar(motor, "Rr"), Lr = spec_scalar(motor, "Lr"), T = spec_scalar(spec, "T");
     proofs::BlockControlCertificateInput in =
@@ -68,15 +67,15 @@ Proof prove_spec(const Json& spec, Law law, const std::vector<GainsRecord>& reco
   const Json& A = require(spec, "A");
   const Rational r = spec_scalar(spec, "r");
   const proofs::Matrix Q = spec_matrix(require(spec, "Q"));
-  if (law == Law::kPrSectorContinuous) {
-    const auto design = reference::design_continuous_sector(read_continuous_sector_spec<MpDyn>(spec));
-    const auto gains = continuous_sector_gains<F, 2>(records.at(0));
+  if (deployment.law == Law::kPrSectorContinuous) {
+    const auto& design = std::get<reference::ContinuousSectorDesign<MpDyn>>(deployment.design);
+    const auto& gains = required(deployed.pr_sector_continuous, Core::kPrSectorContinuous);
     return decide(proofs::continuous_sector_input(gains, spec_matrix(A), spec_matrix(require(spec, "B")), Q, r,
                                                   spec_scalar(spec, "K"), deployed_matrix<F>(design.P), eps),
                   &proofs::prove_continuous_sector);
   }
-  const auto design = reference::design_discrete_sector(read_discrete_sector_spec<MpDyn>(spec));
-  const auto gains = discrete_sector_gains<F, 2>(records.at(0));
+  const auto& design = std::get<reference::DiscreteSectorDesign<MpDyn>>(deployment.design);
+  const auto& gains = required(deployed.pr_sector_discrete, Core::kPrSectorDiscrete);
   proofs::DiscreteSectorCertificateInput in;
   in.Phi = deployed_matrix<F>(design.Phi);
   in.Gamma = deployed_matrix<F>(design.Gamma);
@@ -133,23 +132,29 @@ Rational spec_scalar(const Json& spec, const char* key) {
                        : Rational(v.get<std::int64_t>());
 }
 
-Law validated_law(const Json& spec) {
+Deployment validated_deployment(const Json& spec, const std::string& spec_sha256) {
   proofs::require_short_strings(spec, "", kMaxSpecLiteralChars);
-  const Law law = read_law(spec);
-  require_supported_dimension(spec, law);
-  (void)read_spec<MpDyn>(spec);  // full validation with named fields before any proof work
-  return law;
+  require_supported_dimension(spec, read_law(spec));
+  return deploy(spec, spec_sha256);  // the full validation with named fields, then the one design
 }
 
-Proof prove_records(const Json& spec, Law law, const std::vector<GainsRecord>& records, const std::string& scalar) {
-  return scalar == "float" ? prove_spec<float>(spec, law, records) : prove_spec<double>(spec, law, records);
+Proof prove_deployed(const Json& spec, const Deployment& deployment, const std::string& scalar) {
+  return scalar == "float" ? prove_spec<float>(spec, deployment, deployment.gains<float>())
+                           : prove_spec<double>(spec, deployment, deployment.gains<double>());
+}
+
+Proof prove_given(const Json& spec, const Deployment& deployment, const std::vector<GainsRecord>& given,
+                  const std::string& scalar) {
+  return scalar == "float" ? prove_spec<float>(spec, deployment, deployed_gains<float>(given))
+                           : prove_spec<double>(spec, deployment, deployed_gains<double>(given));
 }
 
 }  // namespace detail
 
 Json prove_certificate(const Json& spec, const std::string& spec_sha256, const std::string& scalar) {
-  const Law law = detail::validated_law(spec);
-  const detail::Proof proof = detail::prove_records(spec, law, deployment_records(spec, ""), scalar);
+  const Deployment deployment = detail::validated_deployment(spec, spec_sha256);
+  const Law law = deployment.law;
+  const detail::Proof proof = detail::prove_deployed(spec, deployment, scalar);
   Json certificate{{"spec_sha256", spec_sha256},
                    {"scalar", scalar},
                    {"law", law_name(law)},

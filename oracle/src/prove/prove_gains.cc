@@ -1,6 +1,6 @@
 // `imsmc prove SPEC --gains GAINS.json`: the certificate of the coefficients a user actually
-// deploys. The stability obligations are decided on the given values (prove_records with the
-// file's records in place of the tool's own rounding), and each coefficient gets the
+// deploys. The stability obligations are decided on the given values (prove_given: the file's
+// records in place of the tool's own rounding), and each coefficient gets the
 // consistency obligation deployed.<core>.<field> against the exact value the spec implies
 // (proofs/deployed_gains.hpp): closed forms with a rigorous exp enclosure for paper 2, the
 // reference's design at working precision for paper 1's Riccati-derived coefficients.
@@ -99,10 +99,11 @@ GainsFile read_gains_file(const std::string& path) {
 
 Json prove_gains_certificate(const Json& spec, const std::string& spec_sha256, const Json& gains,
                              const std::string& gains_sha256, const std::string& scalar) {
-  const Law law = detail::validated_law(spec);
-  const std::vector<GainsRecord> expected = deployment_records(spec, "");
+  const Deployment deployment = detail::validated_deployment(spec, spec_sha256);
+  const Law law = deployment.law;
+  const std::vector<GainsRecord>& expected = deployment.records;
   const std::vector<GainsRecord> given = detail::read_given_gains(gains, expected, scalar);
-  const detail::Proof proof = detail::prove_records(spec, law, given, scalar);
+  const detail::Proof proof = detail::prove_given(spec, deployment, given, scalar);
   const proofs::DeployedGainsInput deployed = deployed_input(spec, law, expected, given, gains_sha256, scalar);
   std::vector<proofs::ObligationResult> results = proof.results;
   for (auto& r : proofs::prove_deployed(deployed.coefficients, scalar)) results.push_back(std::move(r));

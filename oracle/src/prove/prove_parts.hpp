@@ -23,13 +23,15 @@ struct Proof {
 };
 
 /// Bounded strings, the law, the supported dimension and the full validation with named
-/// fields, before any proof work. @throws InputError naming the field.
-Law validated_law(const Json& spec);
+/// fields before any proof work, then the spec's one deployment (deploy: designed once).
+/// @throws InputError naming the field.
+Deployment validated_deployment(const Json& spec, const std::string& spec_sha256);
 
-/// The stability obligations of the law decided on the coefficients of `records` (the
-/// spec's own deployment_records, or a gains file's), each rounded to `scalar` (an identity
-/// for values the scalar holds).
-Proof prove_records(const Json& spec, Law law, const std::vector<GainsRecord>& records, const std::string& scalar);
+/// The stability obligations of the deployment's law decided on its own gains rounded to
+/// `scalar`, or (prove_given) on the gains of a user's file in their place.
+Proof prove_deployed(const Json& spec, const Deployment& deployment, const std::string& scalar);
+Proof prove_given(const Json& spec, const Deployment& deployment, const std::vector<GainsRecord>& given,
+                  const std::string& scalar);
 
 /// The records of a gains file (`imsmc design --emit-gains` format) checked against the
 /// records the spec's deployment has (`expected`): the same cores, types, dimensions, modes

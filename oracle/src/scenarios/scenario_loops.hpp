@@ -12,9 +12,6 @@
 
 namespace imsmc::oracle::scenario_loops {
 
-/// The deployment record of `core`; @throws NumericalError if the records lack it.
-const GainsRecord& find_record(const std::vector<GainsRecord>& records, const std::string& core);
-
 /// @throws NumericalError on a production fault status (saturation is not a fault).
 void check_status(production::Status st, double t);
 

@@ -94,10 +94,10 @@ using Paper1Controller = std::function<Paper1Sample(const Vec<double>&)>;
 
 /// The production core of the law at F on the deployed gains (exact coefficients rounded once).
 template <typename F>
-Paper1Controller production_paper1_controller(const std::vector<GainsRecord>& records, bool continuous) {
+Paper1Controller production_paper1_controller(const Deployment& deployment, bool continuous) {
   if (continuous) {
     auto core = std::make_shared<production::PrSectorContinuous<F, 2>>(
-        continuous_sector_gains<F, 2>(find_record(records, "pr_sector_continuous")));
+        required(deployment.gains<F>().pr_sector_continuous, Core::kPrSectorContinuous));
     return [core](const Vec<double>& x) {
       const auto o = core->step({static_cast<F>(x(0)), static_cast<F>(x(1))});
       check_status(o.status, 0.0);
@@ -106,7 +106,7 @@ Paper1Controller production_paper1_controller(const std::vector<GainsRecord>& re
     };
   }
   auto core = std::make_shared<production::PrSectorDiscrete<F, 2>>(
-      discrete_sector_gains<F, 2>(find_record(records, "pr_sector_discrete")));
+      required(deployment.gains<F>().pr_sector_discrete, Core::kPrSectorDiscrete));
   return [core](const Vec<double>& x) {
     const auto o = core->step({static_cast<F>(x(0)), static_cast<F>(x(1))});
     check_status(o.status, 0.0);
@@ -120,13 +120,12 @@ Paper1Controller make_paper1_controller(const ScenarioConfig& c, Impl impl, unsi
   if (impl == Impl::kReference) return reference_paper1_controller<double>(c.spec, continuous, sp);
   if (impl == Impl::kReferenceFloat128) return reference_paper1_controller<reference::Float128>(c.spec, continuous, sp);
   if (impl == Impl::kReferenceMpDyn) return reference_paper1_controller<reference::MpDyn>(c.spec, continuous, sp);
-  std::vector<GainsRecord> records;
-  {
+  const Deployment deployment = [&] {
     reference::ScopedDigits scoped(digits);
-    records = deployment_records(c.spec, "");
-  }
-  return impl == Impl::kDouble ? production_paper1_controller<double>(records, continuous)
-                               : production_paper1_controller<float>(records, continuous);
+    return deploy(c.spec, "");
+  }();
+  return impl == Impl::kDouble ? production_paper1_controller<double>(deployment, continuous)
+                               : production_paper1_controller<float>(deployment, continuous);
 }
 
 /// The design at double the loops and plots use: the model, P, S, Delta, the sector lines.

@@ -112,10 +112,11 @@ Paper2Laws reference_paper2_laws(const ScenarioConfig& c, const Paper2Refs& refs
 /// The production cores at F on the deployed gains; the observer's estimate lives in `est`.
 template <typename F>
 Paper2Laws production_paper2_laws(const ScenarioConfig& c, const Paper2Refs& refs, bool observer, double T,
-                                  const std::vector<GainsRecord>& records, Estimate& est) {
-  auto bc = std::make_shared<production::BlockControl<F>>(block_control_gains<F>(find_record(records, "block_control")));
+                                  const Deployment& deployment, Estimate& est) {
+  const DeployedGains<F>& gains = deployment.gains<F>();
+  auto bc = std::make_shared<production::BlockControl<F>>(required(gains.block_control, Core::kBlockControl));
   auto ob = std::make_shared<production::FluxLoadObserver<F>>(
-      flux_load_observer_gains<F>(find_record(records, "flux_load_observer")),
+      required(gains.flux_load_observer, Core::kFluxLoadObserver),
       production::FluxLoadEstimate<F>{F(0), F(0), static_cast<F>(c.psi0[0]), static_cast<F>(c.psi0[1])});
   Paper2Laws laws;
   laws.control = [&refs, &est, observer, T, bc](const State2& x, double t, double TL) {
@@ -149,13 +150,12 @@ Paper2Laws make_paper2_laws(const ScenarioConfig& c, Impl impl, unsigned digits,
   if (impl == Impl::kReference) return reference_paper2_laws<double>(c, refs, observer, T, est);
   if (impl == Impl::kReferenceFloat128) return reference_paper2_laws<reference::Float128>(c, refs, observer, T, est);
   if (impl == Impl::kReferenceMpDyn) return reference_paper2_laws<reference::MpDyn>(c, refs, observer, T, est);
-  std::vector<GainsRecord> records;
-  {
+  const Deployment deployment = [&] {
     reference::ScopedDigits scoped(digits);
-    records = deployment_records(c.spec, "");
-  }
-  return impl == Impl::kDouble ? production_paper2_laws<double>(c, refs, observer, T, records, est)
-                               : production_paper2_laws<float>(c, refs, observer, T, records, est);
+    return deploy(c.spec, "");
+  }();
+  return impl == Impl::kDouble ? production_paper2_laws<double>(c, refs, observer, T, deployment, est)
+                               : production_paper2_laws<float>(c, refs, observer, T, deployment, est);
 }
 
 /// The plotted columns, then the columns `imsmc check` reads, as the controller (and the

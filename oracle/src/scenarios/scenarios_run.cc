@@ -10,13 +10,6 @@
 namespace imsmc::oracle {
 namespace scenario_loops {
 
-const GainsRecord& find_record(const std::vector<GainsRecord>& records, const std::string& core) {
-  for (const auto& r : records) {
-    if (r.core == core) return r;
-  }
-  throw NumericalError("deployment records lack core " + core);
-}
-
 void check_status(production::Status st, double t) {
   if (st != production::Status::kOk && st != production::Status::kSaturated) {
     throw NumericalError(std::string("production core fault ") + production::to_string(st) + " at t = " +

@@ -67,6 +67,49 @@ Vec2<T> inverse_park(const Vec2<T>& dq, const Rotation<T>& r) noexcept { return 
 template <typename T>
 Vec2<T> inverse_park(const Vec2<T>& dq, T theta) noexcept { return Rotation<T>::from_angle(theta).apply(dq); }
 
+/// Paper-1 field-orientation relations ([P1 (2)-(4)]), with psi_dr = psi_r*:
+///   ids* = psi_r*/Lm,  iqs* = Lr Te*/(np Lm psi_r*),  w_sg = (Lm/Tr) iqs*/psi_r*,
+///   w_s = np w_m + w_sg,  theta_s+ = theta_s + T w_s (wrapped to [-pi, pi)).
+template <typename T>
+struct FieldOrientationGains {
+  static_assert(internal::kIsGainsScalar<T>, "a floating scalar (the cores take float or double)");
+  T ids_ref{};         ///< psi_r*/Lm [A]
+  T iqs_per_torque{};  ///< Lr/(np Lm psi_r*) [A/(N m)]
+  T slip_per_iqs{};    ///< Lm Rr/(Lr psi_r*) = (Lm/Tr)/psi_r* [rad/s per A]
+  T np{};              ///< pole pairs
+  T T_s{};             ///< integration step of theta_s [s]
+  template <typename Self, typename Fn>
+  static constexpr void visit_fields(Self& g, Fn&& f) {  // the field list (for_each_field)
+    f("ids_ref", g.ids_ref), f("iqs_per_torque", g.iqs_per_torque), f("slip_per_iqs", g.slip_per_iqs), f("np", g.np), f("T_s", g.T_s);
+  }
+
+  constexpr Status validate() const noexcept {
+    if (!internal::all_finite(ids_ref, iqs_per_torque, slip_per_iqs, np, T_s)) {
+      return Status::kInvalidGains;
+    }
+    if (!(np > T(0) && T_s > T(0))) return Status::kInvalidGains;
+    return Status::kOk;
+  }
+
+  /// From Lm, Lr [H], Rr [ohm], np, psi_r* [Wb] > 0 and the step T [s] > 0.
+  template <typename D, typename L = long double>
+  static BuildResult<FieldOrientationGains> from_motor(D Lm, D Lr, D Rr, D np_in, D psi_r_ref,
+                                                       D T_in) noexcept {
+    FieldOrientationGains g{};
+    const L lm = Lm, lr = Lr, rr = Rr, np = np_in, psi = psi_r_ref;
+    if (!(internal::all_finite(lm, lr, rr, np, psi, static_cast<L>(T_in)) && lm > 0 && lr > 0 &&
+          rr > 0 && np > 0 && psi > 0 && T_in > 0)) {
+      return {g, Status::kInvalidGains};
+    }
+    g.ids_ref = static_cast<T>(psi / lm);
+    g.iqs_per_torque = static_cast<T>(lr / (np * lm * psi));
+    g.slip_per_iqs = static_cast<T>(lm * rr / (lr * psi));
+    g.np = static_cast<T>(np);
+    g.T_s = static_cast<T>(T_in);
+    return {g, g.validate()};
+  }
+};
+
 /// Paper-1 indirect field orientation (eqs. 2-4): from the torque reference Te* and the
 /// measured mechanical speed, the current references, slip and the frame angle theta_s,
 /// integrated by forward Euler theta_s+ = theta_s + T w_s and wrapped to [-pi, pi).

@@ -1,16 +1,23 @@
-// Deployment gains: the coefficients a production core runs on, computed by the
-// reference at working precision and rounded once, to nearest, to float or double. The records
-// are what `imsmc design --emit-gains/--emit-header` writes and what the oracle's differential
-// campaigns and the proofs run on, so every layer judges the very coefficients firmware embeds.
+// Deployments: a spec parsed once into a typed LawSpec, designed once by the reference at MpDyn,
+// its coefficients formed once by the production builders' own formulas at MpDyn (exact
+// rationals of those values) and rounded once, to nearest, to float and double. A Deployment is
+// what `imsmc design --emit-gains/--emit-header` writes and what the proofs, the differential
+// campaigns, the scenarios and the evidence bundle consume, so every layer judges the very
+// coefficients firmware embeds, and none designs again what it was handed.
 #ifndef IMSMC_ORACLE_DEPLOYMENT_HPP
 #define IMSMC_ORACLE_DEPLOYMENT_HPP
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/production.hpp"
+#include "imsmc/reference/design_records.hpp"
+#include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 
 namespace imsmc::oracle {
@@ -33,9 +40,75 @@ struct GainsRecord {
   const GainField& field(const std::string& name) const;
 };
 
-/// The records of a spec, computed at MpDyn (the `--digits` precision in force): one record for
-/// a PR-sector law; block_control, flux_load_observer and motor_discrete for a block-control spec.
-std::vector<GainsRecord> deployment_records(const Json& spec, const std::string& path);
+/// The production cores a deployment can carry gains for.
+enum class Core { kPrSectorContinuous, kPrSectorDiscrete, kBlockControl, kFluxLoadObserver, kMotorDiscrete };
+/// The core's name in gains files and headers ("pr_sector_continuous", ..., "motor_discrete").
+const char* core_name(Core core);
+
+/// A spec parsed once, at MpDyn (the `--digits` precision in force when it was read).
+using LawSpec = AnySpec<reference::MpDyn>;
+
+/// The paper-2 design: the spec and the reference's constants ([P2 (1)], [P2 (5)-(8)]).
+struct BlockControlDesign {
+  reference::BlockControlSpec<reference::MpDyn> spec;
+  reference::Paper2Constants<reference::MpDyn> constants;
+};
+/// A LawSpec designed once (the alternative follows LawSpec's; each design holds its spec).
+using LawDesign = std::variant<reference::ContinuousSectorDesign<reference::MpDyn>,
+                               reference::DiscreteSectorDesign<reference::MpDyn>, BlockControlDesign>;
+
+/// The production Gains of a deployment, each value rounded once to F (float or double). A
+/// core the law does not deploy is empty; the sector laws' Gains are formed for n = 2 (the
+/// dimension the campaigns, proofs and scenarios run), other n only as exact records.
+template <typename F>
+struct DeployedGains {
+  std::optional<production::PrSectorContinuousGains<F, 2>> pr_sector_continuous;
+  std::optional<production::PrSectorDiscreteGains<F, 2>> pr_sector_discrete;
+  std::optional<production::BlockControlGains<F>> block_control;
+  std::optional<production::FluxLoadObserverGains<F>> flux_load_observer;
+  std::optional<production::MotorDiscreteGains<F>> motor_discrete;
+};
+
+/// One spec, designed once. Consumers read it; none designs again.
+struct Deployment {
+  std::string spec_sha256;  ///< SHA-256 of the spec's bytes (as given to deploy)
+  Law law = Law::kPrSectorContinuous;
+  LawDesign design;         ///< the reference design (and, in it, the typed spec)
+  /// The exact coefficients, one record per core in emission order: one for a PR-sector law;
+  /// block_control, flux_load_observer, motor_discrete for a block-control spec.
+  std::vector<GainsRecord> records;
+  DeployedGains<float> float_gains;
+  DeployedGains<double> double_gains;
+
+  /// The record of `core`. @throws NumericalError if this deployment has none.
+  const GainsRecord& record(Core core) const;
+  /// float_gains or double_gains.
+  template <typename F>
+  const DeployedGains<F>& gains() const;
+};
+
+/// The Gains `g` of `core` if the deployment has them.
+/// @throws InputError("wrong_type", core name) if not (another law, or a sector law of n != 2).
+template <typename G>
+const G& required(const std::optional<G>& g, Core core) {
+  if (!g) throw InputError("wrong_type", core_name(core), "the deployment has no gains of this core at dimension 2");
+  return *g;
+}
+
+/// The rounded Gains of `records` (each value rounded once to F; sector records of n = 2 only).
+/// @throws InputError for a record lacking a coefficient.
+template <typename F>
+DeployedGains<F> deployed_gains(const std::vector<GainsRecord>& records);
+
+/// Parses, validates and designs `spec` once at MpDyn (the `--digits` in force), forms every
+/// coefficient with the production builders' formulas at MpDyn and rounds each once to float
+/// and double. `path` names the spec object in error messages ("" or "spec").
+/// @throws InputError naming the field (invalid spec), NumericalError (a design failure).
+Deployment deploy(const Json& spec, const std::string& spec_sha256, const std::string& path = {});
+
+/// The deployment of a compiled-in paper spec (paper_specs.hpp) at 50 digits, designed once per
+/// process: what the campaigns run on.
+const Deployment& paper_deployment(const char* spec_text);
 
 /// {"tool", "spec_sha256", "scalar", "gains": [{"core", "type", "n", "fields": {name: hex or
 /// array of hex}, "decimal": {...}}]}: every value as the exact hex float of its rounded value.
@@ -56,7 +129,9 @@ std::string gains_header(const std::vector<GainsRecord>& records, const std::str
 ///         name a namespace: not identifiers separated by "::", reserved ("__", "_X"), a keyword.
 std::vector<std::string> header_namespace_parts(const std::string& ns);
 
-/// Rounded production Gains from a record (each value rounded once to F).
+/// Rounded production Gains from a record (each value rounded once to F), field by field through
+/// the Gains' own field list (production::for_each_field).
+/// @throws InputError for a record of another core or dimension, or lacking a coefficient.
 template <typename F, std::size_t N>
 production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord& record);
 template <typename F, std::size_t N>
