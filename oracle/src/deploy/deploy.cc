@@ -101,8 +101,8 @@ production::MotorParameters<MpDyn> motor_of(const reference::MotorParams<MpDyn>&
   return {m.Rs, m.Ls, m.M, m.Rr, m.Lr, m.np, m.J};
 }
 
-// [P2 (1)-(19)]: the three paper-2 records, by the builders of BlockControlGains,
-// FluxLoadObserverGains and MotorDiscreteGains.
+// [P2 (1)], [P2 (4)], [P2 (5)-(8)], [P2 (15)]: the three paper-2 records, by the builders of
+// BlockControlGains, FluxLoadObserverGains and MotorDiscreteGains.
 std::vector<GainsRecord> block_control_records(const reference::BlockControlSpec<MpDyn>& s) {
   const auto m = motor_of(s.motor);
   const bool observer = s.mode == reference::BlockControlMode::kObserver;
