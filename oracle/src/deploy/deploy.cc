@@ -34,11 +34,14 @@ GainField field_of(const char* name, const production::Matrix<MpDyn, N>& M) {
   return f;
 }
 
-// The record of exact Gains (every field through the Gains' own field list).
-// @throws NumericalError if the builder refused the design quantities.
+// The record of exact Gains (every field through the Gains' own field list). A record the
+// builder formed but whose validate() fails (k1 >= 1, say) is still the deployment: the proofs
+// refute it, the cores report it. Only a sector builder's singular S Gamma or S B stops it
+// before every field is formed. @throws NumericalError then.
 template <typename G>
 GainsRecord record_of(Core core, const char* type, std::size_t n, const production::BuildResult<G>& built) {
-  if (built.status != production::Status::kOk) {
+  const bool sector = core == Core::kPrSectorContinuous || core == Core::kPrSectorDiscrete;
+  if (sector && built.status == production::Status::kSingularGain) {
     throw NumericalError(std::string("the ") + core_name(core) + " gains builder rejects this design: " +
                          production::to_string(built.status));
   }
