@@ -1,4 +1,4 @@
-// The adapter onto the deploy room: a spec's deployment records -> the coefficients one core
+// The adapter onto the deploy room: a spec's deployment (deploy: its exact records) -> the coefficients one core
 // holds, each rounded once to the scalar (deploy's own rounding, so they are the very values
 // `imsmc design --emit-gains` writes). Every use of the deployment API is in this file.
 #include "imsmc/oracle/rigorous/deployed.hpp"
@@ -55,7 +55,7 @@ DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& 
     if (const auto it = cache.find(key); it != cache.end()) records = it->second;
   }
   if (records.empty()) {
-    records = deployment_records(spec, path);
+    records = deploy(spec, /*spec_sha256=*/"", path).records;
     const std::lock_guard<std::mutex> lock(mutex);
     if (cache.size() >= 16) cache.clear();
     cache.emplace(key, records);
