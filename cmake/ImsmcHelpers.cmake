@@ -24,30 +24,95 @@ function(imsmc_project_warnings target)
   target_compile_options(${target} PRIVATE ${flags})
 endfunction()
 
+# --- Precompiled headers (docs/building.md) ---
+# Parsing Eigen, Boost.Multiprecision, nlohmann::json, GoogleTest and RapidCheck costs about 8 s
+# of g++ per translation unit; a precompiled header parses them once per flag set. On by default
+# with g++ (whose precompiled header silently falls back to the real headers when the flags of
+# a user differ, so it can only cost time, never change a result); off with clang (which refuses
+# a precompiled header whose macros differ) and when ccache is the launcher (ccache does not cache
+# a compile that uses one unless its sloppiness is widened, and a warm cache is cheaper still).
+set(_imsmc_pch_default OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_imsmc_pch_default ON)
+endif()
+option(IMSMC_PCH "Precompiled headers for the heavy third-party headers" ${_imsmc_pch_default})
+
+# The header sets, one per flag set: the libraries (-fPIC) and the test executables.
+set(IMSMC_LIBRARY_PCH_HEADERS
+  <Eigen/Core> <Eigen/Cholesky> <Eigen/Eigenvalues> <Eigen/LU> <Eigen/QR>
+  <boost/multiprecision/cpp_bin_float.hpp> <boost/multiprecision/float128.hpp>
+  <boost/multiprecision/mpfr.hpp>
+  <algorithm> <cmath> <functional> <map> <sstream> <stdexcept> <string> <vector>)
+set(IMSMC_ORACLE_PCH_HEADERS ${IMSMC_LIBRARY_PCH_HEADERS} <nlohmann/json.hpp> <filesystem>)
+set(IMSMC_TEST_CORE_PCH_HEADERS
+  <gtest/gtest.h> <rapidcheck.h> <rapidcheck/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
+  <algorithm> <cmath> <functional> <map> <sstream> <stdexcept> <string> <vector>)
+set(IMSMC_TEST_PCH_HEADERS ${IMSMC_TEST_CORE_PCH_HEADERS} ${IMSMC_ORACLE_PCH_HEADERS})
+list(REMOVE_DUPLICATES IMSMC_TEST_PCH_HEADERS)
+
+# imsmc_precompile_headers(target header...): target builds a precompiled header of these.
+function(imsmc_precompile_headers target)
+  if(IMSMC_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+# imsmc_reuse_precompiled_headers(target from): target (same compile flags as `from`) uses the
+# precompiled header of `from` instead of building its own.
+function(imsmc_reuse_precompiled_headers target from)
+  if(IMSMC_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${from})
+  endif()
+endfunction()
+
 # imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s]
-#                [PRIVATE_ORACLE])
+#                [PRIVATE_ORACLE] [PRODUCTION] [PROPERTY_LABELS label...])
 # One executable per call; every GoogleTest case becomes a CTest test carrying the labels.
+# The executable links the test support's oracle half `test_support` (the imsmc binary, the
+# project libraries), or with PRODUCTION its core half `imsmc_test_core` and imsmc::production
+# only (tests/support/test_core.cmake).
 # PRIVATE_ORACLE adds oracle/src to the include path, for the oracle's test-only hooks.
+# PROPERTY_LABELS: the RapidCheck suites named *Prop carry these labels instead of LABELS.
 function(imsmc_add_test)
-  cmake_parse_arguments(T "PRIVATE_ORACLE" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "PRIVATE_ORACLE;PRODUCTION" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;PROPERTY_LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE test_support ${T_LIBS})
+  if(T_PRODUCTION)
+    target_link_libraries(${T_NAME} PRIVATE imsmc_test_core imsmc_production ${T_LIBS})
+    imsmc_reuse_precompiled_headers(${T_NAME} imsmc_test_core)
+  else()
+    target_link_libraries(${T_NAME} PRIVATE test_support ${T_LIBS})
+    imsmc_reuse_precompiled_headers(${T_NAME} test_support)
+  endif()
   if(T_PRIVATE_ORACLE)  # the oracle's non-installed test hooks (oracle/src/diff/fault_injection.hpp)
     target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/oracle/src)
   endif()
   imsmc_project_warnings(${T_NAME})
-  # gtest_discover_tests writes PROPERTIES unquoted into its generated script, so a list of
-  # labels would be split ("LABELS proof unit" makes "unit" a property name). Labels are set by a
-  # second include file that runs after discovery, on the discovered test list.
-  gtest_discover_tests(${T_NAME}
-    TEST_LIST ${T_NAME}_TESTS
+  if(T_PROPERTY_LABELS)
+    _imsmc_discover_labelled(${T_NAME} ${T_NAME}_TESTS "-*Prop.*" "${T_LABELS}")
+    _imsmc_discover_labelled(${T_NAME} ${T_NAME}_PROP_TESTS "*Prop.*" "${T_PROPERTY_LABELS}")
+  else()
+    _imsmc_discover_labelled(${T_NAME} ${T_NAME}_TESTS "" "${T_LABELS}")
+  endif()
+endfunction()
+
+# gtest_discover_tests writes PROPERTIES unquoted into its generated script, so a list of
+# labels would be split ("LABELS proof unit" makes "unit" a property name). Labels are set by a
+# second include file that runs after discovery, on the discovered test list.
+function(_imsmc_discover_labelled target list filter labels)
+  set(filter_args)
+  if(filter)
+    set(filter_args TEST_FILTER "${filter}")
+  endif()
+  gtest_discover_tests(${target}
+    ${filter_args}
+    TEST_LIST ${list}
     PROPERTIES TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 120)
-  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake)
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${list}_labels.cmake)
   file(WRITE ${label_script}
-       "if(${T_NAME}_TESTS)\n  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+       "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES LABELS \"${labels}\")\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()

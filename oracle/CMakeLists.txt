@@ -25,6 +25,7 @@ target_link_libraries(imsmc_oracle PUBLIC imsmc_reference imsmc_production imsmc
                       PRIVATE OpenSSL::Crypto)
 target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
 imsmc_project_warnings(imsmc_oracle)
+imsmc_precompile_headers(imsmc_oracle ${IMSMC_ORACLE_PCH_HEADERS})
 
 add_executable(imsmc app/main.cc)
 target_link_libraries(imsmc PRIVATE imsmc_oracle CLI11::CLI11)

@@ -11,6 +11,7 @@ target_include_directories(imsmc_proofs PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(imsmc_proofs PUBLIC imsmc_reference imsmc_production Boost::headers)
 imsmc_project_warnings(imsmc_proofs)
+imsmc_reuse_precompiled_headers(imsmc_proofs imsmc_reference)  # the same flags
 install(TARGETS imsmc_proofs EXPORT imsmc-proofs-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT imsmc-proofs-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

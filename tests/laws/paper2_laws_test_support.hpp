@@ -11,6 +11,7 @@
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "support/generators.hpp"
+#include "support/paper_configs.hpp"
 
 namespace imsmc::test::laws {
 
@@ -19,13 +20,7 @@ template <typename T>
 reference::BlockControlSpec<T> table2_spec() {
   using reference::parse_scalar;
   reference::BlockControlSpec<T> s;
-  s.motor.Rs = parse_scalar<T>("14");
-  s.motor.Ls = parse_scalar<T>("0.4");
-  s.motor.M = parse_scalar<T>("0.377");
-  s.motor.Rr = parse_scalar<T>("10.1");
-  s.motor.Lr = parse_scalar<T>("0.4128");
-  s.motor.np = parse_scalar<T>("2");
-  s.motor.J = parse_scalar<T>("0.01");
+  s.motor = table1_machine<T>();
   s.T_s = parse_scalar<T>("0.001");
   s.k1 = parse_scalar<T>("0.9");
   s.k2 = parse_scalar<T>("0.9");

@@ -14,6 +14,7 @@
 #include "imsmc/reference/scalar.hpp"
 #include "imsmc/reference/transforms.hpp"
 #include "support/compare.hpp"
+#include "support/paper_configs.hpp"
 
 namespace {
 
@@ -30,16 +31,7 @@ R dec(const char* s) {
 /// Paper 2's Table 1 machine with f = 1e-3 N m s/rad ([P1 defaults]).
 template <typename R>
 MotorParams<R> machine(const char* f = "0.001") {
-  MotorParams<R> m;
-  m.Rs = dec<R>("14");
-  m.Ls = dec<R>("0.4");
-  m.M = dec<R>("0.377");
-  m.Rr = dec<R>("10.1");
-  m.Lr = dec<R>("0.4128");
-  m.np = dec<R>("2");
-  m.J = dec<R>("0.01");
-  m.f = dec<R>(f);
-  return m;
+  return imsmc::test::table1_machine<R>(f);
 }
 
 TEST(Paper1PositionModel, MatchesFormulasItem9) {

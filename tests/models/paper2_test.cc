@@ -16,6 +16,7 @@
 #include "imsmc/reference/transforms.hpp"
 #include "support/compare.hpp"
 #include "support/gen_models.hpp"
+#include "support/paper_configs.hpp"
 
 namespace {
 
@@ -29,17 +30,7 @@ using R = Mp50;
 R dec(const char* s) { return imsmc::reference::parse_scalar<R>(s); }
 
 /// Paper 2, Table 1 (exact decimals).
-MotorParams<R> table1() {
-  MotorParams<R> m;
-  m.Rs = dec("14");
-  m.Ls = dec("0.4");
-  m.M = dec("0.377");
-  m.Rr = dec("10.1");
-  m.Lr = dec("0.4128");
-  m.np = dec("2");
-  m.J = dec("0.01");
-  return m;
-}
+MotorParams<R> table1() { return imsmc::test::table1_machine<R>(); }
 
 std::array<R, 6> as_array(const MotorState2<R>& x) {
   return {x.omega, x.psi_alpha, x.psi_beta, x.i_alpha, x.i_beta, x.theta};
@@ -286,14 +277,7 @@ TEST(Paper2Flow, TaylorFlowIsAtWorkingPrecision) {
   auto run = [](unsigned digits, imsmc::reference::FlowStats* stats) {
     const ScopedDigits scoped(digits);
     auto d = [](const char* s) { return imsmc::reference::parse_scalar<MpDyn>(s); };
-    MotorParams<MpDyn> m;
-    m.Rs = d("14");
-    m.Ls = d("0.4");
-    m.M = d("0.377");
-    m.Rr = d("10.1");
-    m.Lr = d("0.4128");
-    m.np = d("2");
-    m.J = d("0.01");
+    const MotorParams<MpDyn> m = imsmc::test::table1_machine<MpDyn>();
     const MotorState2<MpDyn> x{d("170"), d("0.4"), d("-0.3"), d("-6"), d("5.5"), d("3")};
     const auto next = imsmc::reference::paper2_continuous_flow(m, d("0.01"), x, Voltage2<MpDyn>{d("300"), d("-310")},
                                                                d("1.1"), stats);

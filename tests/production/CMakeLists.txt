@@ -1,27 +1,21 @@
 # Production cores: closed-form, property and bad-input tests (self-standing; the differential
 # tests against the reference come with the reference laws).
 #
-# One executable (set up like imsmc_add_test: test_support provides main and the RapidCheck
-# seed); its RapidCheck suites are named *Prop and carry the label `property`, everything else
-# `unit`. (imsmc_add_test gives one label list to the whole binary, and a two-item list does not
-# survive gtest_discover_tests' PROPERTIES, so the binary registers its two halves itself.)
+# They link the core test support and imsmc::production only (PRODUCTION): the budget
+# evaluators they use are header-only templates (imsmc_test_budget_headers). The RapidCheck
+# suites are named *Prop and carry the label `property`, everything else `unit`.
 include(unit_sources.cmake)
-add_executable(production_unit_tests ${IMSMC_PRODUCTION_UNIT_TEST_SOURCES})
-target_link_libraries(production_unit_tests PRIVATE test_support imsmc_production_c)
-imsmc_project_warnings(production_unit_tests)
-gtest_discover_tests(production_unit_tests
-  TEST_FILTER "-*Prop.*"
-  PROPERTIES LABELS unit TIMEOUT 300
-  DISCOVERY_TIMEOUT 120)
-gtest_discover_tests(production_unit_tests
-  TEST_FILTER "*Prop.*"
-  PROPERTIES LABELS property TIMEOUT 300
-  DISCOVERY_TIMEOUT 120)
+imsmc_add_test(NAME production_unit_tests
+  SOURCES ${IMSMC_PRODUCTION_UNIT_TEST_SOURCES}
+  LIBS imsmc_production_c imsmc_test_budget_headers
+  LABELS unit PROPERTY_LABELS property
+  PRODUCTION)
 
 # Own binary: it replaces the global operator new to count allocations.
 imsmc_add_test(NAME production_no_heap_tests
   SOURCES ${IMSMC_PRODUCTION_NO_HEAP_TEST_SOURCES}
-  LABELS unit)
+  LABELS unit
+  PRODUCTION)
 imsmc_add_test(NAME production_hysteresis_stateful_tests SOURCES hysteresis_stateful_test.cc LABELS property)
 
 # The benchmark's timed production TU is built with IMSMC_TIMED_PRODUCTION_OPTIONS. The twin

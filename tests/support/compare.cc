@@ -1,5 +1,6 @@
-#include "support/compare.hpp"
+#include "support/ulp.hpp"
 
+#include <cmath>
 #include <cstring>
 
 namespace imsmc::test {

@@ -11,17 +11,9 @@
 
 #include "imsmc/reference/eigen_glue.hpp"
 #include "imsmc/reference/numeric_io.hpp"
+#include "support/ulp.hpp"
 
 namespace imsmc::test {
-
-/// Distance in units in the last place between two finite floats/doubles (0 for equal values,
-/// +0 and -0 are 0 apart). Counts representable numbers between a and b.
-std::uint64_t ulp_distance(double a, double b);
-std::uint64_t ulp_distance(float a, float b);
-
-/// Bit-exact equality: NaN equals NaN (same payload), +0 differs from -0.
-bool bit_equal(double a, double b);
-bool bit_equal(float a, float b);
 
 /// Zero-aware relative error |a - b| / max(|a|, |b|, floor): `floor` keeps values near zero
 /// from turning rounding noise into a huge relative error; it is stated at each call site.

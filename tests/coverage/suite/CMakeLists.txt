@@ -25,27 +25,9 @@ else()
   message(FATAL_ERROR "IMSMC_COVERAGE must be gcov or mcdc (got '${IMSMC_COVERAGE}')")
 endif()
 
-# test main + data reader only (tests/support/run_command needs the imsmc binary: not built here).
-add_library(coverage_test_support STATIC ${_repo}/tests/support/main.cc ${_repo}/tests/support/test_data.cc)
-target_include_directories(coverage_test_support PUBLIC
-  ${_repo}/tests ${_repo}/reference/include ${_repo}/oracle/include)
-target_link_libraries(coverage_test_support PUBLIC
-  imsmc_production GTest::gtest rapidcheck rapidcheck_gtest
-  Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json PkgConfig::MPFR PkgConfig::GMP)
-# clang does not search gcc's private include directory, where Debian ships quadmath.h (the
-# reference scalar header includes it): copy the two headers, as reference/CMakeLists.txt does.
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  file(GLOB _gcc_quadmath_h /usr/lib/gcc/*/*/include/quadmath.h)
-  list(SORT _gcc_quadmath_h COMPARE NATURAL ORDER DESCENDING)
-  list(GET _gcc_quadmath_h 0 _quadmath_h)
-  get_filename_component(_quadmath_dir "${_quadmath_h}" DIRECTORY)
-  file(COPY "${_quadmath_dir}/quadmath.h" "${_quadmath_dir}/quadmath_weak.h"
-       DESTINATION "${CMAKE_BINARY_DIR}/quadmath-include")
-  target_include_directories(coverage_test_support SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/quadmath-include)
-endif()
-target_compile_definitions(coverage_test_support PUBLIC IMSMC_DEFAULT_RC_PARAMS="seed=20261212")
-set_source_files_properties(${_repo}/tests/support/test_data.cc PROPERTIES
-  COMPILE_DEFINITIONS IMSMC_TEST_DATA_DIR="${_repo}/tests/data")
+# The core test support (main, comparators, data reader) and the header-only budget view, as
+# in the default build (tests/support/test_core.cmake); no project library.
+include(${_repo}/tests/support/test_core.cmake)
 
 foreach(suite IN ITEMS unit no_heap)
   if(suite STREQUAL "unit")
@@ -54,7 +36,8 @@ foreach(suite IN ITEMS unit no_heap)
     set(_srcs ${IMSMC_PRODUCTION_NO_HEAP_TEST_SOURCES})
   endif()
   add_executable(coverage_production_${suite} ${_srcs})
-  target_link_libraries(coverage_production_${suite} PRIVATE coverage_test_support)
+  target_link_libraries(coverage_production_${suite} PRIVATE imsmc_test_core imsmc_production
+                        imsmc_test_budget_headers)
   if(suite STREQUAL "unit")  # compiles production/src/production_c.cc into the binary, instrumented
     target_link_libraries(coverage_production_${suite} PRIVATE imsmc_production_c)
   endif()

@@ -1,0 +1,31 @@
+// The papers' configurations as the tests use them, written once: the Table 1 machine of paper 2
+// (also paper 1's defaults) in exact decimals, at any reference scalar.
+#ifndef IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
+#define IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
+
+#include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/specs.hpp"
+
+namespace imsmc::test {
+
+/// Paper 2, Table 1 machine ([P2 (1)] parameters; [P1 defaults]): Rs = 14 Ohm, Ls = 0.4 H,
+/// M = 0.377 H, Rr = 10.1 Ohm, Lr = 0.4128 H, np = 2, J = 0.01 kg m^2, viscous friction f [N m s/rad]
+/// (paper 2: none; paper 1's defaults: 0.001), each parsed exactly at the scalar's precision.
+template <typename R>
+reference::MotorParams<R> table1_machine(const char* f = "0") {
+  using reference::parse_scalar;
+  reference::MotorParams<R> m;
+  m.Rs = parse_scalar<R>("14");
+  m.Ls = parse_scalar<R>("0.4");
+  m.M = parse_scalar<R>("0.377");
+  m.Rr = parse_scalar<R>("10.1");
+  m.Lr = parse_scalar<R>("0.4128");
+  m.np = parse_scalar<R>("2");
+  m.J = parse_scalar<R>("0.01");
+  m.f = parse_scalar<R>(f);
+  return m;
+}
+
+}  // namespace imsmc::test
+
+#endif  // IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
