@@ -25,17 +25,15 @@ function(imsmc_project_warnings target)
 endfunction()
 
 # --- Precompiled headers (docs/building.md) ---
-# Parsing Eigen, Boost.Multiprecision, nlohmann::json, GoogleTest and RapidCheck costs about 8 s
-# of g++ per translation unit; a precompiled header parses them once per flag set. On by default
-# with g++ (whose precompiled header silently falls back to the real headers when the flags of
-# a user differ, so it can only cost time, never change a result); off with clang (which refuses
-# a precompiled header whose macros differ) and when ccache is the launcher (ccache does not cache
-# a compile that uses one unless its sloppiness is widened, and a warm cache is cheaper still).
-set(_imsmc_pch_default OFF)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  set(_imsmc_pch_default ON)
-endif()
-option(IMSMC_PCH "Precompiled headers for the heavy third-party headers" ${_imsmc_pch_default})
+# Parsing Eigen, Boost.Multiprecision, nlohmann::json, GoogleTest and RapidCheck costs several
+# seconds of g++ per translation unit; a precompiled header parses them once per flag set (g++
+# falls back to the real headers when a user's flags differ, so it can cost time, never change a
+# result). Opt-in for now: with g++ 12, tests/oracle/prove_test.cc compiled through the test
+# support's precompiled header reports a false -Warray-bounds inside libstdc++'s std::string
+# operator+ (an error under -Werror) that the same compile without it does not, and the whole
+# tree has not yet been built with it. Not for clang (which refuses a precompiled header whose
+# command-line macros differ) or under ccache (which does not cache such a compile).
+option(IMSMC_PCH "Precompiled headers for the heavy third-party headers (g++, no ccache)" OFF)
 
 # The header sets, one per flag set: the libraries (-fPIC) and the test executables.
 set(IMSMC_LIBRARY_PCH_HEADERS

@@ -3,6 +3,8 @@
 #ifndef IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
 #define IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
 
+#include <utility>
+
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/specs.hpp"
 
@@ -13,16 +15,12 @@ namespace imsmc::test {
 /// (paper 2: none; paper 1's defaults: 0.001), each parsed exactly at the scalar's precision.
 template <typename R>
 reference::MotorParams<R> table1_machine(const char* f = "0") {
-  using reference::parse_scalar;
-  reference::MotorParams<R> m;
-  m.Rs = parse_scalar<R>("14");
-  m.Ls = parse_scalar<R>("0.4");
-  m.M = parse_scalar<R>("0.377");
-  m.Rr = parse_scalar<R>("10.1");
-  m.Lr = parse_scalar<R>("0.4128");
-  m.np = parse_scalar<R>("2");
-  m.J = parse_scalar<R>("0.01");
-  m.f = parse_scalar<R>(f);
+  using P = reference::MotorParams<R>;
+  const std::pair<R P::*, const char*> table1[] = {
+      {&P::Rs, "14"}, {&P::Ls, "0.4"}, {&P::M, "0.377"}, {&P::Rr, "10.1"},
+      {&P::Lr, "0.4128"}, {&P::np, "2"}, {&P::J, "0.01"}, {&P::f, f}};
+  P m;
+  for (const auto& [field, decimal] : table1) m.*field = reference::parse_scalar<R>(decimal);
   return m;
 }
 
