@@ -304,7 +304,7 @@ bool add_verdict(const CertificateTally& tally, const CampaignSummary& campaign,
                     std::to_string(match) + " match, " + std::to_string(boundary) + " boundary, " +
                         std::to_string(mismatch) + " mismatch",
                     pass_fail(mismatch == 0)});
-  t.rows.push_back({"scenarios", fmt_count(counts.scenarios, "scenario", "scenarios") + " (reference controller)",
+  t.rows.push_back({"scenarios", fmt_count(counts.scenarios, "scenario", "scenarios") + " (reference controller; production against the reference)",
                     fmt_count(counts.figures, "figure", "figures") + ", " +
                         fmt_count(counts.scenario_warnings, "warning", "warnings"),
                     "done"});
