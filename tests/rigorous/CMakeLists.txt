@@ -7,3 +7,6 @@ imsmc_add_test(NAME rigorous_property_tests
 imsmc_add_test(NAME rigorous_cli_tests
   SOURCES enclosure_cli_test.cc laws_at_100_digits.cc
   LABELS unit)
+imsmc_add_test(NAME rigorous_proof_tests
+  SOURCES proof_test.cc
+  LABELS unit)

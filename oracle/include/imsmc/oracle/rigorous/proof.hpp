@@ -1,0 +1,55 @@
+// Proved verdicts (docs/rigorous.md, "Proved verdicts"): one sample of a production or external
+// controller judged against the rigorous enclosure of the deployed law instead of a
+// high-precision estimate. Each output is within its error budget of EVERY point of the
+// enclosure (proved_match), of NO point of it (proved_mismatch), or neither (undecided).
+#ifndef IMSMC_ORACLE_RIGOROUS_PROOF_HPP
+#define IMSMC_ORACLE_RIGOROUS_PROOF_HPP
+
+#include <cstdint>
+
+#include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/rigorous/enclosure.hpp"
+
+namespace imsmc::oracle::rigorous {
+
+enum class Proof { kProvedMatch, kUndecided, kProvedMismatch };
+
+/// "proved_match", "undecided", "proved_mismatch".
+const char* proof_name(Proof p);
+
+/// The verdict of a sample from the verdicts of its parts: any proved mismatch makes it a proved
+/// mismatch; else any undecided part makes it undecided; else it is a proved match.
+Proof combine(Proof a, Proof b);
+
+/// An output `produced` (an exact binary number) against the enclosure of the exact value, with
+/// an absolute error budget `budget` >= 0 (an exact rational; the budget is the claim judged):
+///   proved_match    when [lo, hi] lies inside [produced - budget, produced + budget];
+///   proved_mismatch when [lo, hi] and [produced - budget, produced + budget] are disjoint;
+///   undecided       otherwise (the enclosure straddles the budget's edge).
+Proof prove_output(const Interval& exact, const reference::Rational& produced, const reference::Rational& budget);
+
+/// A decision the controller took (`produced`) against the law's three-valued decision.
+/// `beyond_sensitivity`: the enclosure of the decision's margin lies wholly outside the
+/// controller's rounding sensitivity of that margin, so rounding cannot have flipped it.
+///   equal to a certain decision                        -> proved_match;
+///   different from a certain decision, beyond_sensitivity -> proved_mismatch;
+///   different, within the sensitivity, or the law undecided -> undecided (either branch may be
+///   taken by a correct controller: the plain check's `boundary`).
+Proof prove_decision(Decision exact, bool produced, bool beyond_sensitivity);
+
+/// The largest |produced - v| over v in [lo, hi]: the production error the budget campaign
+/// measures against the enclosure (an upper bound of the true error, exact).
+reference::Rational worst_error(const Interval& exact, const reference::Rational& produced);
+
+/// Counts of proved verdicts (summed over rows, cases, shards).
+struct ProofTally {
+  std::uint64_t proved_match = 0, undecided = 0, proved_mismatch = 0;
+  void add(Proof p);
+  void add(const ProofTally& other);
+  /// {"proved_match": n, "undecided": n, "proved_mismatch": n}.
+  Json to_json() const;
+};
+
+}  // namespace imsmc::oracle::rigorous
+
+#endif  // IMSMC_ORACLE_RIGOROUS_PROOF_HPP

@@ -1,0 +1,56 @@
+// Proved verdicts against an enclosure (declared in imsmc/oracle/rigorous/proof.hpp). All
+// comparisons are between exact rationals: nothing here rounds.
+#include "imsmc/oracle/rigorous/proof.hpp"
+
+#include <algorithm>
+
+namespace imsmc::oracle::rigorous {
+
+using reference::Rational;
+
+const char* proof_name(Proof p) {
+  switch (p) {
+    case Proof::kProvedMatch: return "proved_match";
+    case Proof::kUndecided: return "undecided";
+    case Proof::kProvedMismatch: return "proved_mismatch";
+  }
+  return "?";
+}
+
+Proof combine(Proof a, Proof b) { return std::max(a, b); }  // the enum is ordered by severity
+
+Proof prove_output(const Interval& exact, const Rational& produced, const Rational& budget) {
+  const Rational low = produced - budget, high = produced + budget;
+  if (low <= exact.lo && exact.hi <= high) return Proof::kProvedMatch;
+  if (exact.hi < low || high < exact.lo) return Proof::kProvedMismatch;
+  return Proof::kUndecided;
+}
+
+Proof prove_decision(Decision exact, bool produced, bool beyond_sensitivity) {
+  if (exact == Decision::kUndecided) return Proof::kUndecided;
+  if ((exact == Decision::kTrue) == produced) return Proof::kProvedMatch;
+  return beyond_sensitivity ? Proof::kProvedMismatch : Proof::kUndecided;
+}
+
+Rational worst_error(const Interval& exact, const Rational& produced) {
+  const Rational below = produced - exact.lo, above = exact.hi - produced;
+  return std::max(abs(below), abs(above));
+}
+
+void ProofTally::add(Proof p) {
+  if (p == Proof::kProvedMatch) ++proved_match;
+  if (p == Proof::kUndecided) ++undecided;
+  if (p == Proof::kProvedMismatch) ++proved_mismatch;
+}
+
+void ProofTally::add(const ProofTally& other) {
+  proved_match += other.proved_match;
+  undecided += other.undecided;
+  proved_mismatch += other.proved_mismatch;
+}
+
+Json ProofTally::to_json() const {
+  return Json{{"proved_match", proved_match}, {"undecided", undecided}, {"proved_mismatch", proved_mismatch}};
+}
+
+}  // namespace imsmc::oracle::rigorous
