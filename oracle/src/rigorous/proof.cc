@@ -9,12 +9,8 @@ namespace imsmc::oracle::rigorous {
 using reference::Rational;
 
 const char* proof_name(Proof p) {
-  switch (p) {
-    case Proof::kProvedMatch: return "proved_match";
-    case Proof::kUndecided: return "undecided";
-    case Proof::kProvedMismatch: return "proved_mismatch";
-  }
-  return "?";
+  constexpr const char* kNames[] = {"proved_match", "undecided", "proved_mismatch"};  // in enum order
+  return kNames[static_cast<int>(p)];
 }
 
 Proof combine(Proof a, Proof b) { return std::max(a, b); }  // the enum is ordered by severity
