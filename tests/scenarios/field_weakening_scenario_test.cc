@@ -93,31 +93,36 @@ TEST(FieldWeakeningScenario, FluxFollowsTheWeakenedReferenceWithinTheGronwallBou
   for (Impl impl : impls()) {
     SCOPED_TRACE(impl_name(impl));
     const FwRun x = run_fw(impl);
-    double max_bound = 0.0, max_ratio = 0.0, late_bound = 0.0;
+    double max_bound = 0.0, max_ratio = 0.0, late_bound = 0.0, max_q_part = 0.0;
     for (std::size_t k = 1; k < x.t.size(); ++k) {
       const double dr = x.psi_ref[k] - x.psi_ref[k - 1];
       EXPECT_LE(std::abs(dr), lipschitz * std::abs(x.omega[k] - x.omega[k - 1]) * (1.0 + 4.0 * kU)) << k;
     }
     for (std::size_t k = 1; k < x.t.size(); ++k) {
-      double bound = 0.0;
+      double bound = 0.0, q_part = 0.0;
       for (std::size_t j = 0; j < k; ++j) {
         const double dr = j == 0 ? x.psi_ref[0] - kPsiRated : x.psi_ref[j] - x.psi_ref[j - 1];
         const double dq = x.iqs_ref[j] - (j == 0 ? 0.0 : x.iqs_ref[j - 1]);
-        bound += (std::abs(dr) * (1.0 + G / kLm) + G * std::abs(dq)) * std::exp(-kTs * double(k - j) / kTr);
+        const double decay = std::exp(-kTs * double(k - j) / kTr);
+        bound += (std::abs(dr) * (1.0 + G / kLm) + G * std::abs(dq)) * decay;
+        q_part += G * std::abs(dq) * decay;
       }
       const double eps = std::hypot(x.psi_d[k] - x.psi_ref[k - 1], x.psi_q[k]);
       EXPECT_LE(eps, bound + 1e-9) << "sample " << k;
       EXPECT_LE(std::abs(x.psi_n[k] - x.psi_ref[k - 1]), bound + 1e-9) << "sample " << k;
       max_bound = std::max(max_bound, bound);
+      max_q_part = std::max(max_q_part, q_part);
       if (bound > 1e-6) max_ratio = std::max(max_ratio, eps / bound);
       if (x.t[k] >= kRamp + 10.0 * kTr) late_bound = std::max(late_bound, bound);
     }
     // The a priori bound of the design: Tr (psi_rated/omega_rated) a (a = 200 rad/s^2: 0.055 Wb),
     // with the factor 1 + G/Lm for the d-loop lag and 1/(1 - e^{-Ts/Tr}) against Ts/Tr for the
-    // staircase; the q steps add G |Delta i*_q| (< 3e-3 Wb per ampere).
+    // staircase, bounds the reference's part of the sum; the q steps' part is the largest
+    // sum_j G |Delta i*_q,j| e^{-(t_k - t_j)/Tr} of the run (no allowance sized by hand).
     const double a = kOmegaSet / kRamp;
     const double a_priori = lipschitz * a * kTs / (1.0 - std::exp(-kTs / kTr)) * (1.0 + G / kLm);
-    EXPECT_LT(max_bound, a_priori + 0.02) << "max bound " << max_bound << " a priori " << a_priori;
+    EXPECT_LE(max_bound, a_priori + max_q_part)
+        << "max bound " << max_bound << " a priori " << a_priori << " q steps " << max_q_part;
     ::testing::Test::RecordProperty(std::string(impl_name(impl)) + "_max_flux_error_over_bound", std::to_string(max_ratio));
     // Once the speed is constant (10 Tr after the ramp) the flux is within 1 % of psi_r*.
     EXPECT_LT(late_bound, 0.01 * kPsiRated * kOmegaRated / kOmegaSet) << late_bound;
