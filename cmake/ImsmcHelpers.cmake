@@ -63,16 +63,58 @@ function(imsmc_reuse_precompiled_headers target from)
   endif()
 endfunction()
 
+# Unity builds (docs/building.md): the sources of one folder are compiled as one translation
+# unit, so the heavy headers are parsed, and the templates they share (Eigen and
+# Boost.Multiprecision arithmetic, nlohmann::json, GoogleTest) instantiated and optimised, once
+# per folder instead of once per file. Nothing else changes: every source still stands alone
+# (IMSMC_UNITY_BUILD=OFF builds them one by one; the clang-release preset does, so a source that
+# leans on a header another file of its folder included is caught there).
+option(IMSMC_UNITY_BUILD "Compile each source folder of a library or test as one translation unit" ON)
+
+# imsmc_unity_by_folder(target): one unity translation unit per folder of the target's sources
+# (generated sources, outside the source tree, stay separate).
+function(imsmc_unity_by_folder target)
+  if(NOT IMSMC_UNITY_BUILD)
+    return()
+  endif()
+  get_target_property(sources ${target} SOURCES)
+  get_target_property(source_dir ${target} SOURCE_DIR)
+  foreach(source IN LISTS sources)
+    get_filename_component(path "${source}" ABSOLUTE BASE_DIR "${source_dir}")
+    cmake_path(IS_PREFIX PROJECT_SOURCE_DIR "${path}" NORMALIZE inside)
+    cmake_path(IS_PREFIX PROJECT_BINARY_DIR "${path}" NORMALIZE generated)
+    if(NOT inside OR generated OR NOT path MATCHES "\\.(cc|cpp)$")
+      continue()
+    endif()
+    get_filename_component(folder "${path}" DIRECTORY)
+    file(RELATIVE_PATH group "${PROJECT_SOURCE_DIR}" "${folder}")
+    set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP "${group}")
+  endforeach()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endfunction()
+
+# imsmc_unity_batches(target size): the target's sources compiled `size` at a time, in file
+# order (for a folder too large for one unit: the reference's 24 modules are 220 s of g++ as one
+# unit, on a single core, and 5 GB of memory).
+function(imsmc_unity_batches target size)
+  if(IMSMC_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${size})
+  endif()
+endfunction()
+
 # imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s]
-#                [PRIVATE_ORACLE] [PRODUCTION] [PROPERTY_LABELS label...])
+#                [PRIVATE_ORACLE] [PRODUCTION] [UNITY] [PROPERTY_LABELS label...])
 # One executable per call; every GoogleTest case becomes a CTest test carrying the labels.
 # The executable links the test support's oracle half `test_support` (the imsmc binary, the
 # project libraries), or with PRODUCTION its core half `imsmc_test_core` and imsmc::production
 # only (tests/support/test_core.cmake).
 # PRIVATE_ORACLE adds oracle/src to the include path, for the oracle's test-only hooks.
 # PROPERTY_LABELS: the RapidCheck suites named *Prop carry these labels instead of LABELS.
+# UNITY compiles the sources as one translation unit (imsmc_unity_by_folder): only where it was
+# measured to pay (docs/building.md); g++ at -O3 can take longer over one large unit of
+# RapidCheck properties than over its files one by one.
 function(imsmc_add_test)
-  cmake_parse_arguments(T "PRIVATE_ORACLE;PRODUCTION" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;PROPERTY_LABELS" ${ARGN})
+  cmake_parse_arguments(T "PRIVATE_ORACLE;PRODUCTION;UNITY" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;PROPERTY_LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
@@ -88,6 +130,9 @@ function(imsmc_add_test)
     target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/oracle/src)
   endif()
   imsmc_project_warnings(${T_NAME})
+  if(T_UNITY)
+    imsmc_unity_by_folder(${T_NAME})
+  endif()
   if(T_PROPERTY_LABELS)
     _imsmc_discover_labelled(${T_NAME} ${T_NAME}_TESTS "-*Prop.*" "${T_LABELS}")
     _imsmc_discover_labelled(${T_NAME} ${T_NAME}_PROP_TESTS "*Prop.*" "${T_PROPERTY_LABELS}")

@@ -41,6 +41,7 @@ target_include_directories(imsmc_oracle PRIVATE ${IMSMC_ARB_INCLUDE_DIR})
 target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
 imsmc_project_warnings(imsmc_oracle)
 imsmc_precompile_headers(imsmc_oracle ${IMSMC_ORACLE_PCH_HEADERS})
+imsmc_unity_by_folder(imsmc_oracle)
 
 add_executable(imsmc app/main.cc)
 target_link_libraries(imsmc PRIVATE imsmc_oracle CLI11::CLI11)

@@ -41,6 +41,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 imsmc_project_warnings(imsmc_reference)
 imsmc_precompile_headers(imsmc_reference ${IMSMC_LIBRARY_PCH_HEADERS})
+imsmc_unity_batches(imsmc_reference 8)
 install(TARGETS imsmc_reference EXPORT imsmc-reference-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT imsmc-reference-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})

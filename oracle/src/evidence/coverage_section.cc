@@ -54,7 +54,7 @@ evidence::Table coverage_table(const std::vector<std::vector<std::string>>& rows
   return evidence::Table{{"scope", "statements", "branches", "MC/DC"}, rows, "coverage", 1};
 }
 
-const char* const kNote =
+const char* const kCoverageNote =
     "Measured by scripts/coverage on the production unit tests: statements and branches with g++ --coverage "
     "(gcovr), MC/DC with clang 19 -fcoverage-mcdc (llvm-cov; decisions of two or more conditions). The "
     "figures, what is measured and the justified deviations: docs/coverage.md; the measured file: "
@@ -73,13 +73,13 @@ CoverageSection CoverageSection::load(const std::string& dir) {
 std::string CoverageSection::markdown() const {
   if (empty()) return "";
   return "\n## Structural coverage of the production cores\n\n" + coverage_table(rows_).markdown() + "\n" +
-         kNote + "\n";
+         kCoverageNote + "\n";
 }
 
 std::string CoverageSection::html() const {
   if (empty()) return "";
   return "<h2>Structural coverage of the production cores</h2>\n" + coverage_table(rows_).html() + "<p>" +
-         evidence::html_escape(kNote) + "</p>\n";
+         evidence::html_escape(kCoverageNote) + "</p>\n";
 }
 
 }  // namespace imsmc::oracle

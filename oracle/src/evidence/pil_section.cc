@@ -73,7 +73,7 @@ evidence::Table pil_table(const std::vector<std::vector<std::string>>& rows) {
                          rows, "pil", 4};
 }
 
-const char* const kNote =
+const char* const kPilNote =
     "Measured by scripts/pil under qemu-system-arm -icount (docs/target.md): each production core built for the "
     "Cortex-M4 (float) and Cortex-M7 (double) with -ffp-contract=off and fast, its trace judged by imsmc check "
     "(the motor model by pil_motor_check). Instruction counts are executed instructions, not cycles; sizes from "
@@ -102,13 +102,13 @@ PilSection PilSection::load(const std::string& dir) {
 
 std::string PilSection::markdown() const {
   if (empty()) return "";
-  return "\n## Target-in-the-loop (Cortex-M under QEMU)\n\n" + pil_table(rows_).markdown() + "\n" + kNote + "\n";
+  return "\n## Target-in-the-loop (Cortex-M under QEMU)\n\n" + pil_table(rows_).markdown() + "\n" + kPilNote + "\n";
 }
 
 std::string PilSection::html() const {
   if (empty()) return "";
   return "<h2>Target-in-the-loop (Cortex-M under QEMU)</h2>\n" + pil_table(rows_).html() + "<p>" +
-         evidence::html_escape(kNote) + "</p>\n";
+         evidence::html_escape(kPilNote) + "</p>\n";
 }
 
 }  // namespace imsmc::oracle

@@ -133,7 +133,7 @@ std::string overlay_script(const ScenarioConfig& c, const OverlayResult& o, std:
   return gp.str();
 }
 
-std::string short_number(double v) {
+std::string three_digits(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
@@ -187,14 +187,14 @@ std::string overlay_summary(const Json& deviations, const std::string& impl) {
   for (const Json& d : deviations["deviations"]) {
     if (d["impl"] != impl) continue;
     const std::string signal = d["signal"];
-    text += (first ? "" : "; ") + stem_of(signal) + " " + short_number(d["max_abs"].get<double>()) + " " +
-            unit_of(signal) + " (bound " + short_number(d["bound"].get<double>()) + ")";
+    text += (first ? "" : "; ") + stem_of(signal) + " " + three_digits(d["max_abs"].get<double>()) + " " +
+            unit_of(signal) + " (bound " + three_digits(d["bound"].get<double>()) + ")";
     first = false;
   }
   const Json& div = deviations["divergence_t_s"][impl];
   text += div.is_null() ? "; decisions (" + deviations["decision"].get<std::string>() + ") all equal"
                         : "; first " + deviations["decision"].get<std::string>() + " difference at t = " +
-                              short_number(div.get<double>()) + " s (the bound applies before it)";
+                              three_digits(div.get<double>()) + " s (the bound applies before it)";
   return text;
 }
 
