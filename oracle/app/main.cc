@@ -169,6 +169,8 @@ CLI::App* add_check_command(CLI::App& app, CheckOptions& o) {
   check_cmd->add_option("--threads", o.threads, "Worker threads (0: all hardware threads)")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
+  check_cmd->add_flag("--rigorous", o.rigorous,
+                      "Also judge each row against the enclosure of the deployed law (proved verdicts)");
   return check_cmd;
 }
 

@@ -9,7 +9,11 @@
 //   pr_sector_continuous u: gamma_{2N+4} (sum_ij |S_i A_ij x_j| + K |s| + SB |u|) / SB
 // and the sector decision's sensitivity gamma_{N+2} (sum|S_i x_i| + sqrt(|x|^T |Delta| |x|)) makes a row a
 // `boundary` row when the margin is within it (either branch accepted, both outputs reported).
+// With --rigorous the same row, tolerance and sensitivity are judged against the enclosure of
+// the deployed law (row_proof.hpp).
 #include "imsmc/oracle/check/trace_check.hpp"
+
+#include <optional>
 
 #include "imsmc/oracle/compare/compare.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
@@ -17,6 +21,7 @@
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
+#include "row_proof.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -35,7 +40,7 @@ std::vector<std::string> sector_columns(Law law, std::size_t n) {
 template <typename F>
 class SectorJudge {
  public:
-  SectorJudge(const Json& spec, Law law, const TraceReader& reader)
+  SectorJudge(const Json& spec, Law law, const TraceReader& reader, bool rigorous)
       : reader_(reader), continuous_(law == Law::kPrSectorContinuous) {
     if (continuous_) {
       cd_ = reference::design_continuous_sector(read_continuous_sector_spec<Ref>(spec));
@@ -48,9 +53,18 @@ class SectorJudge {
     const std::vector<std::string> names = sector_columns(law, n_);
     reader.require(names);
     for (const std::string& c : names) col_.push_back(reader.column(c));
+    if (rigorous) {
+      // The discrete trace has no sigma_prev column: the hysteresis law's band is not decidable.
+      if (!continuous_ && optional(spec, "alpha") != nullptr) {
+        throw InputError("not_supported", "alpha",
+                         "check --rigorous of a pr_sector_discrete trace needs the printed law (no alpha): the "
+                         "trace has no sigma_prev column");
+      }
+      gains_ = row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double", law_name(law));
+    }
   }
 
-  RowJudgement operator()(const TraceRow& row, Json* detail) const;
+  RowJudgement operator()(const TraceRow& row, RowDetail* detail) const;
 
  private:
   const TraceReader& reader_;
@@ -63,10 +77,17 @@ class SectorJudge {
   Ref gain_;                       // Kd or K
   std::size_t n_ = 0;
   std::vector<std::size_t> col_;   // k, x1..xn, [sigma_prev, sigma], u
+  std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
+
+  rigorous::Proof prove(const std::vector<F>& xf, int sigma_prev, int sigma_ext, F u_ext, const Ref& tol_u,
+                        const Ref& sens, Json* entry) const {
+    row_proof::SectorRow r{std::vector<double>(xf.begin(), xf.end()), sigma_prev, sigma_ext, u_ext, tol_u, sens};
+    return row_proof::prove_sector(*gains_, continuous_, r, entry);
+  }
 };
 
 template <typename F>
-RowJudgement SectorJudge<F>::operator()(const TraceRow& row, Json* detail) const {
+RowJudgement SectorJudge<F>::operator()(const TraceRow& row, RowDetail* detail) const {
   const std::size_t n = n_;
   reference::Vec<Ref> x(static_cast<Eigen::Index>(n));
   std::vector<F> xf(n);
@@ -120,6 +141,9 @@ RowJudgement SectorJudge<F>::operator()(const TraceRow& row, Json* detail) const
   const bool indistinguishable = !continuous_ && abs(u_active) <= tol_u;
   const bool same_branch = ext_active == ref_active || indistinguishable;
   const Verdict v = classify(taken.ok, near, same_branch);
+  const rigorous::Proof proof = gains_ ? prove(xf, sigma_prev, sigma_ext, u_ext, tol_u, sens,
+                                                detail != nullptr ? &detail->proved_mismatch : nullptr)
+                                       : rigorous::Proof::kProvedMatch;
   if (detail != nullptr) {
     // A wrong branch with an in-tolerance u is reported on sigma (the continuous trace has it).
     Json xs = Json::array();
@@ -143,28 +167,34 @@ RowJudgement SectorJudge<F>::operator()(const TraceRow& row, Json* detail) const
       j["external_sigma"] = sigma_ext;
       j["reference_sigma"] = ref_sigma;
     }
-    *detail = std::move(j);
+    detail->mismatch = std::move(j);
   }
-  return {v, taken.error_ulps};
+  if (detail != nullptr && !detail->proved_mismatch.is_null()) {
+    detail->proved_mismatch["k"] = row.k;
+    detail->proved_mismatch["line"] = row.line;
+  }
+  return {v, taken.error_ulps, proof};
 }
 
 }  // namespace
 
-TraceCheck check_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads) {
+TraceCheck check_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads,
+                       bool rigorous) {
   const Law law = read_law(spec);
   if (law == Law::kPrSectorContinuous || law == Law::kPrSectorDiscrete) {
     TraceCheck out;
+    out.rigorous = rigorous;
     out.trace_kind = law_name(law);
     const Json A = require(spec, "A");
     out.used_columns = sector_columns(law, A.is_array() ? A.size() : 0);
     reader.require(out.used_columns);
-    const RowJudge judge = scalar == "float" ? RowJudge(SectorJudge<float>(spec, law, reader))
-                                             : RowJudge(SectorJudge<double>(spec, law, reader));
+    const RowJudge judge = scalar == "float" ? RowJudge(SectorJudge<float>(spec, law, reader, rigorous))
+                                             : RowJudge(SectorJudge<double>(spec, law, reader, rigorous));
     judge_rows(reader, judge, threads, out.tally);
     return out;
   }
   // block_control spec: a block_control and/or flux_load_observer trace (oracle/src/check/check_paper2.cc).
-  return check_paper2_trace(spec, reader, scalar, threads);
+  return check_paper2_trace(spec, reader, scalar, threads, rigorous);
 }
 
 }  // namespace imsmc::oracle

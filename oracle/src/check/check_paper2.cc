@@ -12,9 +12,12 @@
 // formula is meant to fail. Saturation (block control): margin ||u_eq|| - u0 with sensitivity
 // 4 (E(||u_eq||) + gamma_2 u0); within it the row is `boundary` and u is checked against the
 // branch the external code took (the branch whose reference value its u is closer to).
+// With --rigorous the same rows, tolerances and sensitivity are judged against the enclosures
+// of the deployed laws (row_proof.hpp).
 #include "imsmc/oracle/check/trace_check.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "imsmc/oracle/compare/compare.hpp"
 #include "imsmc/oracle/diff/diff_paper2.hpp"
@@ -22,6 +25,7 @@
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/observers.hpp"
+#include "row_proof.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -89,16 +93,30 @@ struct Columns {
 };
 
 template <typename F>
+std::optional<rigorous::DeployedCoefficients> rigorous_gains(bool rigorous, const Json& spec, const char* core) {
+  if (!rigorous) return std::nullopt;
+  return row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double", core);
+}
+
+/// The proved-mismatch entry of a row gets its k and line.
+void locate(const TraceRow& row, RowDetail* detail) {
+  if (detail == nullptr || detail->proved_mismatch.is_null()) return;
+  detail->proved_mismatch["k"] = row.k;
+  detail->proved_mismatch["line"] = row.line;
+}
+
+template <typename F>
 class BlockControlJudge {
  public:
-  BlockControlJudge(const Json& spec_json, const TraceReader& reader)
+  BlockControlJudge(const Json& spec_json, const TraceReader& reader, bool rigorous)
       : cols_(reader, kBlockControlColumns),
         spec_(read_block_control_spec<Ref>(spec_json)),
         constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
         coefficients_(paper2_coefficients(spec_json)),
-        observer_(spec_.mode == reference::BlockControlMode::kObserver) {}
+        observer_(spec_.mode == reference::BlockControlMode::kObserver),
+        gains_(rigorous_gains<F>(rigorous, spec_json, "block_control")) {}
 
-  RowJudgement operator()(const TraceRow& row, Json* detail) const {
+  RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
     // Columns in kBlockControlColumns order: 0 k, 1 omega, 2 psi_alpha, 3 psi_beta, 4 i_alpha,
     // 5 i_beta, 6 theta, 7 TL, 8 Im_hat, 9-11 omega_r0..2, 12-14 psi_r0..2, 15 u_alpha, 16 u_beta.
     auto val = [&](std::size_t i) { return Ref(cols_.value<F>(row, i)); };
@@ -132,35 +150,59 @@ class BlockControlJudge {
                                              external_check<F>("u_beta", ub, y[1], e[1])};
     const bool ok = checks[0].ok && checks[1].ok;
     const Verdict v = classify(ok, near, /*same_branch=*/true);  // the branch is judged through u
+    const rigorous::Proof proof =
+        gains_ ? prove(row, checks, sens, ext_sat, detail != nullptr ? &detail->proved_mismatch : nullptr)
+               : rigorous::Proof::kProvedMatch;
+    locate(row, detail);
     if (detail != nullptr) {
-      *detail = mismatch_entry<F>(
+      detail->mismatch = mismatch_entry<F>(
           row, checks,
           Json{{"core", "block_control"},
                {"mode", observer_ ? "observer" : "full_state"},
                {"decision", DecisionMargin{"saturated: ||u_eq|| - u0", r.margin_saturation, sens}.to_json()},
                {"reference_saturated", r.saturated}});
     }
-    return {v, worst_ulps(checks)};
+    return {v, worst_ulps(checks), proof};
   }
 
  private:
+  /// The row against the enclosure of the deployed law, with the plain tolerances of u (of the
+  /// branch judged), the saturation sensitivity and that branch.
+  rigorous::Proof prove(const TraceRow& row, const std::vector<OutputCheck>& checks, const Ref& sens, bool ext_sat,
+                        Json* entry) const {
+    auto d = [&](std::size_t i) { return static_cast<double>(cols_.value<F>(row, i)); };
+    row_proof::BlockRow b;
+    b.in.omega = d(1), b.in.psi_alpha = d(2), b.in.psi_beta = d(3), b.in.i_alpha = d(4), b.in.i_beta = d(5);
+    b.in.TL = d(7), b.in.Im_hat = d(8);
+    b.in.omega_r = {d(9), d(10), d(11)};
+    b.in.psi_r = {d(12), d(13), d(14)};
+    b.u_ext = {d(15), d(16)};
+    b.tol = {checks[0].tolerance_abs, checks[1].tolerance_abs};
+    b.sensitivity = sens;
+    b.external_saturated = ext_sat;
+    b.gamma2 = gamma_n<F>(2), b.gamma6 = gamma_n<F>(6);
+    return row_proof::prove_block_control(*gains_, b, entry);
+  }
+
   Columns cols_;
   reference::BlockControlSpec<Ref> spec_;
   reference::Paper2Constants<Ref> constants_;
   budget::Paper2Coefficients coefficients_;
   bool observer_;
+  std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
 };
 
 template <typename F>
 class ObserverJudge {
  public:
-  ObserverJudge(const Json& spec_json, const TraceReader& reader)
+  ObserverJudge(const Json& spec_json, const TraceReader& reader, bool rigorous)
       : cols_(reader, kObserverColumns),
         spec_(read_block_control_spec<Ref>(spec_json)),
         constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
-        coefficients_(paper2_coefficients(spec_json)) {}
+        coefficients_(paper2_coefficients(spec_json)),
+        gains_(rigorous_gains<F>(rigorous, spec_json, "flux_load_observer")) {}
 
-  RowJudgement operator()(const TraceRow& row, Json* detail) const {
+  RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
     // Columns in kObserverColumns order: 1 omega, 2 i_alpha, 3 i_beta, 4-5 u, 6 omega_hat,
     // 7 TL_hat, 8-9 psi_hat, 10-13 the *_next outputs.
     auto val = [&](std::size_t i) { return cols_.value<F>(row, i); };
@@ -179,8 +221,16 @@ class ObserverJudge {
                                              external_check<F>("psi_hat_beta_next", val(13), r.psi_hat(1), ev[3])};
     bool ok = true;
     for (const OutputCheck& c : checks) ok = ok && c.ok;
-    if (detail != nullptr) *detail = mismatch_entry<F>(row, checks, Json{{"core", "flux_load_observer"}});
-    return {ok ? Verdict::kMatch : Verdict::kMismatch, worst_ulps(checks)};
+    rigorous::Proof proof = rigorous::Proof::kProvedMatch;
+    if (gains_) {
+      row_proof::ObserverRow o;
+      o.in = {w, ia, ib, wh, tl, pa, pb};
+      for (std::size_t k = 0; k < 4; ++k) o.next[k] = val(10 + k), o.tol[k] = checks[k].tolerance_abs;
+      proof = row_proof::prove_observer(*gains_, o, detail != nullptr ? &detail->proved_mismatch : nullptr);
+    }
+    locate(row, detail);
+    if (detail != nullptr) detail->mismatch = mismatch_entry<F>(row, checks, Json{{"core", "flux_load_observer"}});
+    return {ok ? Verdict::kMatch : Verdict::kMismatch, worst_ulps(checks), proof};
   }
 
  private:
@@ -188,34 +238,45 @@ class ObserverJudge {
   reference::BlockControlSpec<Ref> spec_;
   reference::Paper2Constants<Ref> constants_;
   budget::Paper2Coefficients coefficients_;
+  std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
 };
 
-/// Both cores on one row: the worse verdict; a mismatch is reported on the core that failed
-/// (the block control first).
+/// Both cores on one row: the worse verdict and proof; a mismatch (a proved mismatch) is
+/// reported on the core that failed (the block control first).
 RowJudge both(RowJudge controller, RowJudge observer) {
-  return [controller, observer](const TraceRow& row, Json* detail) {
+  return [controller, observer](const TraceRow& row, RowDetail* detail) {
     const RowJudgement a = controller(row, nullptr), b = observer(row, nullptr);
-    const RowJudgement worst{std::max(a.verdict, b.verdict), std::max(a.error_ulps, b.error_ulps)};
-    if (detail != nullptr) (a.verdict == Verdict::kMismatch ? controller : observer)(row, detail);
+    const RowJudgement worst{std::max(a.verdict, b.verdict), std::max(a.error_ulps, b.error_ulps),
+                             rigorous::combine(a.proof, b.proof)};
+    if (detail != nullptr) {
+      RowDetail dc, dob;
+      (void)controller(row, &dc);
+      (void)observer(row, &dob);
+      detail->mismatch = std::move(a.verdict == Verdict::kMismatch ? dc.mismatch : dob.mismatch);
+      detail->proved_mismatch =
+          std::move(a.proof == rigorous::Proof::kProvedMismatch ? dc.proved_mismatch : dob.proved_mismatch);
+    }
     return worst;
   };
 }
 
 template <typename F>
-RowJudge paper2_judge(const Json& spec, const TraceReader& reader, bool controller, bool observer) {
+RowJudge paper2_judge(const Json& spec, const TraceReader& reader, bool controller, bool observer, bool rigorous) {
   if (controller && observer) {
-    return both(BlockControlJudge<F>(spec, reader), ObserverJudge<F>(spec, reader));
+    return both(BlockControlJudge<F>(spec, reader, rigorous), ObserverJudge<F>(spec, reader, rigorous));
   }
-  if (observer) return ObserverJudge<F>(spec, reader);
-  return BlockControlJudge<F>(spec, reader);
+  if (observer) return ObserverJudge<F>(spec, reader, rigorous);
+  return BlockControlJudge<F>(spec, reader, rigorous);
 }
 
 }  // namespace
 
-TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads) {
+TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::string& scalar, unsigned threads,
+                              bool rigorous) {
   const bool observer = reader.has_column("omega_hat");
   const bool controller = !observer || reader.has_column("omega_r0");
   TraceCheck out;
+  out.rigorous = rigorous;
   out.trace_kind = controller && observer ? "block_control+flux_load_observer"
                    : observer             ? "flux_load_observer"
                                           : "block_control";
@@ -227,8 +288,8 @@ TraceCheck check_paper2_trace(const Json& spec, TraceReader& reader, const std::
       }
     }
   }
-  const RowJudge judge = scalar == "float" ? paper2_judge<float>(spec, reader, controller, observer)
-                                           : paper2_judge<double>(spec, reader, controller, observer);
+  const RowJudge judge = scalar == "float" ? paper2_judge<float>(spec, reader, controller, observer, rigorous)
+                                           : paper2_judge<double>(spec, reader, controller, observer, rigorous);
   judge_rows(reader, judge, threads, out.tally);
   return out;
 }

@@ -23,22 +23,27 @@ constexpr std::size_t kBatchRows = 4096;
 /// Below this many data bytes a trace is judged on one thread (threads cost more than they save).
 constexpr std::uint64_t kMinBytesPerPart = 1 << 20;
 
-void merge(TraceTally& tally, const RowJudgement& j) {
+/// Counts a judged row into the tally and lists it (judged again for its entries) if it is
+/// among the first mismatches or proved mismatches.
+void merge(TraceTally& tally, const RowJudge& judge, const TraceRow& row, const RowJudgement& j) {
   tally.max_error_ulps = std::max(tally.max_error_ulps, j.error_ulps);
   if (j.verdict == Verdict::kMatch) ++tally.match;
   if (j.verdict == Verdict::kBoundary) ++tally.boundary;
   if (j.verdict == Verdict::kMismatch) ++tally.mismatch;
+  tally.proofs.add(j.proof);
+  const bool list = j.verdict == Verdict::kMismatch && tally.mismatches.size() < kListedMismatches;
+  const bool list_proof =
+      j.proof == rigorous::Proof::kProvedMismatch && tally.proved_mismatches.size() < kListedMismatches;
+  if (!list && !list_proof) return;
+  RowDetail detail;
+  (void)judge(row, &detail);
+  if (list) tally.mismatches.push_back(std::move(detail.mismatch));
+  if (list_proof) tally.proved_mismatches.push_back(std::move(detail.proved_mismatch));
 }
 
-/// Judges one row into the tally, listing it if it is among the first mismatches.
+/// Judges one row into the tally.
 void judge_one(const RowJudge& judge, const TraceRow& row, TraceTally& tally) {
-  const RowJudgement j = judge(row, nullptr);
-  merge(tally, j);
-  if (j.verdict == Verdict::kMismatch && tally.mismatches.size() < kListedMismatches) {
-    Json entry;
-    (void)judge(row, &entry);
-    tally.mismatches.push_back(std::move(entry));
-  }
+  merge(tally, judge, row, judge(row, nullptr));
 }
 
 // ----- a regular file: one part per thread -----
@@ -113,8 +118,12 @@ void judge_file_parts(const TraceReader& reader, const RowJudge& judge, unsigned
     tally.boundary += part.tally.boundary;
     tally.mismatch += part.tally.mismatch;
     tally.max_error_ulps = std::max(tally.max_error_ulps, part.tally.max_error_ulps);
+    tally.proofs.add(part.tally.proofs);
     for (Json& entry : part.tally.mismatches) {
       if (tally.mismatches.size() < kListedMismatches) tally.mismatches.push_back(std::move(entry));
+    }
+    for (Json& entry : part.tally.proved_mismatches) {
+      if (tally.proved_mismatches.size() < kListedMismatches) tally.proved_mismatches.push_back(std::move(entry));
     }
     if (part.rows > 0) last_k = part.last_k;
     rows += part.rows;
@@ -176,12 +185,7 @@ void judge_stream(TraceReader& reader, const RowJudge& judge, unsigned n, TraceT
     // Errors in file order: a bad row of this batch before a read error after it.
     for (std::size_t i = 0; i < count; ++i) {
       if (errors[i]) std::rethrow_exception(errors[i]);
-      merge(tally, results[i]);
-      if (results[i].verdict == Verdict::kMismatch && tally.mismatches.size() < kListedMismatches) {
-        Json entry;
-        (void)judge(current.rows[i], &entry);
-        tally.mismatches.push_back(std::move(entry));
-      }
+      merge(tally, judge, current.rows[i], results[i]);
     }
     if (current.read_error) std::rethrow_exception(current.read_error);
     if (!more) return;

@@ -1,5 +1,5 @@
 // `imsmc check --spec SPEC --trace TRACE.csv|- [--scalar double|float] [--report FILE] [--junit FILE]
-// [--threads N]`: back-to-back check of an external controller from a recorded trace
+// [--threads N] [--rigorous]`: back-to-back check of an external controller from a recorded trace
 // (docs/cli.md, "check"; the judging is in oracle/src/check/).
 #include <iostream>
 
@@ -15,13 +15,14 @@ int run_check(const CheckOptions& options) {
   const Json spec = read_json_file(options.spec_path);
   const Law law = read_law(spec);
   TraceReader reader(options.trace_path);
-  const TraceCheck checked = check_trace(spec, reader, options.scalar, options.threads);
+  const TraceCheck checked = check_trace(spec, reader, options.scalar, options.threads, options.rigorous);
   const Json report = check_report(options.spec_path, reader, options.scalar, law_name(law), checked);
   const std::string text = report.dump(2) + "\n";
   if (!options.report_path.empty()) write_file_atomic(options.report_path, text);
   if (!options.junit_path.empty()) write_file_atomic(options.junit_path, junit_xml(report));
   std::cout << text;
-  return checked.tally.mismatch > 0 ? kExitViolation : kExitOk;
+  const bool violation = checked.tally.mismatch > 0 || checked.tally.proofs.proved_mismatch > 0;
+  return violation ? kExitViolation : kExitOk;
 }
 
 }  // namespace imsmc::oracle

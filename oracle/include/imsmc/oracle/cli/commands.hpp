@@ -45,6 +45,7 @@ struct CheckOptions {
   std::string report_path;  ///< empty: report on stdout only
   std::string junit_path;   ///< --junit FILE: the verdict as JUnit XML (empty: none)
   unsigned threads = 0;     ///< 0: all hardware threads (the report does not depend on it)
+  bool rigorous = false;    ///< --rigorous: also proved verdicts against the enclosures (docs/rigorous.md)
 };
 int run_check(const CheckOptions& options);
 
