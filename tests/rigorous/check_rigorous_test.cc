@@ -230,6 +230,42 @@ TEST(CheckRigorous, OneCorruptedOutputIsExactlyOneProvedMismatch) {
   }
 }
 
+/// The trace with the first row's branch switched off: sigma (when recorded) and u set to 0.
+std::string switched_off_first_row(const std::string& text, bool has_sigma) {
+  Trace t(text);
+  std::size_t first = t.header + 1;
+  while (!t.data(first)) ++first;
+  auto c = Trace::cells(t.lines[first]);
+  c[t.column("u")] = "0x0p+0";
+  if (has_sigma) c[t.column("sigma")] = "0";
+  t.lines[first] = Trace::join(c);
+  return t.text();
+}
+
+// The first sample of both paper-1 runs is far outside the sector (x0 = (-3.14, 0): |s| - delta
+// is of the order of |s| = 31), where the law is active: a row that reports the branch off is a
+// decision proved wrong, its margin far beyond the rounding sensitivity.
+TEST(CheckRigorous, ABranchTakenAgainstTheLawFarFromTheBoundaryIsAProvedMismatch) {
+  TempDir dir("check-rigorous-branch");
+  for (const bool continuous : {false, true}) {
+    SCOPED_TRACE(continuous ? "continuous" : "discrete");
+    const Simulated run = simulate(dir, continuous ? "paper1-continuous" : "paper1-discrete", "double");
+    const std::string text = switched_off_first_row(read_text(run.trace), continuous);
+    const json r = check(run.spec, dir.put("off.csv", text), "double", 1);
+    const json& g = r.at("rigorous");
+    EXPECT_EQ(g.at("proved_mismatch"), 1);
+    ASSERT_EQ(g.at("proved_mismatches").size(), 1u);
+    const json& m = g.at("proved_mismatches")[0];
+    EXPECT_EQ(m.at("k"), 0);
+    EXPECT_EQ(m.at("kind"), "decision");
+    EXPECT_EQ(m.at("field"), continuous ? "sigma" : "u");
+    EXPECT_EQ(m.at("law_decision"), true);
+    EXPECT_EQ(m.at("external_decision"), false);
+    EXPECT_TRUE(m.at("enclosure").contains("s") && m.at("enclosure").contains("delta")) << m.dump();
+    EXPECT_EQ(r.at("mismatch"), 1) << "the plain check sees the wrong branch too";
+  }
+}
+
 TEST(CheckRigorous, HostileInputsExit2NamingTheField) {
   TempDir dir("check-rigorous-hostile");
   // A spec whose gains the trace's scalar cannot hold: K = 1e43 makes the deployed G overflow

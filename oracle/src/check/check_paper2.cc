@@ -150,9 +150,9 @@ class BlockControlJudge {
                                              external_check<F>("u_beta", ub, y[1], e[1])};
     const bool ok = checks[0].ok && checks[1].ok;
     const Verdict v = classify(ok, near, /*same_branch=*/true);  // the branch is judged through u
+    Json* proof_entry = detail != nullptr ? &detail->proved_mismatch : nullptr;
     const rigorous::Proof proof =
-        gains_ ? prove(row, checks, sens, ext_sat, detail != nullptr ? &detail->proved_mismatch : nullptr)
-               : rigorous::Proof::kProvedMatch;
+        gains_ ? prove(row, checks, sens, dist(u_sat) < dist(u_lin), proof_entry) : rigorous::Proof::kProvedMatch;
     locate(row, detail);
     if (detail != nullptr) {
       detail->mismatch = mismatch_entry<F>(
@@ -167,7 +167,7 @@ class BlockControlJudge {
 
  private:
   /// The row against the enclosure of the deployed law, with the plain tolerances of u (of the
-  /// branch judged), the saturation sensitivity and that branch.
+  /// branch judged), the saturation sensitivity and the branch whose reference u is closer.
   rigorous::Proof prove(const TraceRow& row, const std::vector<OutputCheck>& checks, const Ref& sens, bool ext_sat,
                         Json* entry) const {
     auto d = [&](std::size_t i) { return static_cast<double>(cols_.value<F>(row, i)); };

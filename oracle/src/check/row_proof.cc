@@ -204,6 +204,14 @@ Proof prove_block_control(const DeployedCoefficients& g, const BlockRow& row, Js
   }
   if (!fault_law) {
     const Decision sat = e.decision("saturated");
+    // u within tolerance of the law's branch: the branch the row took is the law's or cannot be
+    // told from it.
+    if (sat != Decision::kUndecided) {
+      Parts fits(g, nullptr);
+      fits.output("u_alpha", row.u_ext[0], u.values[0], row.tol[0]);
+      fits.output("u_beta", row.u_ext[1], u.values[1], row.tol[1]);
+      if (fits.proof() == Proof::kProvedMatch) return Proof::kProvedMatch;
+    }
     const bool beyond = saturation_beyond(e.output("u_eq").values, exact(g.at("u0")), exact(row.sensitivity));
     parts.decision("u", Json::array({parts.hex(row.u_ext[0]), parts.hex(row.u_ext[1])}), "saturated", sat,
                    row.external_saturated, beyond, Json{{"u_eq", intervals_json(e.output("u_eq").values)}},

@@ -37,7 +37,8 @@ rigorous::Proof prove_sector(const rigorous::DeployedCoefficients& g, bool conti
                              Json* entry);
 
 /// One row of a block_control trace: the inputs, the external u, the plain check's tolerances of
-/// u (of the branch the plain check judged), its saturation sensitivity and that branch.
+/// u (of the branch the plain check judged), its saturation sensitivity, and the branch the row
+/// took (the one whose reference value its u is closer to).
 struct BlockRow {
   rigorous::BlockInput in;
   std::array<double, 2> u_ext{};
