@@ -187,6 +187,8 @@ CLI::Option* add_diff_command(CLI::App& app, DiffOptions& o) {
   diff_cmd->add_flag("--allow-partial", o.allow_partial,
                      "With --merge: merge an incomplete shard set (marked partial, missing_shards listed)");
   diff_cmd->add_option("--threads", o.threads, "Worker threads, 0 to 1024 (default 0: all cores)");
+  diff_cmd->add_flag("--rigorous", o.rigorous, "Also prove every one-step sample against the Arb enclosure of its law");
+  diff_cmd->add_flag("--budgets", o.budgets, "With --rigorous: the budget campaign (exit 1 if an error exceeds its budget)");
   return law_option;
 }
 

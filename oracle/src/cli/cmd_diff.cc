@@ -33,6 +33,10 @@ CampaignSummary merge_files(const DiffOptions& options) {
   for (const auto& [field, value] : run_only) {
     if (!value->empty()) throw InputError("usage", field, "applies to a campaign run, not to --merge (the shards record it)");
   }
+  if (options.rigorous || options.budgets) {
+    throw InputError("usage", options.rigorous ? "--rigorous" : "--budgets",
+                     "applies to a campaign run, not to --merge (the shards record it)");
+  }
   std::vector<CampaignSummary> parts;
   for (const std::string& path : options.merge) parts.push_back(CampaignSummary::from_json(read_summary_file(path), path));
   CampaignSummary merged = merge_summaries(parts, options.merge, options.allow_partial);
@@ -45,6 +49,9 @@ CampaignSummary merge_files(const DiffOptions& options) {
 
 CampaignSummary run_shard(const DiffOptions& options) {
   if (options.allow_partial) throw InputError("usage", "--allow-partial", "applies only to --merge");
+  if (options.budgets && !options.rigorous) {
+    throw InputError("usage", "--budgets", "needs --rigorous (the budgets are judged against the enclosures)");
+  }
   const std::uint64_t cases = bounded_option(options.cases, "--cases", 10000, 1, kMaxDiffCases,
                                              "a number of cases per core from 1 to 10^12 (1000000000000)");
   const std::uint64_t seed = bounded_option(options.seed, "--seed", 1, 0, UINT64_MAX, "an integer from 0 to 2^64 - 1");
@@ -54,6 +61,9 @@ CampaignSummary run_shard(const DiffOptions& options) {
   const std::string law = options.law.empty() ? "all" : options.law;
   const auto bindings = make_bindings();
   (void)select_bindings(bindings, law);  // an unknown law is refused before the banner
+  if (options.budgets) {
+    (void)run_campaign(bindings, law, 0, seed, shard, 1, {}, true, true);  // a law with no enclosed core, likewise
+  }
   if (!options.out_path.empty()) resolve_output_file(options.out_path, "--out");
 
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -64,8 +74,9 @@ CampaignSummary run_shard(const DiffOptions& options) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   std::cerr << "imsmc diff: law " << law << ", seed " << seed << ", " << cases << " cases per core, shard "
-            << shard.index << "/" << shard.count << std::endl;
-  return run_campaign(bindings, law, cases, seed, shard, threads, progress);
+            << shard.index << "/" << shard.count
+            << (options.budgets ? ", budget campaign" : options.rigorous ? ", rigorous" : "") << std::endl;
+  return run_campaign(bindings, law, cases, seed, shard, threads, progress, options.rigorous, options.budgets);
 }
 
 }  // namespace
@@ -76,7 +87,8 @@ int run_diff(const DiffOptions& options) {
   const std::string text = summary.to_json().dump(2) + "\n";
   if (!options.out_path.empty()) write_file_atomic(options.out_path, text);
   std::cout << text;
-  return summary.any_mismatch() ? kExitViolation : kExitOk;
+  const bool failed = summary.any_mismatch() || (summary.budgets && summary.any_budget_exceeded());
+  return failed ? kExitViolation : kExitOk;
 }
 
 }  // namespace imsmc::oracle

@@ -57,6 +57,7 @@ void absorb_summary(CoreSummary& into, const CoreSummary& from) {
   into.max_error_ratio = std::max(into.max_error_ratio, from.max_error_ratio);
   for (const auto& [name, n] : from.counts) into.counts[name] += n;
   for (const auto& [name, m] : from.maxima) into.maxima[name] = std::max(into.maxima[name], m);
+  if (into.rigorous && from.rigorous) into.rigorous->add(*from.rigorous);
   if (from.first_mismatch_index < into.first_mismatch_index) {
     into.first_mismatch_index = from.first_mismatch_index;
     into.first_mismatch = from.first_mismatch;
@@ -203,8 +204,16 @@ std::vector<const CoreBinding*> select_bindings(const std::vector<std::unique_pt
 CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
                              const std::string& law, std::uint64_t cases, std::uint64_t seed,
                              Shard shard, unsigned threads,
-                             const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
-  const std::vector<const CoreBinding*> selected = select_bindings(bindings, law);
+                             const std::function<void(std::uint64_t, std::uint64_t)>& progress,
+                             bool rigorous, bool budgets) {
+  rigorous = rigorous || budgets;
+  std::vector<const CoreBinding*> selected = select_bindings(bindings, law);
+  if (budgets) {
+    std::erase_if(selected, [](const CoreBinding* b) { return !b->enclosed(); });
+    if (selected.empty()) {
+      throw InputError("out_of_range", "--law", "\"" + law + "\" has no enclosed one-step binding: --budgets runs the one-step cores");
+    }
+  }
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   CampaignSummary summary;
   summary.tool_version = tool_version();
@@ -212,13 +221,19 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
   summary.cases = cases;
   summary.seed = seed;
   summary.shards = {shard};
+  summary.rigorous = rigorous;
+  summary.budgets = budgets;
   auto mine_of = [&](const CoreBinding* b) { return shard_size(cases_for(cases, b->samples_per_case()), shard); };
   std::uint64_t total = 0;
   for (const CoreBinding* b : selected) total += mine_of(b);
   std::atomic<std::uint64_t> done{0};
   for (const CoreBinding* b : selected) {
     const std::uint64_t mine = mine_of(b);
+    const bool prove = rigorous && b->enclosed();
     std::vector<CoreSummary> partial(threads);
+    if (prove) {
+      for (CoreSummary& p : partial) p.rigorous.emplace();
+    }
     std::vector<std::thread> workers;
     std::mutex error_mutex;
     std::exception_ptr error;
@@ -227,7 +242,12 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
         try {
           for (std::uint64_t k = t; k < mine; k += threads) {
             const std::uint64_t index = shard.index + k * shard.count;
-            absorb(partial[t], index, b->run_case(seed, index));
+            const SampleVerdict v = b->run_case(seed, index);
+            if (prove) {
+              partial[t].rigorous->add(index, prove_sample(b->core(), b->scalar(), v.claims()),
+                                       v.verdict == Verdict::kBoundary);
+            }
+            absorb(partial[t], index, v);
             const std::uint64_t d = ++done;
             if (progress && t == 0 && d % 256 == 0) progress(d, total);
           }
@@ -242,6 +262,7 @@ CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bi
     CoreSummary s;
     s.core = b->core();
     s.scalar = b->scalar();
+    if (prove) s.rigorous.emplace();
     for (const CoreSummary& p : partial) absorb_summary(s, p);
     s.cases_run = mine;
     s.samples_per_case = b->samples_per_case();

@@ -111,6 +111,7 @@ class BlockControlBinding final : public CoreBinding {
   }
   std::string core() const override { return "block_control"; }
   std::string scalar() const override { return scalar_name<F>(); }
+  bool enclosed() const override { return true; }
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
@@ -171,6 +172,12 @@ class BlockControlBinding final : public CoreBinding {
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
     v.verdict = classify(ok, decision.near_boundary(), prod_sat == ref_sat);
+    v.claims = [in, im_hat, observer, checks, prod_sat, sens = decision.sensitivity, status = out.status] {
+      return SampleClaims{kPaper2BlockControlSpec, {double(in.omega), double(in.psi_alpha), double(in.psi_beta),
+          double(in.i_alpha), double(in.i_beta), double(in.TL), double(im_hat), double(in.omega_r[0]), double(in.omega_r[1]),
+          double(in.omega_r[2]), double(in.psi_r[0]), double(in.psi_r[1]), double(in.psi_r[2]), observer ? 1.0 : 0.0},
+          checks, {prod_sat, status == production::Status::kFluxTooSmall}, {sens, Ref(0)}};
+    };
     v.detail = [in, im_hat, observer, checks, decision, prod_sat, ref_sat, status = out.status] {
       return Json{{"mode", observer ? "observer" : "full_state"},
                   {"omega", reference::to_hex(in.omega)},
@@ -245,6 +252,7 @@ class FluxLoadObserverBinding final : public CoreBinding {
   }
   std::string core() const override { return "flux_load_observer"; }
   std::string scalar() const override { return scalar_name<F>(); }
+  bool enclosed() const override { return true; }
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
@@ -282,6 +290,10 @@ class FluxLoadObserverBinding final : public CoreBinding {
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
     v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
+    v.claims = [omega, i_a, i_b, est, checks] {
+      return SampleClaims{kPaper2BlockControlSpec, {double(omega), double(i_a), double(i_b), double(est.omega_hat),
+          double(est.TL_hat), double(est.psi_hat_alpha), double(est.psi_hat_beta)}, checks, {}, {}};
+    };
     v.detail = [omega, i_a, i_b, est, checks] {
       return Json{{"omega", reference::to_hex(omega)},
                   {"i", hex_list<F>({i_a, i_b})},
@@ -314,6 +326,7 @@ class MotorDiscreteBinding final : public CoreBinding {
   }
   std::string core() const override { return "motor_discrete"; }
   std::string scalar() const override { return scalar_name<F>(); }
+  bool enclosed() const override { return true; }
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
@@ -344,6 +357,10 @@ class MotorDiscreteBinding final : public CoreBinding {
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
     v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
+    v.claims = [x, ua, ub, load, checks] {
+      return SampleClaims{kPaper2BlockControlSpec, {double(x.omega), double(x.psi_alpha), double(x.psi_beta),
+          double(x.i_alpha), double(x.i_beta), double(x.theta), double(ua), double(ub), double(load)}, checks, {}, {}};
+    };
     v.detail = [x, ua, ub, load, checks] {
       return Json{{"x", hex_list<F>({x.omega, x.psi_alpha, x.psi_beta, x.i_alpha, x.i_beta, x.theta})},
                   {"u", hex_list<F>({ua, ub})},

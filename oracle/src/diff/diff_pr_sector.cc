@@ -132,6 +132,7 @@ class DiscreteSectorBinding final : public CoreBinding {
   }
   std::string core() const override { return "pr_sector_discrete"; }
   std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
+  bool enclosed() const override { return true; }
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
@@ -176,6 +177,9 @@ class DiscreteSectorBinding final : public CoreBinding {
     for (const OutputCheck& c : checks) ok = ok && c.ok;
     take_worst(v, checks);
     v.verdict = classify(ok, decision.near_boundary(), prod_active == ref_active);
+    v.claims = [x, checks, in_sector = out.in_sector, sens = decision.sensitivity] {
+      return SampleClaims{kPaper1DiscreteSpec, {double(x[0]), double(x[1])}, checks, {in_sector}, {sens}};
+    };
     v.detail = [x, checks, decision, prod_active, ref_active, status = out.status] {
       Json outputs = Json::object();
       for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
@@ -221,6 +225,7 @@ class ContinuousSectorBinding final : public CoreBinding {
   }
   std::string core() const override { return "pr_sector_continuous"; }
   std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
+  bool enclosed() const override { return true; }
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
@@ -270,6 +275,12 @@ class ContinuousSectorBinding final : public CoreBinding {
                       static_cast<int>(out.region) == static_cast<int>(ref.region);
     const bool near = outer.near_boundary() || inner.near_boundary();
     v.verdict = classify(ok, near, same);
+    v.claims = [x, sigma_prev, checks, out, outer = outer.sensitivity, inner = inner.sensitivity] {
+      using production::SectorRegion;
+      return SampleClaims{kPaper1ContinuousCertifiedSpec, {double(x[0]), double(x[1]), double(sigma_prev)}, checks,
+                          {out.region == SectorRegion::kOutside, out.region == SectorRegion::kInner, out.sigma},
+                          {outer, inner}};
+    };
     v.detail = [x, checks, outer, inner, sigma_prev, prod_sigma, ref_sigma = ref.sigma,
                 ref_region = reference::sector_region_name(ref.region), status = out.status] {
       Json outputs = Json::object();

@@ -22,6 +22,9 @@ Json number_json(double x) {
   return x;
 }
 
+// A --rigorous campaign's binding that --rigorous does not enclose (the closed loops).
+constexpr const char* kNotEnclosed = "not_enclosed";
+
 std::string shard_text(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
 
 std::string describe(const Json& j) {
@@ -96,17 +99,47 @@ class SummaryReader {
   }
 
   CoreSummary read_result(const Json& r, const std::string& path) const;
+  RigorousSummary read_rigorous(const Json& r, const std::string& path) const;
   static std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
  private:
   std::string source_;
 };
 
+RigorousSummary SummaryReader::read_rigorous(const Json& r, const std::string& path) const {
+  only_keys(r, path,
+            {"proved_match", "undecided", "proved_mismatch", "undecided_at_boundary", "measured", "budget_exceeded",
+             "max_budget_ratio", "worst_case", "worst_output", "first_proved_mismatch_case"});
+  auto count = [&](const char* key) { return read_unsigned(at(r, path, key), join(path, key)); };
+  RigorousSummary s;
+  s.proofs.proved_match = count("proved_match");
+  s.proofs.undecided = count("undecided");
+  s.proofs.proved_mismatch = count("proved_mismatch");
+  s.undecided_at_boundary = count("undecided_at_boundary");
+  s.measured = count("measured");
+  s.exceeded = count("budget_exceeded");
+  s.max_budget_ratio = read_double(at(r, path, "max_budget_ratio"), join(path, "max_budget_ratio"));
+  if (const Json* m = find(r, "worst_case")) {
+    s.worst_index = read_unsigned(*m, join(path, "worst_case"));
+    s.worst_output = read_string(at(r, path, "worst_output"), join(path, "worst_output"));
+  }
+  if (const Json* m = find(r, "first_proved_mismatch_case")) {
+    s.first_proved_mismatch_index = read_unsigned(*m, join(path, "first_proved_mismatch_case"));
+  }
+  if ((s.proofs.proved_mismatch > 0) != (s.first_proved_mismatch_index != UINT64_MAX)) {
+    fail("inconsistent_summary", join(path, "first_proved_mismatch_case"), "present exactly when proved_mismatch > 0");
+  }
+  if (s.undecided_at_boundary > s.proofs.undecided || s.exceeded > s.measured) {
+    fail("inconsistent_summary", path, "undecided_at_boundary > undecided or budget_exceeded > measured");
+  }
+  return s;
+}
+
 CoreSummary SummaryReader::read_result(const Json& r, const std::string& path) const {
   only_keys(r, path,
             {"core", "scalar", "match", "boundary", "mismatch", "max_error_ulps", "max_error_over_tolerance",
              "worst_input", "worst_case", "first_mismatch", "first_mismatch_case", "cases_run", "samples_per_case",
-             "counts", "maxima"});
+             "counts", "maxima", "rigorous"});
   auto member = [&](const char* key) -> const Json& { return at(r, path, key); };
   CoreSummary c;
   c.core = read_string(member("core"), join(path, "core"));
@@ -132,6 +165,13 @@ CoreSummary SummaryReader::read_result(const Json& r, const std::string& path) c
     if (!m->is_object()) fail("wrong_type", join(path, "maxima"), "expected an object, got " + describe(*m));
     for (const auto& item : m->items()) c.maxima[item.key()] = read_double(item.value(), join(path, "maxima." + item.key()));
   }
+  if (const Json* m = find(r, "rigorous"); m != nullptr && !(m->is_string() && *m == kNotEnclosed)) {
+    c.rigorous = read_rigorous(*m, join(path, "rigorous"));
+    const rigorous::ProofTally& t = c.rigorous->proofs;
+    if (t.proved_match + t.undecided + t.proved_mismatch != c.cases_run) {
+      fail("inconsistent_summary", join(path, "rigorous"), "its proofs do not add up to cases_run");
+    }
+  }
   if (c.samples_per_case == 0) fail("out_of_range", join(path, "samples_per_case"), "must be at least 1");
   // Each case has exactly one verdict: a summary whose counts disagree was altered or truncated.
   if (c.match + c.boundary + c.mismatch != c.cases_run) {
@@ -146,8 +186,42 @@ CoreSummary SummaryReader::read_result(const Json& r, const std::string& path) c
 
 }  // namespace
 
+// The budget campaign's table: per enclosed binding, the largest production error (against the
+// enclosure) over its tolerance; the campaign holds when no output exceeded its tolerance.
+static Json budget_table(const CampaignSummary& s) {
+  Json table = Json::array();
+  for (const CoreSummary& r : s.results) {
+    if (!r.rigorous) continue;
+    Json row{{"core", r.core},
+             {"scalar", r.scalar},
+             {"max_budget_ratio", number_json(r.rigorous->max_budget_ratio)},
+             {"measured", r.rigorous->measured},
+             {"budget_exceeded", r.rigorous->exceeded}};
+    if (r.rigorous->worst_index != UINT64_MAX) row["worst_case"] = r.rigorous->worst_index, row["worst_output"] = r.rigorous->worst_output;
+    table.push_back(std::move(row));
+  }
+  return Json{{"holds", !s.any_budget_exceeded()}, {"per_core", std::move(table)}};
+}
+
+Json RigorousSummary::to_json() const {
+  Json j = proofs.to_json();
+  j["undecided_at_boundary"] = undecided_at_boundary;
+  j["measured"] = measured;
+  j["budget_exceeded"] = exceeded;
+  j["max_budget_ratio"] = number_json(max_budget_ratio);
+  if (worst_index != UINT64_MAX) j["worst_case"] = worst_index, j["worst_output"] = worst_output;
+  if (first_proved_mismatch_index != UINT64_MAX) j["first_proved_mismatch_case"] = first_proved_mismatch_index;
+  return j;
+}
+
 bool CampaignSummary::any_mismatch() const {
-  return std::any_of(results.begin(), results.end(), [](const CoreSummary& r) { return r.mismatch > 0; });
+  return std::any_of(results.begin(), results.end(), [](const CoreSummary& r) {
+    return r.mismatch > 0 || (r.rigorous && r.rigorous->proofs.proved_mismatch > 0);
+  });
+}
+
+bool CampaignSummary::any_budget_exceeded() const {
+  return std::any_of(results.begin(), results.end(), [](const CoreSummary& r) { return r.rigorous && r.rigorous->exceeded > 0; });
 }
 
 Json CampaignSummary::to_json() const {
@@ -176,8 +250,11 @@ Json CampaignSummary::to_json() const {
       for (const auto& [name, m] : r.maxima) maxima[name] = number_json(m);
       j["maxima"] = std::move(maxima);
     }
+    if (rigorous) j["rigorous"] = r.rigorous ? r.rigorous->to_json() : Json(kNotEnclosed);
     out["results"].push_back(std::move(j));
   }
+  if (rigorous) out["rigorous"] = true;
+  if (budgets) out["budgets"] = budget_table(*this);
   return out;
 }
 
@@ -186,7 +263,8 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& sou
   if (!j.is_object() || j.find("format") == j.end() || j["format"] != kSummaryFormat) {
     in.fail("not_a_summary", "", std::string("not an imsmc diff summary (no \"format\": \"") + kSummaryFormat + "\")");
   }
-  in.only_keys(j, "", {"format", "tool_version", "law", "cases", "seed", "shards", "partial", "missing_shards", "results"});
+  in.only_keys(j, "", {"format", "tool_version", "law", "cases", "seed", "shards", "partial", "missing_shards", "results",
+                       "rigorous", "budgets"});
   CampaignSummary s;
   s.tool_version = in.read_string(in.at(j, "", "tool_version"), "tool_version");
   s.law = in.read_string(in.at(j, "", "law"), "law");
@@ -209,6 +287,12 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& sou
   if (const Json* m = in.find(j, "partial"); m != nullptr && (!m->is_boolean() || m->get<bool>() != s.partial())) {
     in.fail("inconsistent_summary", "partial", "must be true exactly when missing_shards is not empty");
   }
+  if (const Json* m = in.find(j, "rigorous")) {
+    if (!m->is_boolean() || !m->get<bool>()) in.fail("wrong_type", "rigorous", "expected true (absent for a plain campaign)");
+    s.rigorous = true;
+  }
+  s.budgets = in.find(j, "budgets") != nullptr;  // a table derived from the results: rebuilt, not read
+  if (s.budgets && !s.rigorous) in.fail("inconsistent_summary", "budgets", "a budget campaign is a rigorous one");
   const Json& results = in.read_array(in.at(j, "", "results"), "results");
   for (std::size_t i = 0; i < results.size(); ++i) {
     CoreSummary c = in.read_result(results[i], "results[" + std::to_string(i) + "]");
@@ -219,6 +303,10 @@ CampaignSummary CampaignSummary::from_json(const Json& j, const std::string& sou
       in.fail("inconsistent_summary", "results[" + std::to_string(i) + "].cases_run",
               std::to_string(c.cases_run) + ", but its shards of a " + std::to_string(s.cases) +
                   "-case campaign hold " + std::to_string(expected) + " cases");
+    }
+    if ((in.find(results[i], "rigorous") != nullptr) != s.rigorous) {
+      in.fail("inconsistent_summary", "results[" + std::to_string(i) + "].rigorous",
+              s.rigorous ? "required (an object or \"not_enclosed\") in a rigorous summary" : "only in a rigorous summary");
     }
     s.results.push_back(std::move(c));
   }
@@ -268,8 +356,11 @@ CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts, const
   merged.law = first.law;
   merged.cases = first.cases;
   merged.seed = first.seed;
+  merged.rigorous = first.rigorous;
+  merged.budgets = first.budgets;
   for (const CoreSummary& r : first.results) {
     CoreSummary fresh;
+    if (r.rigorous) fresh.rigorous.emplace();
     fresh.core = r.core;
     fresh.scalar = r.scalar;
     fresh.samples_per_case = r.samples_per_case;
@@ -289,6 +380,13 @@ CampaignSummary merge_summaries(const std::vector<CampaignSummary>& parts, const
     differs("law", part.law, first.law);
     differs("cases", std::to_string(part.cases), std::to_string(first.cases));
     differs("seed", std::to_string(part.seed), std::to_string(first.seed));
+    auto kind = [](const CampaignSummary& c) {
+      return std::string(c.budgets ? "a budget campaign (--rigorous --budgets)" : c.rigorous ? "a --rigorous campaign" : "a plain campaign");
+    };
+    if (kind(part) != kind(first)) {
+      throw InputError("incompatible_summaries", name_of(p),
+                       "is " + kind(part) + " and " + name_of(0) + " is " + kind(first) + ": shards of one campaign only");
+    }
     differs("shard count", std::to_string(part.shards.at(0).count), std::to_string(count));
     if (part.results.size() != merged.results.size() ||
         !std::equal(part.results.begin(), part.results.end(), merged.results.begin(), [](const CoreSummary& a, const CoreSummary& b) {

@@ -66,6 +66,10 @@ DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& 
   throw InputError("wrong_law", path.empty() ? "law" : path + ".law", "this op needs a spec whose deployment has a " + core + " core");
 }
 
+DeployedCoefficients deployed_coefficients(const GainsRecord& record, GainsScalar scalar) {
+  return convert(record, scalar);
+}
+
 GainsScalar read_gains_scalar(const Json& j, const std::string& field) {
   if (j.is_string()) {
     const std::string& s = j.get_ref<const std::string&>();

@@ -15,10 +15,15 @@ const char* proof_name(Proof p) {
 
 Proof combine(Proof a, Proof b) { return std::max(a, b); }  // the enum is ordered by severity
 
+int compare_exact(const Rational& a, const Rational& b) {
+  const reference::BigInt left = numerator(a) * denominator(b), right = numerator(b) * denominator(a);
+  return left < right ? -1 : (right < left ? 1 : 0);
+}
+
 Proof prove_output(const Interval& exact, const Rational& produced, const Rational& budget) {
   const Rational low = produced - budget, high = produced + budget;
-  if (low <= exact.lo && exact.hi <= high) return Proof::kProvedMatch;
-  if (exact.hi < low || high < exact.lo) return Proof::kProvedMismatch;
+  if (compare_exact(low, exact.lo) <= 0 && compare_exact(exact.hi, high) <= 0) return Proof::kProvedMatch;
+  if (compare_exact(exact.hi, low) < 0 || compare_exact(high, exact.lo) < 0) return Proof::kProvedMismatch;
   return Proof::kUndecided;
 }
 
@@ -29,8 +34,8 @@ Proof prove_decision(Decision exact, bool produced, bool beyond_sensitivity) {
 }
 
 Rational worst_error(const Interval& exact, const Rational& produced) {
-  const Rational below = produced - exact.lo, above = exact.hi - produced;
-  return std::max(abs(below), abs(above));
+  const Rational below = abs(produced - exact.lo), above = abs(exact.hi - produced);
+  return compare_exact(below, above) < 0 ? above : below;
 }
 
 void ProofTally::add(Proof p) {

@@ -63,6 +63,8 @@ struct DiffOptions {
   std::string out_path;
   std::vector<std::string> merge;  ///< --merge A.json B.json ...
   bool allow_partial = false;      ///< --allow-partial: merge an incomplete shard set
+  bool rigorous = false;           ///< --rigorous: prove every one-step sample against its enclosure
+  bool budgets = false;            ///< --budgets (with --rigorous): the budget campaign
 };
 int run_diff(const DiffOptions& options);
 

@@ -27,8 +27,21 @@
 
 #include "imsmc/oracle/compare/compare.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
+#include "imsmc/oracle/rigorous/proof.hpp"
 
 namespace imsmc::oracle {
+
+/// What a one-step sample claims, for `diff --rigorous` (diff_rigorous.cc): the core's exact
+/// inputs, every output with the tolerance the plain judgement derived (OutputCheck::production
+/// and ::tolerance_abs), and the decisions the production took with their margins' rounding
+/// sensitivities, in the order diff_rigorous.cc documents per core.
+struct SampleClaims {
+  const char* spec = nullptr;  ///< the paper spec whose deployment the production's gains come from
+  std::vector<double> inputs;  ///< exact (float inputs converted to double)
+  std::vector<OutputCheck> outputs;
+  std::vector<bool> decisions;
+  std::vector<Ref> sensitivities;
+};
 
 /// The judgement of one sample.
 struct SampleVerdict {
@@ -43,6 +56,35 @@ struct SampleVerdict {
   /// production trajectory separates from the reference's).
   std::map<std::string, std::uint64_t> counts;
   std::map<std::string, double> maxima;
+  /// Set by the one-step bindings (the closed loops leave it empty: not enclosed).
+  std::function<SampleClaims()> claims;
+};
+
+/// A sample proved against the rigorous enclosure of the deployed law (diff_rigorous.cc).
+struct RigorousSample {
+  rigorous::Proof proof = rigorous::Proof::kProvedMatch;
+  bool measured = false;   ///< the production took the law's branches: its outputs' errors were measured
+  bool exceeded = false;   ///< some output's worst_error > its tolerance (exact comparison)
+  double ratio = 0;        ///< largest worst_error / tolerance over the outputs (rounded to double)
+  std::string worst_output;
+};
+
+/// Proves the `claims` of a sample of `core` at `scalar` ("float"/"double") against the
+/// enclosure of the deployed law at the same inputs, the coefficients of claims.spec's deployment.
+RigorousSample prove_sample(const std::string& core, const std::string& scalar, const SampleClaims& claims);
+
+/// Per-binding counts of `diff --rigorous`.
+struct RigorousSummary {
+  rigorous::ProofTally proofs;
+  std::uint64_t undecided_at_boundary = 0;  ///< undecided samples the plain judgement calls boundary
+  std::uint64_t measured = 0, exceeded = 0;  ///< RigorousSample::measured / ::exceeded samples
+  double max_budget_ratio = 0;
+  std::uint64_t worst_index = UINT64_MAX;   ///< case of the largest ratio (ties: lowest)
+  std::string worst_output;
+  std::uint64_t first_proved_mismatch_index = UINT64_MAX;
+  void add(std::uint64_t index, const RigorousSample& r, bool plain_boundary);
+  void add(const RigorousSummary& other);  ///< order-independent, as absorb_summary
+  Json to_json() const;
 };
 
 /// One core at one scalar, e.g. ("pr_sector_discrete", "double").
@@ -57,6 +99,8 @@ class CoreBinding {
   /// of N cases runs ceil(N / samples_per_case()) cases of this binding, so that every binding
   /// costs about the same and the cost stays linear in N.
   virtual std::uint64_t samples_per_case() const { return 1; }
+  /// Its samples carry SampleVerdict::claims (diff --rigorous judges them against enclosures).
+  virtual bool enclosed() const { return false; }
 };
 
 /// Cases a campaign of `cases` runs for a binding with `samples_per_case` samples per case.
@@ -145,6 +189,7 @@ struct CoreSummary {
   std::uint64_t samples_per_case = 1;
   std::map<std::string, std::uint64_t> counts;  ///< summed SampleVerdict::counts
   std::map<std::string, double> maxima;         ///< maximised SampleVerdict::maxima
+  std::optional<RigorousSummary> rigorous;      ///< a --rigorous campaign's, for an enclosed binding
 };
 
 /// The value of the summary's "format" member: marks a file as a diff summary.
@@ -157,8 +202,12 @@ struct CampaignSummary {
   std::vector<Shard> shards;  ///< shards covered (one after a run, several after a merge)
   std::vector<std::uint64_t> missing_shards;  ///< shard indices a partial merge lacks
   std::vector<CoreSummary> results;
+  bool rigorous = false;  ///< diff --rigorous: enclosed bindings carry CoreSummary::rigorous
+  bool budgets = false;   ///< diff --rigorous --budgets: the budget campaign (enclosed bindings only)
   bool partial() const { return !missing_shards.empty(); }
-  bool any_mismatch() const;
+  bool any_mismatch() const;  ///< a plain mismatch, or (rigorous) a proved mismatch
+  /// The budget campaign fails: some output's production error exceeds its budget.
+  bool any_budget_exceeded() const;
   /// Everything but "shards" (and "partial"/"missing_shards") is the same for a run and for the
   /// merge of all its shards, byte for byte once dumped.
   Json to_json() const;
@@ -184,10 +233,14 @@ std::vector<const CoreBinding*> select_bindings(const std::vector<std::unique_pt
 
 /// Runs `cases` cases of each selected binding (law "all" or a core name) on this shard with
 /// `threads` workers (0: hardware concurrency). `progress` (may be empty) gets (done, total).
+/// `rigorous`: every sample of an enclosed binding is also proved (prove_sample); `budgets`
+/// (implies rigorous): the budget campaign, of the enclosed bindings only.
+/// @throws InputError("out_of_range", "--law", ...) when `budgets` selects no enclosed binding.
 CampaignSummary run_campaign(const std::vector<std::unique_ptr<CoreBinding>>& bindings,
                              const std::string& law, std::uint64_t cases, std::uint64_t seed,
                              Shard shard, unsigned threads,
-                             const std::function<void(std::uint64_t, std::uint64_t)>& progress);
+                             const std::function<void(std::uint64_t, std::uint64_t)>& progress,
+                             bool rigorous = false, bool budgets = false);
 
 /// Combines the summaries of one campaign's shards. They must agree on tool version, law
 /// selection, cases, seed, shard count and bindings, and be disjoint; `names[i]` (default

@@ -10,6 +10,10 @@
 
 #include "imsmc/oracle/io/json_io.hpp"
 
+namespace imsmc::oracle {
+struct GainsRecord;  // imsmc/oracle/deploy/deployment.hpp
+}  // namespace imsmc::oracle
+
 namespace imsmc::oracle::rigorous {
 
 /// The production scalar whose rounded coefficients are enclosed.
@@ -33,6 +37,10 @@ struct DeployedCoefficients {
 /// @throws InputError for an invalid spec (fields under `path`) or a core the spec has not.
 DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& path, GainsScalar scalar,
                                            const std::string& core);
+
+/// The coefficients of one record of a deployment already made (e.g. paper_deployment's, whose
+/// records the diff bindings' production gains are rounded from), each rounded once to the scalar.
+DeployedCoefficients deployed_coefficients(const GainsRecord& record, GainsScalar scalar);
 
 /// "float" -> kFloat, "double" -> kDouble. @throws InputError("invalid_value", field, ...).
 GainsScalar read_gains_scalar(const Json& j, const std::string& field);

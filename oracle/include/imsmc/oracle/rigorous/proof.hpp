@@ -41,6 +41,11 @@ Proof prove_decision(Decision exact, bool produced, bool beyond_sensitivity);
 /// measures against the enclosure (an upper bound of the true error, exact).
 reference::Rational worst_error(const Interval& exact, const reference::Rational& produced);
 
+/// The sign of a - b (-1, 0, 1), exactly, by cross-multiplying the normalised fractions: Boost
+/// 1.74's rational comparison expands continued fractions, many times slower on the wide dyadic
+/// endpoints of an enclosure (what a campaign of 10^6 proofs per core compares).
+int compare_exact(const reference::Rational& a, const reference::Rational& b);
+
 /// Counts of proved verdicts (summed over rows, cases, shards).
 struct ProofTally {
   std::uint64_t proved_match = 0, undecided = 0, proved_mismatch = 0;

@@ -1,0 +1,241 @@
+// diff --rigorous (docs/rigorous.md, "Proved verdicts: diff --rigorous"): a one-step sample's
+// claims (SampleClaims: the production's outputs with the plain judgement's tolerances, its
+// decisions with their sensitivities) proved against the Arb enclosure of the deployed law at the
+// same exact inputs, with the coefficients rounded from the very deployment record the binding's
+// production gains are rounded from. Every comparison is between exact rationals.
+//
+// Inputs, decisions and sensitivities per core (SampleClaims order):
+//   pr_sector_discrete   inputs x0, x1; decision in_sector (sensitivity of |s| - delta)
+//   pr_sector_continuous inputs x0, x1, sigma_prev; decisions outside, inner, sigma
+//                        (sensitivities of |s| - delta and |s| - alpha delta)
+//   block_control        inputs omega, psi_alpha, psi_beta, i_alpha, i_beta, TL, Im_hat,
+//                        omega_r[0..2], psi_r[0..2], observer (0/1); decisions saturated
+//                        (sensitivity of ||u_eq|| - u0), flux_too_small
+//   flux_load_observer   inputs omega, i_alpha, i_beta, omega_hat, TL_hat, psi_alpha, psi_beta
+//   motor_discrete       inputs omega, psi_alpha, psi_beta, i_alpha, i_beta, theta, u_alpha,
+//                        u_beta, TL
+// A decision the production took differently from the law's certain decision is a proved
+// mismatch only when the enclosed margin lies beyond the plain sensitivity (prove_decision);
+// then the outputs of the branch it took cannot be judged against this enclosure and are left
+// out (the sample is undecided, the plain judgement's boundary sample).
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include "imsmc/oracle/deploy/deployment.hpp"
+#include "imsmc/oracle/diff/diff.hpp"
+#include "imsmc/oracle/rigorous/enclosure.hpp"
+#include "imsmc/reference/errors.hpp"
+
+namespace imsmc::oracle {
+namespace {
+
+using reference::Rational;
+using rigorous::Decision;
+using rigorous::EnclosedStep;
+using rigorous::Interval;
+using rigorous::Proof;
+
+Rational exact(const Ref& x) { return reference::to_rational(x); }
+Rational exact(double x) { return reference::to_rational(x); }
+
+// The deployed coefficients of `core` in the deployment of `spec`, rounded to the scalar.
+const rigorous::DeployedCoefficients& coefficients(const char* spec, const std::string& core, bool single,
+                                                    bool observer) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, std::string, bool, bool>, rigorous::DeployedCoefficients> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_tuple(std::string(spec), core, single, observer);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  for (const GainsRecord& r : paper_deployment(spec).records) {
+    if (r.core != core) continue;
+    rigorous::DeployedCoefficients g =
+        rigorous::deployed_coefficients(r, single ? rigorous::GainsScalar::kFloat : rigorous::GainsScalar::kDouble);
+    g.observer_mode = observer;
+    return cache.emplace(key, std::move(g)).first->second;
+  }
+  throw NumericalError("diff --rigorous: the deployment has no " + core + " record");
+}
+
+// [lo, hi] of |v| for v in the interval.
+std::pair<Rational, Rational> abs_range(const Interval& v) {
+  if (v.lo >= 0) return {v.lo, v.hi};
+  if (v.hi <= 0) return {-v.hi, -v.lo};
+  return {Rational(0), std::max(Rational(-v.lo), v.hi)};
+}
+
+// The margin |s| - c delta lies wholly outside [-sens, sens].
+bool beyond(const Interval& s, const Interval& delta, const Rational& c, const Rational& sens) {
+  const auto [s_lo, s_hi] = abs_range(s);
+  return s_lo - c * delta.hi > sens || s_hi - c * delta.lo < -sens;
+}
+
+// ||u_eq|| - sqrt(u0_sq) outside [-sens, sens], read on squares: with U >= sqrt(u0_sq) a
+// rational, ||u_eq||^2 > u0_sq + 2 sens U + sens^2 >= (sqrt(u0_sq) + sens)^2, or
+// ||u_eq||^2 < u0_sq - 2 sens U + sens^2 <= (sqrt(u0_sq) - sens)^2 with sqrt(u0_sq) > sens.
+bool saturation_beyond(const Interval& ua, const Interval& ub, double u0_sq, const Rational& sens) {
+  const auto [a_lo, a_hi] = abs_range(ua);
+  const auto [b_lo, b_hi] = abs_range(ub);
+  const Rational n2_lo = a_lo * a_lo + b_lo * b_lo, n2_hi = a_hi * a_hi + b_hi * b_hi, q = exact(u0_sq);
+  double root = std::sqrt(u0_sq);
+  while (exact(root) * exact(root) < q) root = std::nextafter(root, INFINITY);
+  double below = root;
+  while (exact(below) * exact(below) > q) below = std::nextafter(below, 0.0);
+  const Rational U = exact(root);
+  if (n2_lo > q + 2 * sens * U + sens * sens) return true;
+  return exact(below) > sens && n2_hi < q - 2 * sens * U + sens * sens;
+}
+
+// The flux guard |Psi|^2 >= psi2_min and |a Psi + m_i i|^2 >= psi2_min, both squared norms exact
+// (dyadic inputs and coefficients): the production's relative rounding of either is below
+// gamma_6 < 2^-10 (float), so a margin beyond 2^-10 of the norm cannot be flipped by it.
+bool flux_beyond(const rigorous::DeployedCoefficients& g, const std::vector<double>& in) {
+  const Rational a = exact(g.at("a")), m = exact(g.at("m_i")), min = exact(g.at("psi2_min"));
+  const Rational pa = exact(in[1]), pb = exact(in[2]), qa = a * pa + m * exact(in[3]), qb = a * pb + m * exact(in[4]);
+  for (const Rational& n2 : {Rational(pa * pa + pb * pb), Rational(qa * qa + qb * qb)}) {
+    if (Rational(abs(n2 - min)) <= Rational(n2 / 1024)) return false;
+  }
+  return true;
+}
+
+// The plain judgement's output names -> (enclosure output, component).
+std::pair<std::string, std::size_t> enclosure_name(const std::string& name) {
+  static const std::map<std::string, std::pair<std::string, std::size_t>> kNames = {
+      {"u_alpha", {"u", 0}},           {"u_beta", {"u", 1}},          {"u_eq_alpha", {"u_eq", 0}},
+      {"u_eq_beta", {"u_eq", 1}},      {"S_alpha", {"S", 0}},         {"S_beta", {"S", 1}},
+      {"omega_hat_next", {"omega_hat", 0}}, {"TL_hat_next", {"TL_hat", 0}},
+      {"psi_hat_alpha_next", {"psi_hat", 0}}, {"psi_hat_beta_next", {"psi_hat", 1}}};
+  const auto it = kNames.find(name);
+  return it == kNames.end() ? std::make_pair(name, std::size_t{0}) : it->second;
+}
+
+// Proves every output but those in `skip` (their branch differs from the law's) and measures
+// worst_error / tolerance when no output is skipped.
+void prove_outputs(const EnclosedStep& step, const SampleClaims& c, std::initializer_list<const char*> skip,
+                   RigorousSample& r) {
+  r.measured = skip.size() == 0;
+  for (const OutputCheck& o : c.outputs) {
+    if (std::any_of(skip.begin(), skip.end(), [&](const char* s) { return o.name.rfind(s, 0) == 0; })) continue;
+    const auto [name, k] = enclosure_name(o.name);
+    const Interval& exact_value = step.output(name).values.at(k);
+    double ratio = INFINITY;
+    bool exceeded = true;
+    if (!std::isfinite(o.production)) {
+      r.proof = Proof::kProvedMismatch;
+    } else {
+      const Rational produced = exact(o.production), tol = exact(o.tolerance_abs);
+      r.proof = rigorous::combine(r.proof, rigorous::prove_output(exact_value, produced, tol));
+      const Rational err = rigorous::worst_error(exact_value, produced);
+      exceeded = rigorous::compare_exact(err, tol) > 0;
+      // The ratio is reported rounded: err rounded to 113 bits changes it by at most 2^-112 relative.
+      const Ref err_q = reference::from_rational<Ref>(err);
+      ratio = o.tolerance_abs > 0 ? static_cast<double>(Ref(err_q / o.tolerance_abs)) : (err_q > 0 ? INFINITY : 0.0);
+    }
+    if (!r.measured) continue;
+    r.exceeded = r.exceeded || exceeded;
+    if (ratio > r.ratio || r.worst_output.empty()) r.ratio = std::max(r.ratio, ratio), r.worst_output = o.name;
+  }
+}
+
+Decision certain(bool b) { return b ? Decision::kTrue : Decision::kFalse; }
+
+RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool single) {
+  const bool discrete = core == "pr_sector_discrete";
+  const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
+  rigorous::SectorInput in;
+  in.x = {c.inputs.at(0), c.inputs.at(1)};
+  if (!discrete) in.sigma_prev = c.inputs.at(2) != 0 ? 1 : 0;
+  const EnclosedStep step = discrete ? enclose_pr_sector_discrete(g, in) : enclose_pr_sector_continuous(g, in);
+  const Interval &s = step.output("s").values[0], &delta = step.output("delta").values[0];
+  const bool outer = beyond(s, delta, 1, exact(c.sensitivities.at(0)));
+  RigorousSample r;
+  if (discrete) {
+    r.proof = rigorous::prove_decision(step.decision("in_sector"), c.decisions.at(0), outer);
+  } else {
+    const bool inner = beyond(s, delta, exact(g.at("alpha")), exact(c.sensitivities.at(1)));
+    r.proof = rigorous::combine(
+        rigorous::prove_decision(certain(step.region == "outside"), c.decisions.at(0), outer),
+        rigorous::combine(rigorous::prove_decision(certain(step.region == "inner"), c.decisions.at(1), inner),
+                          rigorous::prove_decision(step.decision("sigma"), c.decisions.at(2), outer && inner)));
+  }
+  if (r.proof == Proof::kProvedMatch) {
+    prove_outputs(step, c, {}, r);
+  } else {
+    prove_outputs(step, c, {"u"}, r);
+  }
+  return r;
+}
+
+RigorousSample prove_block_control(const SampleClaims& c, bool single) {
+  const std::vector<double>& x = c.inputs;
+  const rigorous::DeployedCoefficients& g = coefficients(c.spec, "block_control", single, x.at(13) != 0);
+  rigorous::BlockInput in;
+  in.omega = x[0], in.psi_alpha = x[1], in.psi_beta = x[2], in.i_alpha = x[3], in.i_beta = x[4];
+  in.TL = x[5], in.Im_hat = x[6];
+  for (std::size_t j = 0; j < 3; ++j) in.omega_r[j] = x[7 + j], in.psi_r[j] = x[10 + j];
+  const EnclosedStep step = enclose_block_control(g, in);
+  RigorousSample r;
+  r.proof = rigorous::prove_decision(step.decision("flux_too_small"), c.decisions.at(1), flux_beyond(g, x));
+  if (r.proof != Proof::kProvedMatch) return r;  // the fault output against the law's, or the reverse
+  const auto& ueq = step.output("u_eq").values;
+  const bool sat_beyond = saturation_beyond(ueq.at(0), ueq.at(1), g.at("u0_sq"), exact(c.sensitivities.at(0)));
+  r.proof = rigorous::prove_decision(step.decision("saturated"), c.decisions.at(0), sat_beyond);
+  if (r.proof == Proof::kProvedMatch) {
+    prove_outputs(step, c, {}, r);
+  } else {
+    prove_outputs(step, c, {"u_alpha", "u_beta"}, r);
+  }
+  return r;
+}
+
+RigorousSample prove_state_update(const SampleClaims& c, const std::string& core, bool single) {
+  const std::vector<double>& x = c.inputs;
+  const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
+  RigorousSample r;
+  if (core == "flux_load_observer") {
+    const rigorous::ObserverInput in{x.at(0), x.at(1), x.at(2), x.at(3), x.at(4), x.at(5), x.at(6)};
+    prove_outputs(enclose_flux_load_observer(g, in), c, {}, r);
+  } else {
+    const rigorous::MotorInput in{x.at(0), x.at(1), x.at(2), x.at(3), x.at(4), x.at(5), x.at(6), x.at(7), x.at(8)};
+    prove_outputs(enclose_motor_discrete(g, in), c, {}, r);
+  }
+  return r;
+}
+
+}  // namespace
+
+RigorousSample prove_sample(const std::string& core, const std::string& scalar, const SampleClaims& claims) {
+  const bool single = scalar == "float";
+  if (claims.spec == nullptr) throw NumericalError("diff --rigorous: " + core + " gave no claims");
+  if (core == "pr_sector_discrete" || core == "pr_sector_continuous") return prove_sector(claims, core, single);
+  if (core == "block_control") return prove_block_control(claims, single);
+  if (core == "flux_load_observer" || core == "motor_discrete") return prove_state_update(claims, core, single);
+  throw NumericalError("diff --rigorous: no enclosure of " + core);
+}
+
+void RigorousSummary::add(std::uint64_t index, const RigorousSample& r, bool plain_boundary) {
+  proofs.add(r.proof);
+  if (r.proof == Proof::kUndecided && plain_boundary) ++undecided_at_boundary;
+  if (r.proof == Proof::kProvedMismatch) first_proved_mismatch_index = std::min(first_proved_mismatch_index, index);
+  if (!r.measured) return;
+  ++measured;
+  if (r.exceeded) ++exceeded;
+  if (r.ratio > max_budget_ratio || (r.ratio == max_budget_ratio && index < worst_index)) {
+    max_budget_ratio = r.ratio, worst_index = index, worst_output = r.worst_output;
+  }
+}
+
+void RigorousSummary::add(const RigorousSummary& o) {
+  proofs.add(o.proofs);
+  undecided_at_boundary += o.undecided_at_boundary;
+  measured += o.measured;
+  exceeded += o.exceeded;
+  first_proved_mismatch_index = std::min(first_proved_mismatch_index, o.first_proved_mismatch_index);
+  if (o.worst_index != UINT64_MAX &&
+      (o.max_budget_ratio > max_budget_ratio || (o.max_budget_ratio == max_budget_ratio && o.worst_index < worst_index))) {
+    max_budget_ratio = o.max_budget_ratio, worst_index = o.worst_index, worst_output = o.worst_output;
+  }
+}
+
+}  // namespace imsmc::oracle
