@@ -10,3 +10,11 @@ imsmc_add_test(NAME rigorous_cli_tests
 imsmc_add_test(NAME rigorous_proof_tests
   SOURCES proof_test.cc
   LABELS unit)
+# diff --rigorous and the budget campaign (docs/rigorous.md): in process (the enclosures' gains,
+# moved outputs, shrunk budgets, injected faults) and through the real binary.
+imsmc_add_test(NAME diff_rigorous_tests
+  SOURCES diff_rigorous_test.cc
+  LABELS differential PRIVATE_ORACLE)
+imsmc_add_test(NAME diff_rigorous_cli_tests
+  SOURCES diff_rigorous_cli_test.cc
+  LABELS differential)
