@@ -19,7 +19,7 @@ imsmc_add_test(NAME diff_rigorous_cli_tests
   SOURCES diff_rigorous_cli_test.cc
   LABELS differential)
 # The budget campaign at its target, 10^6 cases per core and scalar (docs/rigorous.md, "The
-# budget campaign": about 15 CPU-minutes), exit 0 only when every error is within its budget.
+# budget campaign": about 13 CPU-minutes), exit 0 only when every error is within its budget.
 add_test(NAME diff_budget_campaign.full
   COMMAND imsmc diff --rigorous --budgets --cases 1000000 --seed 1 --threads 2)
 set_tests_properties(diff_budget_campaign.full PROPERTIES LABELS "differential;slow" TIMEOUT 14400)
