@@ -15,3 +15,16 @@ imsmc_add_test(NAME rigorous_proof_tests
 imsmc_add_test(NAME rigorous_check_tests
   SOURCES check_rigorous_test.cc
   LABELS unit)
+# diff --rigorous and the budget campaign (docs/rigorous.md): in process (the enclosures' gains,
+# moved outputs, shrunk budgets, injected faults) and through the real binary.
+imsmc_add_test(NAME diff_rigorous_tests
+  SOURCES diff_rigorous_test.cc
+  LABELS differential PRIVATE_ORACLE)
+imsmc_add_test(NAME diff_rigorous_cli_tests
+  SOURCES diff_rigorous_cli_test.cc
+  LABELS differential)
+# The budget campaign at its target, 10^6 cases per core and scalar (docs/rigorous.md, "The
+# budget campaign": about 13 CPU-minutes), exit 0 only when every error is within its budget.
+add_test(NAME diff_budget_campaign.full
+  COMMAND imsmc diff --rigorous --budgets --cases 1000000 --seed 1 --threads 2)
+set_tests_properties(diff_budget_campaign.full PROPERTIES LABELS "differential;slow" TIMEOUT 14400)
