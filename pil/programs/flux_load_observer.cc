@@ -15,11 +15,6 @@ using imsmc::production::BlockControl;
 using imsmc::production::FluxLoadObserver;
 using imsmc::production::MotorDiscrete;
 
-[[gnu::noinline]] void step_control(BlockControl<T>& law, const BlockControl<T>::Input& in,
-                                    BlockControl<T>::Output& out) {
-  out = law.step(in);
-}
-
 [[gnu::noinline]] void step_observer(FluxLoadObserver<T>& observer, T omega, T ia, T ib,
                                      FluxLoadObserver<T>::Output& out) {
   out = observer.step(omega, ia, ib);
@@ -47,7 +42,7 @@ int main() {
     in.psi_alpha = est.psi_hat_alpha, in.psi_beta = est.psi_hat_beta, in.TL = est.TL_hat;
     const T im_hat = control.im_hat();
     BlockControl<T>::Output out{};
-    step_control(control, in, out);
+    pil::step_control(control, in, out);
     FluxLoadObserver<T>::Output next{};
     const std::uint32_t insns = counter.count([&] { step_observer(observer, x.omega, x.i_alpha, x.i_beta, next); });
     if (imsmc::production::is_fault(out.status)) ++faults;

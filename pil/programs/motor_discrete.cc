@@ -7,31 +7,8 @@
 #include "paper2_loop.hpp"
 #include IMSMC_PIL_GAINS_HEADER
 
-namespace {
-
-using T = IMSMC_PIL_SCALAR;
-using imsmc::production::BlockControl;
-using imsmc::production::MotorDiscrete;
-
-[[gnu::noinline]] void step_control(BlockControl<T>& law, const BlockControl<T>::Input& in,
-                                    BlockControl<T>::Output& out) {
-  out = law.step(in);
-}
-
-[[gnu::noinline]] void step_motor(MotorDiscrete<T>& motor, T ua, T ub, T load, MotorDiscrete<T>::Output& out) {
-  out = motor.step(ua, ub, load);
-}
-
-}  // namespace
-
 int main() {
   auto gains = pil_gains::make_motor_discrete_gains();
   gains.a = pil::maybe_faulty(gains.a);
-  BlockControl<T> control(pil_gains::make_block_control_gains());
-  MotorDiscrete<T> motor(gains, pil::paper2_initial_state<T>());
-  const pil::InstructionCounter counter;
-  pil::header_comment("motor_discrete", IMSMC_PIL_SCALAR_NAME, counter);
-  const int faults = pil::run_full_state<T>(control, motor, counter, true, step_control, step_motor);
-  pil::footer_comment(pil::kPaper2Samples, faults);
-  return faults == 0 ? 0 : 1;
+  return pil::run_full_state<IMSMC_PIL_SCALAR>("motor_discrete", pil_gains::make_block_control_gains(), gains, true);
 }

@@ -59,13 +59,33 @@ inline constexpr const char* kBlockControlHeader =
     "k,omega,psi_alpha,psi_beta,i_alpha,i_beta,theta,TL,Im_hat,omega_r0,omega_r1,omega_r2,"
     "psi_r0,psi_r1,psi_r2,u_alpha,u_beta";
 
-/// The full-state loop (block control on the plant's Psi and TL, [P2 step 1]), printing one
-/// block-control row per sample. `measure_motor` says which step the `insns` column counts: the block
-/// control's or the motor's. Returns the number of fault statuses.
-template <typename T, typename StepControl, typename StepMotor>
-int run_full_state(imsmc::production::BlockControl<T>& control, imsmc::production::MotorDiscrete<T>& motor,
-                   const InstructionCounter& counter, bool measure_motor, StepControl step_control,
-                   StepMotor step_motor) {
+/// The out-of-line steps the programs measure (templates in namespace pil, whose symbols
+/// scripts/pil names as the roots of the stack chains), so that a measured interval is one call
+/// as firmware makes it.
+template <typename T>
+[[gnu::noinline]] void step_control(imsmc::production::BlockControl<T>& law,
+                                    const imsmc::production::BlockControlInput<T>& in,
+                                    imsmc::production::BlockControlOutput<T>& out) {
+  out = law.step(in);
+}
+
+template <typename T>
+[[gnu::noinline]] void step_motor(imsmc::production::MotorDiscrete<T>& motor, T ua, T ub, T load,
+                                  typename imsmc::production::MotorDiscrete<T>::Output& out) {
+  out = motor.step(ua, ub, load);
+}
+
+/// The full-state program (block control on the plant's Psi and TL, [P2 step 1]): header
+/// comments, one block-control row per sample, the footer comment. `measure_motor` says which
+/// step the `insns` column counts: the block control's or the motor's. Returns the program's exit
+/// status (0 when no step returned a fault status).
+template <typename T>
+int run_full_state(const char* core, const imsmc::production::BlockControlGains<T>& control_gains,
+                   const imsmc::production::MotorDiscreteGains<T>& motor_gains, bool measure_motor) {
+  imsmc::production::BlockControl<T> control(control_gains);
+  imsmc::production::MotorDiscrete<T> motor(motor_gains, paper2_initial_state<T>());
+  const InstructionCounter counter;
+  header_comment(core, IMSMC_PIL_SCALAR_NAME, counter);
   put(kBlockControlHeader);
   put(",insns\n");
   int faults = 0;
@@ -85,7 +105,8 @@ int run_full_state(imsmc::production::BlockControl<T>& control, imsmc::productio
     block_control_cells(in, x.theta, im_hat, out);
     end_row(measure_motor ? motor_insns : control_insns);
   }
-  return faults;
+  footer_comment(kPaper2Samples, faults);
+  return faults == 0 ? 0 : 1;
 }
 
 }  // namespace pil

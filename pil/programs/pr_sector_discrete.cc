@@ -6,37 +6,9 @@
 #include "paper1_loop.hpp"
 #include IMSMC_PIL_GAINS_HEADER
 
-namespace {
-
-using T = IMSMC_PIL_SCALAR;
-using Law = imsmc::production::PrSectorDiscrete<T, 2>;
-
-// Out of line, so that the measured interval is one call as firmware makes it.
-[[gnu::noinline]] void step(Law& law, const Law::State& x, Law::Output& out) { out = law.step(x); }
-
-}  // namespace
-
 int main() {
   auto gains = pil_gains::make_pr_sector_discrete_gains();
   gains.F[0] = pil::maybe_faulty(gains.F[0]);
-  Law law(gains);
-  const pil::InstructionCounter counter;
-  pil::header_comment("pr_sector_discrete", IMSMC_PIL_SCALAR_NAME, counter);
-  pil::put("k,x1,x2,u,insns\n");
-  pil::Paper1Plant plant;
-  int faults = 0;
-  for (int k = 0; k < pil::kPaper1Samples; ++k) {
-    const Law::State x{static_cast<T>(plant.x[0]), static_cast<T>(plant.x[1])};
-    Law::Output out{};
-    const std::uint32_t insns = counter.count([&] { step(law, x, out); });
-    if (imsmc::production::is_fault(out.status)) ++faults;
-    pil::put_uint(static_cast<std::uint64_t>(k));
-    pil::cell(x[0]);
-    pil::cell(x[1]);
-    pil::cell(out.u);
-    pil::end_row(insns);
-    plant.advance(static_cast<double>(out.u));
-  }
-  pil::footer_comment(pil::kPaper1Samples, faults);
-  return faults == 0 ? 0 : 1;
+  imsmc::production::PrSectorDiscrete<IMSMC_PIL_SCALAR, 2> law(gains);
+  return pil::run_paper1("pr_sector_discrete", "k,x1,x2,u,insns\n", law, [] {}, [](const auto&) {});
 }
