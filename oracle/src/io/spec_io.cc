@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <initializer_list>
+#include <utility>
 
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -69,19 +71,32 @@ void check_state_dimension(const Json& j, const std::string& path) {
                          std::to_string(kMaxStateDimension));
   }
 }
+
+// The required fields of a spec, read in the order listed (the first bad one is the one
+// reported): a JSON key and the member of the struct it is read into.
+template <typename Value, typename S>
+using Field = std::pair<const char*, Value S::*>;
+
+template <typename T, typename S>
+void read_matrices(const Json& j, const std::string& path, S& s,
+                   std::initializer_list<Field<reference::Mat<T>, S>> fields) {
+  for (const auto& [name, member] : fields) s.*member = read_matrix<T>(require(j, name, path), join_path(path, name));
+}
+
+template <typename T, typename S>
+void read_scalars(const Json& j, const std::string& path, S& s, std::initializer_list<Field<T, S>> fields) {
+  for (const auto& [name, member] : fields) s.*member = read_scalar<T>(require(j, name, path), join_path(path, name));
+}
 }  // namespace
 
 template <typename T>
 reference::ContinuousSectorSpec<T> read_continuous_sector_spec(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"law", "A", "B", "Q", "r", "alpha", "K"}, path);
   check_state_dimension(j, path);
-  reference::ContinuousSectorSpec<T> s;
-  s.A = read_matrix<T>(require(j, "A", path), join_path(path, "A"));
-  s.B = read_matrix<T>(require(j, "B", path), join_path(path, "B"));
-  s.Q = read_matrix<T>(require(j, "Q", path), join_path(path, "Q"));
-  s.r = read_scalar<T>(require(j, "r", path), join_path(path, "r"));
-  s.alpha = read_scalar<T>(require(j, "alpha", path), join_path(path, "alpha"));
-  s.K = read_scalar<T>(require(j, "K", path), join_path(path, "K"));
+  using S = reference::ContinuousSectorSpec<T>;
+  S s;
+  read_matrices<T>(j, path, s, {{"A", &S::A}, {"B", &S::B}, {"Q", &S::Q}});
+  read_scalars<T>(j, path, s, {{"r", &S::r}, {"alpha", &S::alpha}, {"K", &S::K}});
   reference::validate(s, prefix_of(path));
   return s;
 }
@@ -90,13 +105,10 @@ template <typename T>
 reference::DiscreteSectorSpec<T> read_discrete_sector_spec(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"law", "A", "B", "Q", "Ts", "r", "Kd", "alpha"}, path);
   check_state_dimension(j, path);
-  reference::DiscreteSectorSpec<T> s;
-  s.A = read_matrix<T>(require(j, "A", path), join_path(path, "A"));
-  s.B = read_matrix<T>(require(j, "B", path), join_path(path, "B"));
-  s.Q = read_matrix<T>(require(j, "Q", path), join_path(path, "Q"));
-  s.Ts = read_scalar<T>(require(j, "Ts", path), join_path(path, "Ts"));
-  s.r = read_scalar<T>(require(j, "r", path), join_path(path, "r"));
-  s.Kd = read_scalar<T>(require(j, "Kd", path), join_path(path, "Kd"));
+  using S = reference::DiscreteSectorSpec<T>;
+  S s;
+  read_matrices<T>(j, path, s, {{"A", &S::A}, {"B", &S::B}, {"Q", &S::Q}});
+  read_scalars<T>(j, path, s, {{"Ts", &S::Ts}, {"r", &S::r}, {"Kd", &S::Kd}});
   if (const Json* a = optional(j, "alpha", path); a != nullptr && !a->is_null()) {
     s.alpha = read_scalar<T>(*a, join_path(path, "alpha"));
   }
@@ -108,14 +120,11 @@ reference::DiscreteSectorSpec<T> read_discrete_sector_spec(const Json& j, const 
 template <typename T>
 reference::MotorParams<T> read_motor(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"Rs", "Ls", "M", "Rr", "Lr", "np", "J", "f"}, path);
-  reference::MotorParams<T> m;
-  m.Rs = read_scalar<T>(require(j, "Rs", path), join_path(path, "Rs"));
-  m.Ls = read_scalar<T>(require(j, "Ls", path), join_path(path, "Ls"));
-  m.M = read_scalar<T>(require(j, "M", path), join_path(path, "M"));
-  m.Rr = read_scalar<T>(require(j, "Rr", path), join_path(path, "Rr"));
-  m.Lr = read_scalar<T>(require(j, "Lr", path), join_path(path, "Lr"));
-  m.np = read_scalar<T>(require(j, "np", path), join_path(path, "np"));
-  m.J = read_scalar<T>(require(j, "J", path), join_path(path, "J"));
+  using M = reference::MotorParams<T>;
+  M m;
+  read_scalars<T>(j, path, m,
+                  {{"Rs", &M::Rs}, {"Ls", &M::Ls}, {"M", &M::M}, {"Rr", &M::Rr}, {"Lr", &M::Lr}, {"np", &M::np},
+                   {"J", &M::J}});
   if (const Json* f = optional(j, "f", path)) m.f = read_scalar<T>(*f, join_path(path, "f"));
   reference::validate(m, prefix_of(path));
   return m;
@@ -124,15 +133,12 @@ reference::MotorParams<T> read_motor(const Json& j, const std::string& path) {
 template <typename T>
 reference::BlockControlSpec<T> read_block_control_spec(const Json& j, const std::string& path) {
   reject_unknown_fields(j, {"law", "motor", "T", "k1", "k2", "u0", "g", "l1", "l2", "mode"}, path);
-  reference::BlockControlSpec<T> s;
+  using S = reference::BlockControlSpec<T>;
+  S s;
   s.motor = read_motor<T>(require(j, "motor", path), join_path(path, "motor"));
-  s.T_s = read_scalar<T>(require(j, "T", path), join_path(path, "T"));
-  s.k1 = read_scalar<T>(require(j, "k1", path), join_path(path, "k1"));
-  s.k2 = read_scalar<T>(require(j, "k2", path), join_path(path, "k2"));
-  s.u0 = read_scalar<T>(require(j, "u0", path), join_path(path, "u0"));
-  s.g = read_scalar<T>(require(j, "g", path), join_path(path, "g"));
-  s.l1 = read_scalar<T>(require(j, "l1", path), join_path(path, "l1"));
-  s.l2 = read_scalar<T>(require(j, "l2", path), join_path(path, "l2"));
+  read_scalars<T>(j, path, s,
+                  {{"T", &S::T_s}, {"k1", &S::k1}, {"k2", &S::k2}, {"u0", &S::u0}, {"g", &S::g}, {"l1", &S::l1},
+                   {"l2", &S::l2}});
   if (const Json* mode = optional(j, "mode", path)) {
     const std::string field = join_path(path, "mode");
     if (!mode->is_string()) throw InputError("wrong_type", field, "expected \"full_state\" or \"observer\"");
