@@ -1,21 +1,17 @@
+# repo_check(NAME SCRIPT TIMEOUT [ARGS...]): the unit test repo.NAME, `bash SCRIPT ARGS...` of this folder.
+function(repo_check name script timeout)
+  add_test(NAME repo.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(repo.${name} PROPERTIES LABELS unit TIMEOUT ${timeout})
+endfunction()
+
 # The repository explains itself: no pointers at documents outside it (the outside spec, tracker
 # issue numbers), and every equation tag cited has a heading in docs/equations.md.
-add_test(NAME repo.self_contained
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(repo.self_contained PROPERTIES LABELS unit TIMEOUT 60)
+repo_check(self_contained check_self_contained.sh 60 ${PROJECT_SOURCE_DIR})
 
 # The layers and the oracle's rooms include one way (docs/architecture.md).
-add_test(NAME repo.layers
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(repo.layers PROPERTIES LABELS unit TIMEOUT 60)
-add_test(NAME repo.layers_selftest
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_selftest.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(repo.layers_selftest PROPERTIES LABELS unit TIMEOUT 60)
+repo_check(layers check_layers.sh 60 ${PROJECT_SOURCE_DIR})
+repo_check(layers_selftest layers_selftest.sh 60 ${PROJECT_SOURCE_DIR})
 
 # Sizes a reader can hold: no source file over 600 lines, no function over 100 (docs/architecture.md).
-add_test(NAME repo.sizes
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(repo.sizes PROPERTIES LABELS unit TIMEOUT 120)
-add_test(NAME repo.sizes_selftest
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sizes_selftest.sh)
-set_tests_properties(repo.sizes_selftest PROPERTIES LABELS unit TIMEOUT 60)
+repo_check(sizes check_sizes.sh 120 ${PROJECT_SOURCE_DIR})
+repo_check(sizes_selftest sizes_selftest.sh 60)
