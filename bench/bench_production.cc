@@ -427,47 +427,45 @@ void latency_paper2_base(benchmark::State& state, int which) {
   });
 }
 
+// The paper-2 latency benchmarks with the timed core (`which`) fixed.
+template <typename T, int Which>
+void latency_paper2_of(benchmark::State& state) {
+  latency_paper2<T>(state, Which);
+}
+template <int Which>
+void latency_paper2_base_of(benchmark::State& state) {
+  latency_paper2_base(state, Which);
+}
+
 }  // namespace
 
+// One benchmark per implementation of a core: production float, production double and the
+// Eigen baseline.
+#define IMSMC_EACH_IMPL(BENCH, core, prod_float, prod_double, base) \
+  BENCH(core, "production_float", prod_float);                      \
+  BENCH(core, "production_double", prod_double);                    \
+  BENCH(core, "baseline_eigen_dynamic", base)
+
 #define IMSMC_STEP_BENCH(core, impl, Adapter) BENCHMARK(imsmc::bench::bm_step<Adapter>)->Name("step/" core "/" impl)
-IMSMC_STEP_BENCH("pr_sector_discrete", "production_float", DiscreteProd<float>);
-IMSMC_STEP_BENCH("pr_sector_discrete", "production_double", DiscreteProd<double>);
-IMSMC_STEP_BENCH("pr_sector_discrete", "baseline_eigen_dynamic", DiscreteBase);
-IMSMC_STEP_BENCH("pr_sector_continuous", "production_float", ContinuousProd<float>);
-IMSMC_STEP_BENCH("pr_sector_continuous", "production_double", ContinuousProd<double>);
-IMSMC_STEP_BENCH("pr_sector_continuous", "baseline_eigen_dynamic", ContinuousBase);
-IMSMC_STEP_BENCH("block_control", "production_float", BlockProd<float>);
-IMSMC_STEP_BENCH("block_control", "production_double", BlockProd<double>);
-IMSMC_STEP_BENCH("block_control", "baseline_eigen_dynamic", BlockBase);
-IMSMC_STEP_BENCH("flux_load_observer", "production_float", ObserverProd<float>);
-IMSMC_STEP_BENCH("flux_load_observer", "production_double", ObserverProd<double>);
-IMSMC_STEP_BENCH("flux_load_observer", "baseline_eigen_dynamic", ObserverBase);
-IMSMC_STEP_BENCH("motor_discrete", "production_float", MotorProd<float>);
-IMSMC_STEP_BENCH("motor_discrete", "production_double", MotorProd<double>);
-IMSMC_STEP_BENCH("motor_discrete", "baseline_eigen_dynamic", MotorBase);
+IMSMC_EACH_IMPL(IMSMC_STEP_BENCH, "pr_sector_discrete", DiscreteProd<float>, DiscreteProd<double>, DiscreteBase);
+IMSMC_EACH_IMPL(IMSMC_STEP_BENCH, "pr_sector_continuous", ContinuousProd<float>, ContinuousProd<double>,
+                ContinuousBase);
+IMSMC_EACH_IMPL(IMSMC_STEP_BENCH, "block_control", BlockProd<float>, BlockProd<double>, BlockBase);
+IMSMC_EACH_IMPL(IMSMC_STEP_BENCH, "flux_load_observer", ObserverProd<float>, ObserverProd<double>, ObserverBase);
+IMSMC_EACH_IMPL(IMSMC_STEP_BENCH, "motor_discrete", MotorProd<float>, MotorProd<double>, MotorBase);
 #undef IMSMC_STEP_BENCH
 
 #define IMSMC_LATENCY_BENCH(core, impl, fn) \
   BENCHMARK(fn)->Name("latency/" core "/" impl)->Iterations(1)->Unit(benchmark::kMillisecond)
-IMSMC_LATENCY_BENCH("pr_sector_discrete", "production_float", (latency_sector<float, false>));
-IMSMC_LATENCY_BENCH("pr_sector_discrete", "production_double", (latency_sector<double, false>));
-IMSMC_LATENCY_BENCH("pr_sector_discrete", "baseline_eigen_dynamic", latency_sector_base<false>);
-IMSMC_LATENCY_BENCH("pr_sector_continuous", "production_float", (latency_sector<float, true>));
-IMSMC_LATENCY_BENCH("pr_sector_continuous", "production_double", (latency_sector<double, true>));
-IMSMC_LATENCY_BENCH("pr_sector_continuous", "baseline_eigen_dynamic", latency_sector_base<true>);
+IMSMC_EACH_IMPL(IMSMC_LATENCY_BENCH, "pr_sector_discrete", (latency_sector<float, false>),
+                (latency_sector<double, false>), latency_sector_base<false>);
+IMSMC_EACH_IMPL(IMSMC_LATENCY_BENCH, "pr_sector_continuous", (latency_sector<float, true>),
+                (latency_sector<double, true>), latency_sector_base<true>);
+IMSMC_EACH_IMPL(IMSMC_LATENCY_BENCH, "block_control", (latency_paper2_of<float, 0>), (latency_paper2_of<double, 0>),
+                latency_paper2_base_of<0>);
+IMSMC_EACH_IMPL(IMSMC_LATENCY_BENCH, "flux_load_observer", (latency_paper2_of<float, 1>),
+                (latency_paper2_of<double, 1>), latency_paper2_base_of<1>);
+IMSMC_EACH_IMPL(IMSMC_LATENCY_BENCH, "motor_discrete", (latency_paper2_of<float, 2>), (latency_paper2_of<double, 2>),
+                latency_paper2_base_of<2>);
 #undef IMSMC_LATENCY_BENCH
-#define IMSMC_LATENCY_P2(core, impl, id, call)                      \
-  void id(benchmark::State& state) { call; }                          \
-  BENCHMARK(id)->Name("latency/" core "/" impl)->Iterations(1)->Unit(benchmark::kMillisecond)
-namespace {
-IMSMC_LATENCY_P2("block_control", "production_float", lat_bc_f, latency_paper2<float>(state, 0));
-IMSMC_LATENCY_P2("block_control", "production_double", lat_bc_d, latency_paper2<double>(state, 0));
-IMSMC_LATENCY_P2("block_control", "baseline_eigen_dynamic", lat_bc_b, latency_paper2_base(state, 0));
-IMSMC_LATENCY_P2("flux_load_observer", "production_float", lat_obs_f, latency_paper2<float>(state, 1));
-IMSMC_LATENCY_P2("flux_load_observer", "production_double", lat_obs_d, latency_paper2<double>(state, 1));
-IMSMC_LATENCY_P2("flux_load_observer", "baseline_eigen_dynamic", lat_obs_b, latency_paper2_base(state, 1));
-IMSMC_LATENCY_P2("motor_discrete", "production_float", lat_mot_f, latency_paper2<float>(state, 2));
-IMSMC_LATENCY_P2("motor_discrete", "production_double", lat_mot_d, latency_paper2<double>(state, 2));
-IMSMC_LATENCY_P2("motor_discrete", "baseline_eigen_dynamic", lat_mot_b, latency_paper2_base(state, 2));
-}  // namespace
-#undef IMSMC_LATENCY_P2
+#undef IMSMC_EACH_IMPL
