@@ -5,6 +5,8 @@ if(_bench_sources)
   # benchmark_main is a static archive: it supplies main() only if no bench source defines one.
   target_link_libraries(imsmc_bench PRIVATE imsmc_oracle benchmark::benchmark benchmark::benchmark_main)
   imsmc_project_warnings(imsmc_bench)
+  # The papers' configurations written once (tests/support/paper_configs.hpp).
+  target_include_directories(imsmc_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   # The timed production cores get IMSMC_TIMED_PRODUCTION_OPTIONS (cmake/ImsmcHelpers.cmake:
   # why, and the test that they compute bit for bit what the tests built with the default flags
   # check).

@@ -8,6 +8,7 @@
 #include "imsmc/reference/motor_paper2.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
+#include "support/paper_configs.hpp"
 
 namespace {
 
@@ -23,14 +24,7 @@ R dec(const char* s) {
 template <typename R>
 void BM_Paper2ContinuousFlow1ms(benchmark::State& state) {
   const imsmc::reference::ScopedDigits digits(static_cast<unsigned>(state.range(0)));
-  MotorParams<R> m;
-  m.Rs = dec<R>("14");
-  m.Ls = dec<R>("0.4");
-  m.M = dec<R>("0.377");
-  m.Rr = dec<R>("10.1");
-  m.Lr = dec<R>("0.4128");
-  m.np = dec<R>("2");
-  m.J = dec<R>("0.01");
+  const MotorParams<R> m = imsmc::test::table1_machine<R>();
   const MotorState2<R> x{dec<R>("-146.34"), dec<R>("-0.2879"), dec<R>("-0.4066"),
                          dec<R>("-0.9148"), dec<R>("1.328"),   dec<R>("1.598")};
   const Voltage2<R> u{dec<R>("119.2"), dec<R>("5.83")};

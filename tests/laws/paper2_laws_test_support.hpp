@@ -7,6 +7,7 @@
 #include <rapidcheck.h>
 
 #include <cmath>
+#include <utility>
 
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/numeric_io.hpp"
@@ -18,16 +19,13 @@ namespace imsmc::test::laws {
 /// Paper 2 Table 1 (motor) and Table 2 (gains), T = 1 ms.
 template <typename T>
 reference::BlockControlSpec<T> table2_spec() {
-  using reference::parse_scalar;
-  reference::BlockControlSpec<T> s;
+  using S = reference::BlockControlSpec<T>;
+  const std::pair<T S::*, const char*> table2[] = {{&S::T_s, "0.001"}, {&S::k1, "0.9"}, {&S::k2, "0.9"},
+                                                   {&S::u0, "330"},    {&S::g, "1.9"},   {&S::l1, "0.5"},
+                                                   {&S::l2, "-0.5"}};
+  S s;
   s.motor = table1_machine<T>();
-  s.T_s = parse_scalar<T>("0.001");
-  s.k1 = parse_scalar<T>("0.9");
-  s.k2 = parse_scalar<T>("0.9");
-  s.u0 = parse_scalar<T>("330");
-  s.g = parse_scalar<T>("1.9");
-  s.l1 = parse_scalar<T>("0.5");
-  s.l2 = parse_scalar<T>("-0.5");
+  for (const auto& [field, decimal] : table2) s.*field = reference::parse_scalar<T>(decimal);
   return s;
 }
 
