@@ -407,6 +407,18 @@ void run_step(const Model<F, L>& m, Sut<F, L>& sut, const State<F>& x) {
 template <typename F, Law L>
 using Cmd = rc::state::Command<Model<F, L>, Sut<F, L>>;
 
+/// One step at the state x each command below chooses: the model moves by next_sigma, run()
+/// checks the production step against the reference (run_step).
+template <typename F, Law L>
+struct StepCmd : Cmd<F, L> {
+  State<F> x;
+  void apply(Model<F, L>& m) const override {
+    m.sigma = next_sigma(m, x);
+    m.x = x;
+  }
+  void run(const Model<F, L>& m, Sut<F, L>& sut) const override { run_step(m, sut, x); }
+};
+
 /// Uniform in [lo, hi) on a 2^30 grid (shrinks towards lo).
 inline double uniform(double lo, double hi) {
   const int k = *rc::gen::inRange(0, 1 << 30);
@@ -416,8 +428,8 @@ inline double uniform(double lo, double hi) {
 /// A fresh state in a chosen region: inside S_i, the band S_o, outside S, or within a tiny angle
 /// (0, or 2^-20 .. 2^-50 rad) of the outer or the inner edge; radius log-uniform in [1e-3, 1e3].
 template <typename F, Law L>
-struct JumpTo : Cmd<F, L> {
-  State<F> x;
+struct JumpTo : StepCmd<F, L> {
+  using StepCmd<F, L>::x;
   int target;
   explicit JumpTo(const Model<F, L>&) : target(*rc::gen::inRange(0, 5)) {
     const auto& c = Config<F, L>::get();
@@ -445,11 +457,6 @@ struct JumpTo : Cmd<F, L> {
     const double radius = std::pow(10.0, uniform(-3, 3));
     x = {static_cast<F>(radius * std::cos(theta)), static_cast<F>(radius * std::sin(theta))};
   }
-  void apply(Model<F, L>& m) const override {
-    m.sigma = next_sigma(m, x);
-    m.x = x;
-  }
-  void run(const Model<F, L>& m, Sut<F, L>& sut) const override { run_step(m, sut, x); }
   void show(std::ostream& os) const override {
     static const char* const kNames[] = {"S_i", "band", "outside", "outer edge", "inner edge"};
     os << "JumpTo(" << kNames[target] << ", " << show_state(x) << ")";
@@ -459,39 +466,30 @@ struct JumpTo : Cmd<F, L> {
 /// A trajectory-like step from the last state: rotate by 10^U(-7, -1.5) rad either way and scale
 /// the radius by e^U(-0.1, 0.1), so sequences move through the band in small steps and linger.
 template <typename F, Law L>
-struct Drift : Cmd<F, L> {
-  State<F> x;
+struct Drift : StepCmd<F, L> {
+  using StepCmd<F, L>::x;
   explicit Drift(const Model<F, L>& m) {
     const double x0 = static_cast<double>(m.x[0]), x1 = static_cast<double>(m.x[1]);
     const double angle = std::atan2(x1, x0) + (*rc::gen::arbitrary<bool>() ? 1 : -1) * std::pow(10.0, uniform(-7, -1.5));
     const double radius = std::hypot(x0, x1) * std::exp(uniform(-0.1, 0.1));
     x = {static_cast<F>(radius * std::cos(angle)), static_cast<F>(radius * std::sin(angle))};
   }
-  void apply(Model<F, L>& m) const override {
-    m.sigma = next_sigma(m, x);
-    m.x = x;
-  }
-  void run(const Model<F, L>& m, Sut<F, L>& sut) const override { run_step(m, sut, x); }
   void show(std::ostream& os) const override { os << "Drift(" << show_state(x) << ")"; }
 };
 
 /// Moves each coordinate of the last state by -3..3 ulps (0: the same sample again), to sit on a
 /// boundary for several steps.
 template <typename F, Law L>
-struct UlpNudge : Cmd<F, L> {
-  State<F> x;
-  explicit UlpNudge(const Model<F, L>& m) : x(m.x) {
+struct UlpNudge : StepCmd<F, L> {
+  using StepCmd<F, L>::x;
+  explicit UlpNudge(const Model<F, L>& m) {
+    x = m.x;
     for (auto& xi : x) {
       const int k = *rc::gen::inRange(-3, 4);
       for (int i = 0; i < k; ++i) xi = std::nextafter(xi, std::numeric_limits<F>::infinity());
       for (int i = 0; i > k; --i) xi = std::nextafter(xi, -std::numeric_limits<F>::infinity());
     }
   }
-  void apply(Model<F, L>& m) const override {
-    m.sigma = next_sigma(m, x);
-    m.x = x;
-  }
-  void run(const Model<F, L>& m, Sut<F, L>& sut) const override { run_step(m, sut, x); }
   void show(std::ostream& os) const override { os << "UlpNudge(" << show_state(x) << ")"; }
 };
 
