@@ -55,26 +55,17 @@ bool well_controllable(const System& s) {
 
 const Mp50 kAgreement("1e-45");  // >= 45 digits (the design core's accuracy goal)
 
-ContinuousSectorSpec<Mp50> continuous_spec50(const System& s) {
-  ContinuousSectorSpec<Mp50> spec;
-  spec.A = from_double<Mp50>(s.A);
-  spec.B = from_double<Mp50>(s.B);
-  spec.Q = from_double<Mp50>(s.Q);
-  spec.r = Mp50("0.91");
-  spec.alpha = Mp50("0.28");
-  spec.K = Mp50(45);
-  return spec;
-}
-
-// At MpDyn with the current precision (construct inside ScopedDigits).
-ContinuousSectorSpec<MpDyn> continuous_spec_dyn(const System& s) {
-  ContinuousSectorSpec<MpDyn> spec;
-  spec.A = from_double<MpDyn>(s.A);
-  spec.B = from_double<MpDyn>(s.B);
-  spec.Q = from_double<MpDyn>(s.Q);
-  spec.r = MpDyn("0.91");
-  spec.alpha = MpDyn("0.28");
-  spec.K = MpDyn(45);
+// The continuous spec of s at R (Mp50, or MpDyn at the current precision: construct inside
+// ScopedDigits).
+template <typename R>
+ContinuousSectorSpec<R> continuous_spec(const System& s) {
+  ContinuousSectorSpec<R> spec;
+  spec.A = from_double<R>(s.A);
+  spec.B = from_double<R>(s.B);
+  spec.Q = from_double<R>(s.Q);
+  spec.r = R("0.91");
+  spec.alpha = R("0.28");
+  spec.K = R(45);
   return spec;
 }
 
@@ -84,11 +75,11 @@ RC_GTEST_PROP(DesignProperty, ContinuousAgrees50vs100AndIdentityHolds, ()) {
   const System s = *gen_system();
   RC_PRE(well_controllable(s));
   RC_TAG(s.A.rows());
-  const ContinuousSectorDesign<Mp50> d50 = design_continuous_sector(continuous_spec50(s));
+  const ContinuousSectorDesign<Mp50> d50 = design_continuous_sector(continuous_spec<Mp50>(s));
   // Residual at 50 digits (solver's estimate) and the true residual at 100 digits.
   RC_ASSERT(d50.riccati_residual <= kAgreement);
   ScopedDigits digits(100);
-  const ContinuousSectorSpec<MpDyn> spec100 = continuous_spec_dyn(s);
+  const ContinuousSectorSpec<MpDyn> spec100 = continuous_spec<MpDyn>(s);
   const ContinuousSectorDesign<MpDyn> d100 = design_continuous_sector(spec100);
   const MpDyn true_residual = care_residual<MpDyn>(spec100.A, spec100.B, spec100.Q, convert<MpDyn>(d50.P));
   RC_ASSERT(true_residual <= MpDyn("1e-45"));
