@@ -233,22 +233,22 @@ Expectation expect_step(const Config<F, L>& c, const State<F>& x, bool sigma_pre
   xr << Mp(x[0]), Mp(x[1]);  // exact: every float/double is a Mp50 value
   Expectation e;
   Mp margin_sector, margin_inner;
+  const auto step = [&] {
+    if constexpr (L == Law::kContinuous) {
+      return ref::pr_sector_continuous_step(c.cdesign, xr, sigma_prev ? 1 : 0);
+    } else {
+      return ref::pr_sector_discrete_step(c.ddesign, xr, sigma_prev ? 1 : 0);
+    }
+  }();
+  e.ref_sigma = step.sigma;
+  e.s = step.s;
+  e.delta = step.delta;
+  e.u_ref = step.u;
+  margin_sector = step.margin_sector;
   if constexpr (L == Law::kContinuous) {
-    const auto r = ref::pr_sector_continuous_step(c.cdesign, xr, sigma_prev ? 1 : 0);
-    e.ref_sigma = r.sigma;
-    e.s = r.s;
-    e.delta = r.delta;
-    e.u_ref = r.u;
-    margin_sector = r.margin_sector;
-    margin_inner = r.margin_inner;
+    margin_inner = step.margin_inner;
   } else {
-    const auto r = ref::pr_sector_discrete_step(c.ddesign, xr, sigma_prev ? 1 : 0);
-    e.ref_sigma = r.sigma;
-    e.s = r.s;
-    e.delta = r.delta;
-    e.u_ref = r.u;
-    margin_sector = r.margin_sector;
-    margin_inner = *r.margin_inner;
+    margin_inner = *step.margin_inner;  // optional in the discrete result
   }
   Mp s_terms = 0, quad = 0, row_terms = 0, row_x = 0;
   for (std::size_t i = 0; i < kN; ++i) {
