@@ -153,14 +153,22 @@ RC_GTEST_PROP(ActiveDecrease, DiscreteLawAgreesWithItsObligation, ()) {
   }
 }
 
-// Paper 1's discrete design (Q = 100 I, r = 0.91, K_d = 0.012, Ts = 0.01): L decreases at every
-// active state of a direction grid, and the obligation proves it.
-TEST(ActiveDecrease, PaperOneDiscreteDesignDecreasesOnEveryActiveDirection) {
-  reference::DiscreteSectorSpec<Mp50> spec;
+// A sector spec with paper 1's design model ([P1 defaults]): A = [[0, 1], [0, -0.1]],
+// B = [0, 182.655]^T; the rest is the caller's.
+template <typename Spec>
+Spec paper1_plant() {
+  Spec spec;
   spec.A = Mat<Mp50>(2, 2);
   spec.A << Mp50(0), Mp50(1), Mp50(0), Mp50("-0.1");
   spec.B = Mat<Mp50>(2, 1);
   spec.B << Mp50(0), Mp50("182.655");
+  return spec;
+}
+
+// Paper 1's discrete design (Q = 100 I, r = 0.91, K_d = 0.012, Ts = 0.01): L decreases at every
+// active state of a direction grid, and the obligation proves it.
+TEST(ActiveDecrease, PaperOneDiscreteDesignDecreasesOnEveryActiveDirection) {
+  auto spec = paper1_plant<reference::DiscreteSectorSpec<Mp50>>();
   spec.Q = Mat<Mp50>::Identity(2, 2) * Mp50(100);
   spec.Ts = Mp50("0.01");
   spec.r = Mp50("0.91");
@@ -244,11 +252,7 @@ RC_GTEST_PROP(ActiveDecrease, SampledContinuousLawStaysWithinItsTaylorBound, ())
 // r = 0.91) sampled at its Ts = 0.01 s: between samples L decreases at every active direction
 // of a grid, and stays within the bound.
 TEST(ActiveDecrease, PaperOneSampledContinuousLawDecreasesBetweenSamples) {
-  reference::ContinuousSectorSpec<Mp50> spec;
-  spec.A = Mat<Mp50>(2, 2);
-  spec.A << Mp50(0), Mp50(1), Mp50(0), Mp50("-0.1");
-  spec.B = Mat<Mp50>(2, 1);
-  spec.B << Mp50(0), Mp50("182.655");
+  auto spec = paper1_plant<reference::ContinuousSectorSpec<Mp50>>();
   spec.Q = Mat<Mp50>(2, 2);
   spec.Q << Mp50(1), Mp50(0), Mp50(0), Mp50("0.1");
   spec.r = Mp50("0.91");
