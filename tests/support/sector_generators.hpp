@@ -77,15 +77,23 @@ reference::Vec<reference::Mp50> gen_sector_state(const Design& d) {
   return v + lambda * w;
 }
 
-/// A continuous spec: A in [-3, 3], B in [-2, 2], Q >= 0.2 I, r in [0.1, 0.95], alpha in
-/// [0.1, 0.9], K = 1 (callers set the K they study).
-inline reference::ContinuousSectorSpec<reference::Mp50> gen_continuous_sector_spec() {
-  using reference::Mp50;
+/// A sector spec's plant and weight, generated in this order: n in {2, 3}, A in [-3, 3],
+/// B in [-2, 2], Q >= 0.2 I; the law's parameters are the caller's.
+template <typename Spec>
+Spec gen_sector_plant() {
   const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::ContinuousSectorSpec<Mp50> spec;
+  Spec spec;
   spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
   spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
   spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
+  return spec;
+}
+
+/// A continuous spec: A, B, Q of gen_sector_plant, r in [0.1, 0.95], alpha in [0.1, 0.9],
+/// K = 1 (callers set the K they study).
+inline reference::ContinuousSectorSpec<reference::Mp50> gen_continuous_sector_spec() {
+  using reference::Mp50;
+  auto spec = gen_sector_plant<reference::ContinuousSectorSpec<Mp50>>();
   spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
   spec.alpha = Mp50(*full_range(gen_real(0.1, 0.9)));
   spec.K = Mp50(1);
@@ -95,11 +103,7 @@ inline reference::ContinuousSectorSpec<reference::Mp50> gen_continuous_sector_sp
 /// A discrete spec: A, B, Q as above, Ts in [0.005, 0.3] s, r in [0.1, 0.95], Kd in [0, 1].
 inline reference::DiscreteSectorSpec<reference::Mp50> gen_discrete_sector_spec() {
   using reference::Mp50;
-  const int n = *full_range(rc::gen::inRange(2, 4));
-  reference::DiscreteSectorSpec<Mp50> spec;
-  spec.A = to_mp(*full_range(gen_matrix(n, n, -3.0, 3.0)));
-  spec.B = to_mp(*full_range(gen_matrix(n, 1, -2.0, 2.0)));
-  spec.Q = to_mp(*full_range(gen_spd(n, 0.2)));
+  auto spec = gen_sector_plant<reference::DiscreteSectorSpec<Mp50>>();
   spec.Ts = Mp50(*full_range(gen_real(0.005, 0.3)));
   spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
   spec.Kd = Mp50(*full_range(gen_real(0.0, 1.0)));
