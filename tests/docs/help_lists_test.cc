@@ -60,20 +60,23 @@ Names diff_cores() {
   return names;
 }
 
-TEST(HelpLists, SimulateScenariosEqualDocsAndLibrary) {
-  const auto r = test::run_imsmc({"simulate", "--help"});
+// `imsmc COMMAND --help` lists under HEADING the names the library knows, and docs/cli.md's
+// "Names" block DOCS_NAME lists the same.
+void expect_help_list(const std::string& command, const std::string& heading, const Names& library,
+                      const std::string& docs_name) {
+  const auto r = test::run_imsmc({command, "--help"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Names help = help_list(r.out, "Built-in scenarios");
-  EXPECT_EQ(help, builtin_scenario_names()) << r.out;
-  EXPECT_EQ(help, docs_list("simulate scenarios")) << "docs/cli.md \"Names\" differs from --help:\n" << r.out;
+  const Names help = help_list(r.out, heading);
+  EXPECT_EQ(help, library) << r.out;
+  EXPECT_EQ(help, docs_list(docs_name)) << "docs/cli.md \"Names\" differs from --help:\n" << r.out;
+}
+
+TEST(HelpLists, SimulateScenariosEqualDocsAndLibrary) {
+  expect_help_list("simulate", "Built-in scenarios", builtin_scenario_names(), "simulate scenarios");
 }
 
 TEST(HelpLists, DiffCoresEqualDocsAndLibrary) {
-  const auto r = test::run_imsmc({"diff", "--help"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Names help = help_list(r.out, "Laws and cores");
-  EXPECT_EQ(help, diff_cores()) << r.out;
-  EXPECT_EQ(help, docs_list("diff cores")) << "docs/cli.md \"Names\" differs from --help:\n" << r.out;
+  expect_help_list("diff", "Laws and cores", diff_cores(), "diff cores");
 }
 
 }  // namespace
