@@ -39,32 +39,32 @@ BenchSystem bench_system(int n) {
   return s;
 }
 
+// Times f() once per iteration; its result is kept from the optimiser.
+template <typename F>
+void time_each(benchmark::State& state, F f) {
+  for (auto _ : state) {
+    auto result = f();
+    benchmark::DoNotOptimize(result);
+  }
+}
+
 void BM_CareMp50(benchmark::State& state) {
   const BenchSystem s = bench_system(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
-    auto solution = imsmc::reference::care(s.A, s.B, s.Q);
-    benchmark::DoNotOptimize(solution);
-  }
+  time_each(state, [&] { return imsmc::reference::care(s.A, s.B, s.Q); });
 }
 BENCHMARK(BM_CareMp50)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_DareMp50(benchmark::State& state) {
   const BenchSystem s = bench_system(static_cast<int>(state.range(0)));
   const auto z = imsmc::reference::zoh(s.A, s.B, Mp50("0.01"));
-  for (auto _ : state) {
-    auto solution = imsmc::reference::dare(z.Phi, z.Gamma, s.Q);
-    benchmark::DoNotOptimize(solution);
-  }
+  time_each(state, [&] { return imsmc::reference::dare(z.Phi, z.Gamma, s.Q); });
 }
 BENCHMARK(BM_DareMp50)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_ZohMp50(benchmark::State& state) {
   const BenchSystem s = bench_system(static_cast<int>(state.range(0)));
   const Mp50 Ts(state.range(1) == 0 ? "0.000025" : "0.01");
-  for (auto _ : state) {
-    auto z = imsmc::reference::zoh(s.A, s.B, Ts);
-    benchmark::DoNotOptimize(z);
-  }
+  time_each(state, [&] { return imsmc::reference::zoh(s.A, s.B, Ts); });
 }
 // Ts = 2.5e-5 (40 kHz, no squaring) and Ts = 0.01.
 BENCHMARK(BM_ZohMp50)->Args({6, 0})->Args({6, 1})->Unit(benchmark::kMicrosecond);
