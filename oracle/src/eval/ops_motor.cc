@@ -48,18 +48,26 @@ Json write_state(const MotorState2<MpDyn>& x) {
               {"i_beta", write_scalar(x.i_beta)},     {"theta", write_scalar(x.theta)}};
 }
 
-}  // namespace
-
-void register_motor_ops(EvalRegistry& registry) {
-  registry["motor.discrete_step"] = with_enclosure("motor.discrete_step", [](const Json& request) {
+// An op that advances the motor over one sample: reads motor, T, x, u and TL (in this order),
+// writes advance(motor, T, x, u, TL) as "x".
+template <typename Advance>
+EvalHandler sample_op(Advance advance) {
+  return [advance](const Json& request) {
     reject_unknown_fields(request, {"op", "id", "motor", "T", "x", "u", "TL"}, "");
     const auto motor = read_motor<MpDyn>(require(request, "motor"), "motor");
     const MpDyn T = read_period(request);
     const auto x = read_state(request);
     const auto u = read_voltage(request);
     const MpDyn TL = read_scalar<MpDyn>(require(request, "TL"), "TL");
-    return Json{{"x", write_state(reference::paper2_discrete_step(motor, T, x, u, TL))}};
-  });
+    return Json{{"x", write_state(advance(motor, T, x, u, TL))}};
+  };
+}
+
+}  // namespace
+
+void register_motor_ops(EvalRegistry& registry) {
+  registry["motor.discrete_step"] = with_enclosure(
+      "motor.discrete_step", sample_op([](const auto&... in) { return reference::paper2_discrete_step(in...); }));
   registry["motor.continuous_rhs"] = [](const Json& request) {
     reject_unknown_fields(request, {"op", "id", "motor", "x", "u", "TL"}, "");
     const auto motor = read_motor<MpDyn>(require(request, "motor"), "motor");
@@ -68,15 +76,8 @@ void register_motor_ops(EvalRegistry& registry) {
     const MpDyn TL = read_scalar<MpDyn>(require(request, "TL"), "TL");
     return Json{{"dx", write_state(reference::paper2_continuous_rhs(motor, x, u, TL))}};
   };
-  registry["motor.continuous_flow"] = [](const Json& request) {
-    reject_unknown_fields(request, {"op", "id", "motor", "T", "x", "u", "TL"}, "");
-    const auto motor = read_motor<MpDyn>(require(request, "motor"), "motor");
-    const MpDyn T = read_period(request);
-    const auto x = read_state(request);
-    const auto u = read_voltage(request);
-    const MpDyn TL = read_scalar<MpDyn>(require(request, "TL"), "TL");
-    return Json{{"x", write_state(reference::paper2_continuous_flow(motor, T, x, u, TL))}};
-  };
+  registry["motor.continuous_flow"] =
+      sample_op([](const auto&... in) { return reference::paper2_continuous_flow(in...); });
 }
 
 }  // namespace imsmc::oracle
