@@ -54,17 +54,25 @@ inline VectorLine design_vector(const std::string& law, const std::string& q11) 
   return {};
 }
 
+/// The parts both design records share: P and S as given, Delta = r Q and R = (1 - r) Q
+/// ([P1 (30)], [P1 (47)]) from the record's spec (read first).
+template <typename Design>
+void read_lyapunov_and_weights(Design& d, const VectorLine& v) {
+  using T = typename decltype(d.P)::Scalar;
+  d.P = oracle::read_matrix<T>(v.expected.at("P"), "P");
+  d.S = oracle::read_vector<T>(v.expected.at("S"), "S").transpose();
+  d.Delta = d.spec.r * d.spec.Q;
+  d.R = (T(1) - d.spec.r) * d.spec.Q;
+}
+
 /// Continuous design record from a design vector: P, S, SB, K0, K_min, K_ok as given (45 digits),
 /// Delta = r Q and R = (1 - r) Q per [P1 (30)]; riccati_residual left 0 (not given).
 template <typename T>
 reference::ContinuousSectorDesign<T> continuous_design_from(const VectorLine& v) {
   reference::ContinuousSectorDesign<T> d;
   d.spec = oracle::read_continuous_sector_spec<T>(v.request.at("spec"), "spec");
-  d.P = oracle::read_matrix<T>(v.expected.at("P"), "P");
-  d.S = oracle::read_vector<T>(v.expected.at("S"), "S").transpose();
+  read_lyapunov_and_weights(d, v);
   d.SB = oracle::read_scalar<T>(v.expected.at("SB"), "SB");
-  d.Delta = d.spec.r * d.spec.Q;
-  d.R = (T(1) - d.spec.r) * d.spec.Q;
   d.K0 = oracle::read_scalar<T>(v.expected.at("K0"), "K0");
   d.K_min = oracle::read_scalar<T>(v.expected.at("K_min"), "K_min");
   d.K_ok = v.expected.at("K_ok").get<bool>();
@@ -80,11 +88,8 @@ reference::DiscreteSectorDesign<T> discrete_design_from(const VectorLine& v) {
   d.spec = oracle::read_discrete_sector_spec<T>(v.request.at("spec"), "spec");
   d.Phi = oracle::read_matrix<T>(v.expected.at("Phi"), "Phi");
   d.Gamma = oracle::read_matrix<T>(v.expected.at("Gamma"), "Gamma");
-  d.P = oracle::read_matrix<T>(v.expected.at("P"), "P");
-  d.S = oracle::read_vector<T>(v.expected.at("S"), "S").transpose();
+  read_lyapunov_and_weights(d, v);
   d.SGamma = oracle::read_scalar<T>(v.expected.at("SGamma"), "SGamma");
-  d.Delta = d.spec.r * d.spec.Q;
-  d.R = (T(1) - d.spec.r) * d.spec.Q;
   d.riccati_residual = T(0);
   return d;
 }
