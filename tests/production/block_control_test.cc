@@ -142,12 +142,16 @@ void k1_identity_property() {
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorDouble, ()) { k1_identity_property<double>(); }
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorFloat, ()) { k1_identity_property<float>(); }
 
+/// Either mode of the block control, chosen by RapidCheck.
+BlockControlMode gen_mode() {
+  return *rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver : BlockControlMode::kFullState;
+}
+
 /// ||u||_2 <= u0 (1 + gamma_4) always ([P2 (12)] saturation; budget in block_control.hpp step 16),
 /// and a saturated u is parallel to u_eq.
 template <typename T>
 void saturation_property() {
-  BlockControl<T> core(paper_gains<T>(*rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver
-                                                                   : BlockControlMode::kFullState));
+  BlockControl<T> core(paper_gains<T>(gen_mode()));
   const double imax = *rc::gen::element(0.5, 30.0);  // small demands stay unsaturated
   const T w = T(*imsmc::test::gen_real(-200, 200)), ia = T(*imsmc::test::gen_real(-imax, imax)),
           ib = T(*imsmc::test::gen_real(-imax, imax)), pa = T(*imsmc::test::gen_real(-1, 1)),
@@ -175,8 +179,7 @@ RC_GTEST_PROP(BlockControlProp, VoltageWithinU0Float, ()) { saturation_property<
 /// kNonFiniteInput with the safe output, and Im_hat does not move.
 template <typename T>
 void non_finite_input_property() {
-  BlockControl<T> core(paper_gains<T>(*rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver
-                                                                   : BlockControlMode::kFullState));
+  BlockControl<T> core(paper_gains<T>(gen_mode()));
   const T im_hat = T(*imsmc::test::gen_real(0, 50));
   core.set_im_hat(im_hat);
   const double flux = *rc::gen::element(1e-7, 1e-3, 1.0);  // includes |Psi|^2 below psi2_min
