@@ -17,37 +17,42 @@ namespace {
 
 using reference::Mp50;
 using reference::MpDyn;
+using reference::Vec;
+
+// check(v, x) for each of the 5 vectors of the step op `op`, whose spec must be design_v's; x is
+// the vector's state, read exactly.
+template <typename Check>
+void for_each_step_vector(const std::string& op, const VectorLine& design_v, Check check) {
+  const auto vectors = load_vectors(op);
+  ASSERT_EQ(vectors.size(), 5u);
+  for (const auto& v : vectors) {
+    ASSERT_EQ(v.request.at("spec"), design_v.request.at("spec")) << "vector line " << v.line_number;
+    check(v, oracle::read_vector<Mp50>(v.request.at("x"), "x"));
+  }
+}
 
 TEST(PrSectorDiscreteVectors, LawAsPrintedMatchesEveryVector) {
   const reference::ScopedDigits digits(50);  // for reading the expectations
   const VectorLine design_v = design_vector("pr_sector_discrete", "100");
   const auto design = discrete_design_from<Mp50>(design_v);
-  const auto vectors = load_vectors("pr_sector_discrete.step");
-  ASSERT_EQ(vectors.size(), 5u);
-  for (const auto& v : vectors) {
-    ASSERT_EQ(v.request.at("spec"), design_v.request.at("spec")) << "vector line " << v.line_number;
-    const auto x = oracle::read_vector<Mp50>(v.request.at("x"), "x");
+  for_each_step_vector("pr_sector_discrete.step", design_v, [&](const VectorLine& v, const Vec<Mp50>& x) {
     const auto step = reference::pr_sector_discrete_step(design, x);
     const Json actual = pr_sector_discrete_outputs(step);
     expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
     EXPECT_EQ(step.sigma, step.in_sector ? 0 : 1);
-  }
+  });
 }
 
 TEST(PrSectorContinuousVectors, LawWithHysteresisMatchesEveryVector) {
   const reference::ScopedDigits digits(50);
   const VectorLine design_v = design_vector("pr_sector_continuous", "0.1");
   const auto design = continuous_design_from<Mp50>(design_v);
-  const auto vectors = load_vectors("pr_sector_continuous.step");
-  ASSERT_EQ(vectors.size(), 5u);
-  for (const auto& v : vectors) {
-    ASSERT_EQ(v.request.at("spec"), design_v.request.at("spec")) << "vector line " << v.line_number;
-    const auto x = oracle::read_vector<Mp50>(v.request.at("x"), "x");
+  for_each_step_vector("pr_sector_continuous.step", design_v, [&](const VectorLine& v, const Vec<Mp50>& x) {
     const int sigma_prev = oracle::read_flag(v.request.at("sigma_prev"), "sigma_prev");
     const auto step = reference::pr_sector_continuous_step(design, x, sigma_prev);
     const Json actual = pr_sector_continuous_outputs(step);
     expect_fields_match(actual, v.expected, v.tolerance, "line " + std::to_string(v.line_number));
-  }
+  });
 }
 
 // The vectors' outer-band cases all come with sigma_prev = 0; the other branch of the
