@@ -10,7 +10,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "imsmc/production/flux_load_observer.hpp"
 #include "imsmc/production/motor_discrete.hpp"
@@ -382,24 +385,22 @@ TEST(BlockControl, InvalidGains) {
     EXPECT_EQ(o.status, st);
     EXPECT_EQ(o.u[0], 0.0);
   };
-  auto g = base;
-  g.k1 = 1.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.g = 2.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.u0 = 0.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.psi2_min = 0.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.inv_c1 = 0.0;
-  check(g, Status::kSingularGain);
-  g = base;
-  g.c_theta = std::numeric_limits<double>::quiet_NaN();
-  check(g, Status::kInvalidGains);
+  using G = BlockControlGains<double>;
+  // Each case spoils one field of the base gains.
+  const std::pair<void (*)(G&), Status> cases[] = {
+      {[](G& g) { g.k1 = 1.0; }, Status::kInvalidGains},
+      {[](G& g) { g.g = 2.0; }, Status::kInvalidGains},
+      {[](G& g) { g.u0 = 0.0; }, Status::kInvalidGains},
+      {[](G& g) { g.psi2_min = 0.0; }, Status::kInvalidGains},
+      {[](G& g) { g.inv_c1 = 0.0; }, Status::kSingularGain},
+      {[](G& g) { g.c_theta = std::numeric_limits<double>::quiet_NaN(); }, Status::kInvalidGains},
+  };
+  for (std::size_t i = 0; i < std::size(cases); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    auto g = base;
+    cases[i].first(g);
+    check(g, cases[i].second);
+  }
   // Builder: Ls Lr <= M^2 (sigma <= 0) is not a motor.
   MotorParameters<double> m{14, 0.4, 0.5, 10.1, 0.4128, 2, 0.01};
   EXPECT_EQ((BlockControlGains<double>::from_motor(m, 0.001, 0.9, 0.9, 330.0, 1.9, BlockControlMode::kFullState).status),
