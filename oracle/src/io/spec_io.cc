@@ -27,24 +27,29 @@ void reject_unknown_fields(const Json& j, std::initializer_list<const char*> all
   }
 }
 
+namespace {
+// Each law and its name in a spec's "law" field.
+constexpr std::pair<Law, const char*> kLawNames[] = {{Law::kPrSectorContinuous, "pr_sector_continuous"},
+                                                     {Law::kPrSectorDiscrete, "pr_sector_discrete"},
+                                                     {Law::kBlockControl, "block_control"}};
+}  // namespace
+
 Law read_law(const Json& spec, const std::string& path) {
   const Json& law = require(spec, "law", path);
   const std::string field = join_path(path, "law");
   if (!law.is_string()) throw InputError("wrong_type", field, std::string("expected a string, got ") + law.type_name());
   const auto& name = law.get_ref<const std::string&>();
-  if (name == "pr_sector_continuous") return Law::kPrSectorContinuous;
-  if (name == "pr_sector_discrete") return Law::kPrSectorDiscrete;
-  if (name == "block_control") return Law::kBlockControl;
+  for (const auto& [value, law_text] : kLawNames) {
+    if (name == law_text) return value;
+  }
   throw InputError("unknown_law", field,
                    "unknown law \"" + sanitize_text(name, 100) +
                        "\" (expected pr_sector_continuous, pr_sector_discrete or block_control)");
 }
 
 const char* law_name(Law law) {
-  switch (law) {
-    case Law::kPrSectorContinuous: return "pr_sector_continuous";
-    case Law::kPrSectorDiscrete: return "pr_sector_discrete";
-    case Law::kBlockControl: return "block_control";
+  for (const auto& [value, law_text] : kLawNames) {
+    if (law == value) return law_text;
   }
   return "?";
 }
