@@ -6,21 +6,10 @@
 #include <string>
 
 #include "imsmc/reference/errors.hpp"
+#include "rotation.hpp"
 
 namespace imsmc::reference {
 namespace {
-
-/// R(phi) = [[cos phi, -sin phi], [sin phi, cos phi]].
-template <typename T>
-Eigen::Matrix<T, 2, 2> rotation(const T& angle) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(angle);
-  const T s = sin(angle);
-  Eigen::Matrix<T, 2, 2> R;
-  R << c, -s, s, c;
-  return R;
-}
 
 /// J v = [[0,-1],[1,0]] v = [-v_beta, v_alpha].
 template <typename T>
@@ -80,7 +69,7 @@ BlockControlStep<T> block_control_step(const BlockControlSpec<T>& spec, const Pa
     dth = Ts * w + c.mu / c.alpha * (Ts - one_minus_a / c.alpha) * tau - TL * Ts * Ts / (T(2) * m.J);
   }
   // 6: predicted flux.
-  out.psi_next = rotation(T(m.np * dth)) * (c.a * Psi + one_minus_a * m.M * i);
+  out.psi_next = detail::rotation(T(m.np * dth)) * (c.a * Psi + one_minus_a * m.M * i);
   // 7: squared magnitudes.
   const T psi = Psi.squaredNorm();
   const T psi1 = out.psi_next.squaredNorm();

@@ -4,18 +4,14 @@
 
 #include <cmath>
 
+#include "rotation.hpp"
+
 namespace imsmc::reference {
 
 template <typename T>
 Eigen::Matrix<T, 2, 2> observer_rotation(const BlockControlSpec<T>& spec, const T& omega) {
-  using std::cos;
-  using std::sin;
   const T angle = spec.motor.np * spec.T_s * omega;
-  const T c = cos(angle);
-  const T s = sin(angle);
-  Eigen::Matrix<T, 2, 2> G;
-  G << c, -s, s, c;
-  return G;
+  return detail::rotation(angle);
 }
 
 template <typename T>
