@@ -11,22 +11,10 @@
 #include "imsmc/reference/general_sector.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/specs.hpp"
+#include "symmetry_check.hpp"
 
 namespace imsmc::reference {
 namespace general_sector_detail {
-
-template <typename T>
-void check_exactly_symmetric(const Mat<T>& M, const std::string& field) {
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    for (Eigen::Index j = i + 1; j < M.cols(); ++j) {
-      if (M(i, j) != M(j, i)) {
-        throw InputError("not_symmetric", field,
-                         "must be exactly symmetric: entry [" + std::to_string(i) + "][" + std::to_string(j) +
-                             "] differs from [" + std::to_string(j) + "][" + std::to_string(i) + "]");
-      }
-    }
-  }
-}
 
 template <typename T>
 void check_same_size(const Mat<T>& M, Eigen::Index n, const std::string& field) {
@@ -82,7 +70,7 @@ GeneralSector<T> general_sector(const Mat<T>& A, const Mat<T>& P, const Mat<T>& 
   check_spd(P, "P");  // exact symmetry, then Cholesky
   check_finite(R, "R");
   check_same_size(R, n, "R");
-  check_exactly_symmetric(R, "R");
+  detail::check_exactly_symmetric(R, "R");
   check_psd(R, "R");
 
   GeneralSector<T> out;

@@ -1,12 +1,37 @@
 // Boundary validation of the specs ([P1 (40)], [P1 (47)], [P2 (1)], [P2 (9)]): named fields, clear reasons.
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <utility>
 
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/specs.hpp"
+#include "symmetry_check.hpp"
 
 namespace imsmc::reference {
+namespace detail {
+
+template <typename T>
+void check_exactly_symmetric(const Mat<T>& M, const std::string& field) {
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    for (Eigen::Index j = i + 1; j < M.cols(); ++j) {
+      if (M(i, j) != M(j, i)) {
+        throw InputError("not_symmetric", field,
+                         "must be exactly symmetric: entry [" + std::to_string(i) + "][" +
+                             std::to_string(j) + "] differs from [" + std::to_string(j) + "][" +
+                             std::to_string(i) + "]");
+      }
+    }
+  }
+}
+
+#define IMSMC_SYMMETRY_CHECK_INSTANTIATE(T) \
+  template void check_exactly_symmetric<T>(const Mat<T>&, const std::string&);
+IMSMC_FOR_EACH_REFERENCE_SCALAR(IMSMC_SYMMETRY_CHECK_INSTANTIATE)
+#undef IMSMC_SYMMETRY_CHECK_INSTANTIATE
+
+}  // namespace detail
+
 namespace {
 
 template <typename T>
@@ -88,16 +113,7 @@ void check_rows(const Mat<T>& M, Eigen::Index rows, const std::string& field) {
 
 template <typename T>
 void check_spd(const Mat<T>& M, const std::string& field) {
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    for (Eigen::Index j = i + 1; j < M.cols(); ++j) {
-      if (M(i, j) != M(j, i)) {
-        throw InputError("not_symmetric", field,
-                         "must be exactly symmetric: entry [" + std::to_string(i) + "][" +
-                             std::to_string(j) + "] differs from [" + std::to_string(j) + "][" +
-                             std::to_string(i) + "]");
-      }
-    }
-  }
+  detail::check_exactly_symmetric(M, field);
   Eigen::LLT<Mat<T>> llt(M);
   bool ok = llt.info() == Eigen::Success;
   if (ok) {
@@ -130,12 +146,10 @@ void validate(const DiscreteSectorSpec<T>& s, const std::string& prefix) {
 
 template <typename T>
 void validate(const MotorParams<T>& m, const std::string& prefix) {
-  check_positive(m.Rs, prefix + "Rs");
-  check_positive(m.Ls, prefix + "Ls");
-  check_positive(m.M, prefix + "M");
-  check_positive(m.Rr, prefix + "Rr");
-  check_positive(m.Lr, prefix + "Lr");
-  check_positive(m.np, prefix + "np");
+  using P = MotorParams<T>;
+  const std::pair<T P::*, const char*> positive[] = {{&P::Rs, "Rs"}, {&P::Ls, "Ls"}, {&P::M, "M"},
+                                                     {&P::Rr, "Rr"}, {&P::Lr, "Lr"}, {&P::np, "np"}};
+  for (const auto& [field, name] : positive) check_positive(m.*field, prefix + name);
   using std::floor;
   if (m.np != floor(m.np)) {
     throw InputError("out_of_range", prefix + "np", "pole pairs must be a positive integer");
