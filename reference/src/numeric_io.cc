@@ -99,6 +99,41 @@ int bits_of() {
   }
 }
 
+// The digits of a literal from `pos` (base 16 or 10, at most one point, at least one digit),
+// then an optional exponent after `marker` (either case, at most max_exponent), to the end of s:
+// value = mantissa * radix^scale, each fraction digit lowering scale by point_shift.
+struct Numeral {
+  BigInt mantissa = 0;
+  long scale = 0;
+};
+
+std::optional<Numeral> read_numeral(std::string_view s, std::size_t pos, int base, long point_shift, char marker,
+                                    long max_exponent) {
+  Numeral n;
+  std::size_t digits = 0;
+  bool seen_point = false;
+  for (; pos < s.size(); ++pos) {
+    if (s[pos] == '.' && !seen_point) {
+      seen_point = true;
+      continue;
+    }
+    const int d = base == 16 ? hex_value(s[pos]) : (is_digit(s[pos]) ? s[pos] - '0' : -1);
+    if (d < 0) break;
+    n.mantissa = n.mantissa * base + d;
+    ++digits;
+    if (seen_point) n.scale -= point_shift;
+  }
+  if (digits == 0) return std::nullopt;
+  const char upper = static_cast<char>(marker - 'a' + 'A');
+  if (pos < s.size() && (s[pos] == marker || s[pos] == upper)) {
+    long e = 0;
+    if (!read_exponent(s, ++pos, max_exponent, e)) return std::nullopt;
+    n.scale += e;
+  }
+  if (pos != s.size()) return std::nullopt;
+  return n;
+}
+
 using std::abs;
 using std::floor;
 using std::frexp;
@@ -113,54 +148,17 @@ std::optional<Rational> parse_exact(std::string_view s) {
   std::size_t pos = 0;
   bool negative = false;
   if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) negative = s[pos++] == '-';
-  BigInt mantissa = 0;
-  long scale = 0;  // value = mantissa * base^scale
-  std::size_t digits = 0;
   Rational value;
   if (s.size() - pos >= 2 && s[pos] == '0' && (s[pos + 1] == 'x' || s[pos + 1] == 'X')) {
-    pos += 2;
-    bool seen_point = false;
-    for (; pos < s.size(); ++pos) {
-      if (s[pos] == '.' && !seen_point) {
-        seen_point = true;
-        continue;
-      }
-      const int h = hex_value(s[pos]);
-      if (h < 0) break;
-      mantissa = (mantissa << 4) + h;
-      ++digits;
-      if (seen_point) scale -= 4;
-    }
-    if (digits == 0) return std::nullopt;
-    if (pos < s.size() && (s[pos] == 'p' || s[pos] == 'P')) {
-      long e = 0;
-      if (!read_exponent(s, ++pos, kMaxBinaryExponent, e)) return std::nullopt;
-      scale += e;
-    }
-    if (pos != s.size()) return std::nullopt;
-    value = scale >= 0 ? Rational(mantissa * pow2(scale)) : Rational(mantissa, pow2(-scale));
+    const auto n = read_numeral(s, pos + 2, 16, 4, 'p', kMaxBinaryExponent);  // mantissa * 2^scale
+    if (!n) return std::nullopt;
+    value = n->scale >= 0 ? Rational(n->mantissa * pow2(n->scale)) : Rational(n->mantissa, pow2(-n->scale));
   } else {
-    bool seen_point = false;
-    for (; pos < s.size(); ++pos) {
-      if (s[pos] == '.' && !seen_point) {
-        seen_point = true;
-        continue;
-      }
-      if (!is_digit(s[pos])) break;
-      mantissa = mantissa * 10 + (s[pos] - '0');
-      ++digits;
-      if (seen_point) --scale;
-    }
-    if (digits == 0) return std::nullopt;
-    if (pos < s.size() && (s[pos] == 'e' || s[pos] == 'E')) {
-      long e = 0;
-      if (!read_exponent(s, ++pos, kMaxDecimalExponent, e)) return std::nullopt;
-      scale += e;
-    }
-    if (pos != s.size()) return std::nullopt;
+    const auto n = read_numeral(s, pos, 10, 1, 'e', kMaxDecimalExponent);  // mantissa * 10^scale
+    if (!n) return std::nullopt;
     const long max_scale = kMaxDecimalExponent + static_cast<long>(kMaxLiteralChars);
-    if (scale > max_scale || scale < -max_scale) return std::nullopt;
-    value = scale >= 0 ? Rational(mantissa * pow10(scale)) : Rational(mantissa, pow10(-scale));
+    if (n->scale > max_scale || n->scale < -max_scale) return std::nullopt;
+    value = n->scale >= 0 ? Rational(n->mantissa * pow10(n->scale)) : Rational(n->mantissa, pow10(-n->scale));
   }
   return negative ? Rational(-value) : value;
 }
