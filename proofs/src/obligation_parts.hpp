@@ -27,6 +27,14 @@ inline nlohmann::json approx(const Rational& v) { return to_decimal(v, 17); }
 
 inline Matrix symmetric_part(const Matrix& M) { return Rational(1, 2) * (M + M.transpose()); }
 
+// An upper bound of ||M||_F (>= ||M||_2): sqrt_upper_bound of the exact sum of squares.
+inline Rational frobenius_upper_bound(const Matrix& M) {
+  Rational sum = 0;
+  for (std::size_t i = 0; i < M.rows(); ++i)
+    for (std::size_t j = 0; j < M.cols(); ++j) sum += M(i, j) * M(i, j);
+  return sqrt_upper_bound(sum);
+}
+
 inline Rational pow2(int e) {
   return e >= 0 ? Rational(BigInt(1) << e) : Rational(1) / Rational(BigInt(1) << -e);
 }

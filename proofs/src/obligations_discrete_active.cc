@@ -24,13 +24,6 @@ using namespace detail;
 
 namespace {
 
-Rational frobenius_upper(const Matrix& M) {
-  Rational sum = 0;
-  for (std::size_t i = 0; i < M.rows(); ++i)
-    for (std::size_t j = 0; j < M.cols(); ++j) sum += M(i, j) * M(i, j);
-  return sqrt_upper_bound(sum);
-}
-
 // rho_zoh >= ||[e^{A Ts} - Phi, Gamma_exact - Gamma]||_2: the exponential of the augmented
 // matrix [[A, B], [0, 0]] Ts is [[e^{A Ts}, Gamma_exact], [0, 1]] ([P1 (41)]), and a block's
 // norm is at most the whole matrix's.
@@ -73,11 +66,11 @@ DiscreteActiveParts detail::discrete_active_parts(const DiscreteSectorCertificat
   // |u| <= c_u |x| and |x_{k+1}| <= c_plus |x| on the model (delta <= sqrt(||Delta||) |x|); the
   // plant's x'_{k+1} = x_{k+1} + w with |w| <= rho (1 + c_u) |x| =: w |x|, so
   // Delta L' - Delta L = 2 x_{k+1}^T P w + w^T P w <= ||P|| w (2 c_plus + w) |x|^2.
-  const Rational sqrt_delta = sqrt_upper_bound(frobenius_upper(p.Delta));
-  const Rational c_u = frobenius_upper(*in.F) + p.kappa * sqrt_delta;
-  const Rational c_plus = frobenius_upper(p.Ac) + p.kappa * sqrt_delta * frobenius_upper(in.Gamma);
+  const Rational sqrt_delta = sqrt_upper_bound(frobenius_upper_bound(p.Delta));
+  const Rational c_u = frobenius_upper_bound(*in.F) + p.kappa * sqrt_delta;
+  const Rational c_plus = frobenius_upper_bound(p.Ac) + p.kappa * sqrt_delta * frobenius_upper_bound(in.Gamma);
   const Rational w = p.rho_zoh * (1 + c_u);
-  p.cover = frobenius_upper(p.P) * w * (2 * c_plus + w);
+  p.cover = frobenius_upper_bound(p.P) * w * (2 * c_plus + w);
   p.R = symmetric_part(in.R);
   p.eps = in.eps;
   p.S = in.S;
@@ -108,7 +101,7 @@ namespace {
 
 // Untrusted: theta candidates around the balance point sqrt(||Delta||)/||m|| (powers of two).
 std::vector<Rational> propose_thetas(const DiscreteActiveParts& p) {
-  const double m = to_double(frobenius_upper(p.m)), d = to_double(frobenius_upper(p.Delta));
+  const double m = to_double(frobenius_upper_bound(p.m)), d = to_double(frobenius_upper_bound(p.Delta));
   const int e0 = (m > 0 && d > 0) ? static_cast<int>(std::lround(std::log2(std::sqrt(d) / m))) : 0;
   std::vector<Rational> out;
   for (int j : {0, 1, -1, 2, -2, 4, -4, 8, -8, 16, -16}) out.push_back(pow2(std::clamp(e0 + j, -200, 200)));

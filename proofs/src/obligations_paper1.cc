@@ -206,13 +206,6 @@ std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCert
 
 namespace {
 
-Rational frobenius_upper_bound(const Matrix& M) {
-  Rational sum = 0;
-  for (std::size_t i = 0; i < M.rows(); ++i)
-    for (std::size_t j = 0; j < M.cols(); ++j) sum += M(i, j) * M(i, j);
-  return sqrt_upper_bound(sum);
-}
-
 // Cover for ||Phi' - Phi||_2 <= rho: x^T (Phi'^T P Phi' - Phi^T P Phi) x <= c |x|^2 with
 // c = 2 rho ||P Phi||_2 + rho^2 ||P||_2 <= 2 rho ||P Phi||_F + rho^2 ||P||_F.
 Rational discrete_cover(const DiscreteSectorCertificateInput& in) {
