@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "imsmc/proofs/kernel.hpp"
 #include "imsmc/proofs/search.hpp"
@@ -63,12 +66,11 @@ nlohmann::json json_exact(const Matrix& value) {
 // ---------------------------------------------------------------------------------------------
 // Paper 1: generic matrix obligations
 
-ObligationResult prove_positive_definite(const std::string& id, const std::string& name,
-                                         const std::string& equation, const Matrix& M) {
-  ObligationResult r = make(id, name + " > 0 (x^T " + name + " x > 0 for every x != 0)", equation);
-  const Matrix Ms = symmetric_part(M);
-  if (!(Ms == M)) r.witness["symmetrized"] = true;  // x^T M x only sees the symmetric part
-  const DefinitenessCheck c = check_positive_definite(Ms, name);
+namespace {
+
+// The verdict of a definiteness check: proved with the LDL^T pivots, or refuted with the
+// witness x and its exact x^T M x.
+void record_definiteness(ObligationResult& r, const DefinitenessCheck& c) {
   if (c.holds) {
     r.status = Status::kProved;
     r.witness["ldlt_pivots"] = pivots_json(c);
@@ -77,6 +79,16 @@ ObligationResult prove_positive_definite(const std::string& id, const std::strin
     r.witness["x"] = json_exact(c.witness);
     r.witness["xT_M_x"] = json_exact(c.witness_value);
   }
+}
+
+}  // namespace
+
+ObligationResult prove_positive_definite(const std::string& id, const std::string& name,
+                                         const std::string& equation, const Matrix& M) {
+  ObligationResult r = make(id, name + " > 0 (x^T " + name + " x > 0 for every x != 0)", equation);
+  const Matrix Ms = symmetric_part(M);
+  if (!(Ms == M)) r.witness["symmetrized"] = true;  // x^T M x only sees the symmetric part
+  record_definiteness(r, check_positive_definite(Ms, name));
   return r;
 }
 
@@ -86,15 +98,8 @@ ObligationResult prove_positive_semidefinite(const std::string& id, const std::s
   const Matrix Ms = symmetric_part(M);
   if (!(Ms == M)) r.witness["symmetrized"] = true;
   const DefinitenessCheck c = check_positive_semidefinite(Ms, name);
-  if (c.holds) {
-    r.status = Status::kProved;
-    r.witness["ldlt_pivots"] = pivots_json(c);
-    r.witness["ldlt_order"] = c.factor.order;
-  } else {
-    r.status = Status::kRefuted;
-    r.witness["x"] = json_exact(c.witness);
-    r.witness["xT_M_x"] = json_exact(c.witness_value);
-  }
+  record_definiteness(r, c);
+  if (c.holds) r.witness["ldlt_order"] = c.factor.order;
   return r;
 }
 
@@ -237,6 +242,17 @@ bool guarded(Check check) {
   }
 }
 
+// The matrix obligations of both sector laws: LAW.P_positive_definite, LAW.Delta_psd_nonzero and
+// LAW.R_psd, with P and R under their names in the claims. nullopt for any other id.
+std::optional<bool> recheck_sector_matrices(const std::string& law, const std::string& id, const nlohmann::json& o,
+                                            const std::pair<const char*, const Matrix&>& P, const Matrix& Delta,
+                                            const std::pair<const char*, const Matrix&>& R) {
+  if (id == law + ".P_positive_definite") return same_verdict(prove_positive_definite(id, P.first, "", P.second), o);
+  if (id == law + ".Delta_psd_nonzero") return same_verdict(prove_sector_matrix(id, "", Delta), o);
+  if (id == law + ".R_psd") return same_verdict(prove_positive_semidefinite(id, R.first, "", R.second), o);
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool recheck(const BlockControlCertificateInput& in, const nlohmann::json& obligation) {
@@ -252,12 +268,7 @@ bool recheck(const ContinuousSectorCertificateInput& in, const nlohmann::json& o
   return guarded([&] {
     validate(in);
     const std::string id = o.at("id");
-    if (id == "pr_continuous.P_positive_definite")
-      return same_verdict(prove_positive_definite(id, "P", "", in.P), o);
-    if (id == "pr_continuous.Delta_psd_nonzero")
-      return same_verdict(prove_sector_matrix(id, "", in.Delta), o);
-    if (id == "pr_continuous.R_psd")
-      return same_verdict(prove_positive_semidefinite(id, "R", "", in.R), o);
+    if (const auto v = recheck_sector_matrices("pr_continuous", id, o, {"P", in.P}, in.Delta, {"R", in.R})) return *v;
     if (id == "pr_continuous.sector_decrease")
       return recheck_cone(continuous_sector_forms(in), in.eps, o);
     if (id == "pr_continuous.active_decrease") {
@@ -291,12 +302,7 @@ bool recheck(const DiscreteSectorCertificateInput& in, const nlohmann::json& o) 
     const std::string id = o.at("id");
     if (id == "pr_discrete.sector_decrease")
       return recheck_cone(discrete_sector_forms(in), in.eps, o);
-    if (id == "pr_discrete.P_positive_definite")
-      return same_verdict(prove_positive_definite(id, "P_d", "", in.P), o);
-    if (id == "pr_discrete.Delta_psd_nonzero")
-      return same_verdict(prove_sector_matrix(id, "", in.Delta), o);
-    if (id == "pr_discrete.R_psd")
-      return same_verdict(prove_positive_semidefinite(id, "R_d", "", in.R), o);
+    if (const auto v = recheck_sector_matrices("pr_discrete", id, o, {"P_d", in.P}, in.Delta, {"R_d", in.R})) return *v;
     if (id == "pr_discrete.S_Gamma_nonzero")
       return o.at("status") == ((in.S * in.Gamma)(0, 0) != 0 ? "proved" : "refuted");
     if (id == "pr_discrete.active_decrease") return recheck_discrete_active(in, o);
