@@ -2,6 +2,10 @@
 // re-check is in certificate_recheck.cc.
 #include "imsmc/proofs/certificate_json.hpp"
 
+#include <initializer_list>
+#include <optional>
+#include <utility>
+
 #include "imsmc/reference/errors.hpp"
 
 namespace imsmc::proofs {
@@ -49,6 +53,30 @@ Matrix matrix_of(const Json& j, const std::string& key) {
     }
   }
   return M;
+}
+
+// The keys of j read into the members of `in` in the order listed (the first bad one is the one
+// reported): required rationals, optional rationals and required matrices.
+template <typename In>
+using Fields = std::initializer_list<std::pair<const char*, Rational In::*>>;
+template <typename In>
+using OptionalFields = std::initializer_list<std::pair<const char*, std::optional<Rational> In::*>>;
+template <typename In>
+using MatrixFields = std::initializer_list<std::pair<const char*, Matrix In::*>>;
+
+template <typename In>
+void read_rationals(const Json& j, In& in, Fields<In> fields) {
+  for (const auto& [key, member] : fields) in.*member = rational_of(j, key);
+}
+
+template <typename In>
+void read_optional_rationals(const Json& j, In& in, OptionalFields<In> fields) {
+  for (const auto& [key, member] : fields) in.*member = optional_rational_of(j, key);
+}
+
+template <typename In>
+void read_matrices(const Json& j, In& in, MatrixFields<In> fields) {
+  for (const auto& [key, member] : fields) in.*member = matrix_of(j, key);
 }
 
 void expect_kind(const Json& j, const char* kind) {
@@ -154,35 +182,23 @@ Json inputs_to_json(const DiscreteSectorCertificateInput& in) {
 
 BlockControlCertificateInput block_control_inputs_from_json(const Json& j) {
   expect_kind(j, "block_control");
-  BlockControlCertificateInput in;
-  in.k1 = rational_of(j, "k1");
-  in.k2 = rational_of(j, "k2");
-  in.u0 = rational_of(j, "u0");
-  in.g = rational_of(j, "g");
-  in.l1 = rational_of(j, "l1");
-  in.l2 = rational_of(j, "l2");
-  in.T_over_J = rational_of(j, "T_over_J");
-  in.alpha_T = rational_of(j, "alpha_T");
-  in.a = optional_rational_of(j, "a");
-  in.Rr = optional_rational_of(j, "Rr");
-  in.Lr = optional_rational_of(j, "Lr");
-  in.T = optional_rational_of(j, "T");
-  in.sigma_over_T = optional_rational_of(j, "sigma_over_T");
+  using In = BlockControlCertificateInput;
+  In in;
+  read_rationals(j, in,
+                 {{"k1", &In::k1}, {"k2", &In::k2}, {"u0", &In::u0}, {"g", &In::g}, {"l1", &In::l1},
+                  {"l2", &In::l2}, {"T_over_J", &In::T_over_J}, {"alpha_T", &In::alpha_T}});
+  read_optional_rationals(
+      j, in, {{"a", &In::a}, {"Rr", &In::Rr}, {"Lr", &In::Lr}, {"T", &In::T}, {"sigma_over_T", &In::sigma_over_T}});
   return in;
 }
 
 ContinuousSectorCertificateInput continuous_sector_inputs_from_json(const Json& j) {
   expect_kind(j, "pr_sector_continuous");
-  ContinuousSectorCertificateInput in;
-  in.A = matrix_of(j, "A");
-  in.B = matrix_of(j, "B");
-  in.Q = matrix_of(j, "Q");
-  in.r = rational_of(j, "r");
-  in.alpha = rational_of(j, "alpha");
-  in.K = rational_of(j, "K");
-  in.P = matrix_of(j, "P");
-  in.S = matrix_of(j, "S");
-  in.Delta = matrix_of(j, "Delta");
+  using In = ContinuousSectorCertificateInput;
+  In in;
+  read_matrices(j, in, {{"A", &In::A}, {"B", &In::B}, {"Q", &In::Q}});
+  read_rationals(j, in, {{"r", &In::r}, {"alpha", &In::alpha}, {"K", &In::K}});
+  read_matrices(j, in, {{"P", &In::P}, {"S", &In::S}, {"Delta", &In::Delta}});
   in.R = (1 - in.r) * in.Q;
   in.eps = rational_of(j, "eps");
   in.SB = optional_rational_of(j, "SB");
@@ -192,13 +208,11 @@ ContinuousSectorCertificateInput continuous_sector_inputs_from_json(const Json& 
 
 DiscreteSectorCertificateInput discrete_sector_inputs_from_json(const Json& j) {
   expect_kind(j, "pr_sector_discrete");
-  DiscreteSectorCertificateInput in;
-  in.Phi = matrix_of(j, "Phi");
-  in.Gamma = matrix_of(j, "Gamma");
+  using In = DiscreteSectorCertificateInput;
+  In in;
+  read_matrices(j, in, {{"Phi", &In::Phi}, {"Gamma", &In::Gamma}});
   in.Phi_gap_bound = rational_of(j, "Phi_gap_bound");
-  in.P = matrix_of(j, "P");
-  in.S = matrix_of(j, "S");
-  in.Delta = matrix_of(j, "Delta");
+  read_matrices(j, in, {{"P", &In::P}, {"S", &In::S}, {"Delta", &In::Delta}});
   in.eps = rational_of(j, "eps");
   if (j.contains("F")) in.F = matrix_of(j, "F");
   in.kd_over_abs_sg = optional_rational_of(j, "kd_over_abs_sg");
