@@ -9,8 +9,9 @@
 
 #include "imsmc/oracle/evidence/coverage_section.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
-#include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "support/evidence_bundle.hpp"
+#include "support/input_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {
@@ -48,10 +49,7 @@ TEST(EvidenceCoverage, TableRowsAreTheHandmadeFigures) {
 
 // Each bad file: the error code and the field the message must name.
 TEST(EvidenceCoverage, BadFilesAreInputErrorsNamingTheField) {
-  struct Bad {
-    std::string text, code, field;
-  };
-  const Bad cases[] = {
+  const test::BadInput cases[] = {
       {"{\"production\": ", "invalid_json", ""},
       {"[1, 2]", "wrong_type", "(top level)"},
       {"{\"files\": {}}", "missing_field", "production"},
@@ -64,18 +62,9 @@ TEST(EvidenceCoverage, BadFilesAreInputErrorsNamingTheField) {
       {"{\"production\": {\"line\": 1, \"branch\": 2, \"mcdc\": 3}, \"files\": {\"x.hpp\": {\"line\": 1, \"branch\": 2}}}",
        "missing_field", "files.x.hpp.mcdc"},
   };
-  for (const Bad& b : cases) {
+  for (const test::BadInput& b : cases) {
     const std::string dir = coverage_dir_with("coverage-bad", b.text);
-    try {
-      (void)CoverageSection::load(dir);
-      ADD_FAILURE() << "accepted: " << b.text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.code(), b.code) << b.text << ": " << e.what();
-      if (!b.field.empty()) {
-        EXPECT_EQ(e.field(), b.field) << b.text;
-      }
-      EXPECT_NE(e.message().find(dir + "/coverage.json"), std::string::npos) << "the message names the file: " << e.what();
-    }
+    test::expect_input_error([&] { (void)CoverageSection::load(dir); }, b, dir + "/coverage.json");
     fs::remove_all(dir);
   }
 }
@@ -112,15 +101,7 @@ TEST(EvidenceCoverage, BundleCarriesTheFileAndTheTable) {
   const std::string bundle = cov + "/bundle";
   const auto r = test::run_imsmc({"evidence", "--out", bundle, "--cases", "200", "--seed", "3", "--coverage", cov});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(test::read_text(bundle + "/coverage.json"), kHandmade);
-  bool listed = false;
-  const Json manifest = read_json_file(bundle + "/manifest.json");
-  for (const Json& f : manifest["files"]) {
-    if (f["path"] != "coverage.json") continue;
-    listed = true;
-    EXPECT_EQ(f["sha256"], sha256_file(bundle + "/coverage.json"));
-  }
-  EXPECT_TRUE(listed) << "coverage.json is not in the manifest";
+  test::expect_bundled(bundle, "coverage.json", kHandmade);
   const std::string md = test::read_text(bundle + "/report.md");
   EXPECT_NE(md.find("| production (all measured files) | 97.5% | 88% | 100% |"), std::string::npos);
   EXPECT_NE(test::read_text(bundle + "/report.html").find("<td class=\"num\">75.25%</td>"), std::string::npos);

@@ -10,8 +10,9 @@
 
 #include "imsmc/oracle/evidence/pil_section.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
-#include "imsmc/oracle/io/sha256.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "support/evidence_bundle.hpp"
+#include "support/input_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {
@@ -71,10 +72,7 @@ TEST(EvidencePil, BadReportsAreInputErrorsNamingTheField) {
     r.replace(r.find(from), from.size(), to);
     return report_of({good, r});
   };
-  struct Bad {
-    std::string text, code, field;
-  };
-  const Bad cases[] = {
+  const test::BadInput cases[] = {
       {"{\"runs\": ", "invalid_json", ""},
       {"{\"tool\": 1}", "missing_field", "runs"},
       {"{\"runs\": []}", "wrong_type", "runs"},
@@ -87,21 +85,12 @@ TEST(EvidencePil, BadReportsAreInputErrorsNamingTheField) {
       {replaced("\"stack_bytes\": 48", "\"stack_bytes\": \"48\""), "wrong_type", "runs[1].stack_bytes"},
       {replaced("\"fault_injection\": {", "\"fault_injection\": {\"x\": 1, "), "", ""},  // extra members are fine
   };
-  for (const Bad& b : cases) {
+  for (const test::BadInput& b : cases) {
     const std::string dir = pil_dir_with("pil-bad", b.text);
     if (b.code.empty()) {
       EXPECT_NO_THROW((void)PilSection::load(dir)) << b.text;
     } else {
-      try {
-        (void)PilSection::load(dir);
-        ADD_FAILURE() << "accepted: " << b.text;
-      } catch (const InputError& e) {
-        EXPECT_EQ(e.code(), b.code) << b.text << ": " << e.what();
-        if (!b.field.empty()) {
-          EXPECT_EQ(e.field(), b.field) << e.what();
-        }
-        EXPECT_NE(e.message().find(dir + "/pil-report.json"), std::string::npos) << e.what();
-      }
+      test::expect_input_error([&] { (void)PilSection::load(dir); }, b, dir + "/pil-report.json");
     }
     fs::remove_all(dir);
   }
@@ -124,15 +113,7 @@ TEST(EvidencePil, BundleCarriesTheReportAndAFailedRunIsExitOne) {
   r = test::run_imsmc({"evidence", "--out", bundle, "--cases", "200", "--seed", "3", "--pil", dir});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(Json::parse(r.out)["target_runs_failed"], 0);
-  EXPECT_EQ(test::read_text(bundle + "/pil-report.json"), passing);
-  bool listed = false;
-  const Json manifest = read_json_file(bundle + "/manifest.json");
-  for (const Json& f : manifest["files"]) {
-    if (f["path"] != "pil-report.json") continue;
-    listed = true;
-    EXPECT_EQ(f["sha256"], sha256_file(bundle + "/pil-report.json"));
-  }
-  EXPECT_TRUE(listed);
+  test::expect_bundled(bundle, "pil-report.json", passing);
   EXPECT_NE(test::read_text(bundle + "/report.md").find("## Target-in-the-loop"), std::string::npos);
   EXPECT_EQ(test::run_imsmc({"evidence", "--verify", bundle}).exit_code, 0);
 
