@@ -70,23 +70,18 @@ T from_bigint(const BigInt& n) {
   return n < 0 ? T(-result) : result;
 }
 
-template <typename T>
-long min_normal_exponent() {
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> ||
-                std::is_same_v<T, Float128>) {
-    return std::numeric_limits<T>::min_exponent;
-  } else {
-    return LONG_MIN;  // MPFR and cpp_bin_float: exponent range far beyond any input literal
-  }
-}
+// The exponents of numeric_limits: a normal T is 2^(e-1) <= |x| < 2^e with min <= e <= max.
+struct ExponentRange {
+  long min, max;
+};
 
 template <typename T>
-long max_exponent() {
+ExponentRange exponent_range() {
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> ||
                 std::is_same_v<T, Float128>) {
-    return std::numeric_limits<T>::max_exponent;
+    return {std::numeric_limits<T>::min_exponent, std::numeric_limits<T>::max_exponent};
   } else {
-    return LONG_MAX;
+    return {LONG_MIN, LONG_MAX};  // MPFR and cpp_bin_float: exponent range far beyond any input literal
   }
 }
 
@@ -182,10 +177,11 @@ BinaryValue round_to_binary(const Rational& value, int precision, long min_expon
 
 template <typename T>
 T from_rational(const Rational& value, const std::string& field) {
-  const BinaryValue b = round_to_binary(value, bits_of<T>(), min_normal_exponent<T>());
+  const ExponentRange range = exponent_range<T>();
+  const BinaryValue b = round_to_binary(value, bits_of<T>(), range.min);
   if (b.significand == 0) return value < 0 ? T(-T(0)) : T(0);
   const long top = b.exponent + static_cast<long>(boost::multiprecision::msb(abs(b.significand)));
-  if (top >= max_exponent<T>()) {
+  if (top >= range.max) {
     throw InputError("out_of_range", field, "magnitude overflows the working precision");
   }
   return ldexp(from_bigint<T>(b.significand), static_cast<int>(b.exponent));
