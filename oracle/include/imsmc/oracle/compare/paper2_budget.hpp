@@ -78,19 +78,22 @@ Er<F, W> er_sqrt(const Er<F, W>& a) {
   const W lo = lo_arg > 0 ? W(sqrt(lo_arg)) : W(0);
   return {v, (v - lo) + Er<F, W>::u() * v};
 }
+// cos and sin: slope at most 1, so the argument's error passes at most unchanged; the library
+// value v adds 2 u |v|.
 template <typename F, typename W>
-Er<F, W> er_cos(const Er<F, W>& a) {
+Er<F, W> er_unit_slope(const W& v, const Er<F, W>& a) {
   using std::abs;
-  using std::cos;
-  const W v = cos(a.v);
   return {v, a.e + 2 * Er<F, W>::u() * abs(v)};
 }
 template <typename F, typename W>
+Er<F, W> er_cos(const Er<F, W>& a) {
+  using std::cos;
+  return er_unit_slope(W(cos(a.v)), a);
+}
+template <typename F, typename W>
 Er<F, W> er_sin(const Er<F, W>& a) {
-  using std::abs;
   using std::sin;
-  const W v = sin(a.v);
-  return {v, a.e + 2 * Er<F, W>::u() * abs(v)};
+  return er_unit_slope(W(sin(a.v)), a);
 }
 
 /// Values (in W) of the paper-2 deployment coefficients, named as the production Gains members
