@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "imsmc/reference/errors.hpp"
 #include "imsmc/reference/expm.hpp"
@@ -75,19 +76,33 @@ T generalized_lambda_min(const Mat<T>& N, const Mat<T>& Q) {
   return eig.eigenvalues()(0);  // ascending order
 }
 
-template <typename T>
-ContinuousSectorDesign<T> design_continuous_sector(const ContinuousSectorSpec<T>& spec) {
+// The start of both designs: the spec validated with (A, B) controllable, and the record
+// holding the spec and the split of Q, Delta = r Q and R = (1 - r) Q ([P1 (30)], [P1 (47)]).
+template <typename Design, typename Spec>
+Design design_record(const Spec& spec) {
+  using T = decltype(spec.r);  // the spec's scalar
   validate(spec);
   check_controllable(spec.A, spec.B, "B");
-  ContinuousSectorDesign<T> d;
+  Design d;
   d.spec = spec;
-  RiccatiSolution<T> care_solution = care(spec.A, spec.B, spec.Q);
-  d.P = std::move(care_solution.P);
-  d.riccati_residual = care_solution.residual;
-  d.S = spec.B.transpose() * d.P;  // eq. (39): s = S x
-  d.SB = (d.S * spec.B)(0, 0);
   d.Delta = spec.r * spec.Q;
   d.R = (T(1) - spec.r) * spec.Q;
+  return d;
+}
+
+// P and its residual from the CARE (continuous) or DARE (discrete) solution into the record.
+template <typename Design, typename T>
+void keep_riccati_solution(Design& d, RiccatiSolution<T> solution) {
+  d.P = std::move(solution.P);
+  d.riccati_residual = solution.residual;
+}
+
+template <typename T>
+ContinuousSectorDesign<T> design_continuous_sector(const ContinuousSectorSpec<T>& spec) {
+  auto d = design_record<ContinuousSectorDesign<T>>(spec);
+  keep_riccati_solution(d, care(spec.A, spec.B, spec.Q));
+  d.S = spec.B.transpose() * d.P;  // eq. (39): s = S x
+  d.SB = (d.S * spec.B)(0, 0);
   // Inequality (40): 2 K0 alpha^2 r Q + N > 0 with N = S^T S A + A^T S^T S (= d(s^2)/dt at u = 0).
   const RowVec<T> SA = d.S * spec.A;
   const Mat<T> N = d.S.transpose() * SA + SA.transpose() * d.S;
@@ -101,23 +116,16 @@ ContinuousSectorDesign<T> design_continuous_sector(const ContinuousSectorSpec<T>
 
 template <typename T>
 DiscreteSectorDesign<T> design_discrete_sector(const DiscreteSectorSpec<T>& spec) {
-  validate(spec);
-  check_controllable(spec.A, spec.B, "B");
-  DiscreteSectorDesign<T> d;
-  d.spec = spec;
+  auto d = design_record<DiscreteSectorDesign<T>>(spec);
   Zoh<T> discrete = zoh(spec.A, spec.B, spec.Ts);
   d.Phi = std::move(discrete.Phi);
   d.Gamma = std::move(discrete.Gamma);
   check_controllable(d.Phi, d.Gamma, "Ts");
-  RiccatiSolution<T> dare_solution = dare(d.Phi, d.Gamma, spec.Q);
-  d.P = std::move(dare_solution.P);
-  d.riccati_residual = dare_solution.residual;
+  keep_riccati_solution(d, dare(d.Phi, d.Gamma, spec.Q));
   using std::sqrt;
   const T g = (d.Gamma.transpose() * d.P * d.Gamma)(0, 0);
   d.S = (d.Gamma.transpose() * d.P * d.Phi) / T(sqrt(T(1) + g));  // S_d, [P1 (47)]
   d.SGamma = (d.S * d.Gamma)(0, 0);
-  d.Delta = spec.r * spec.Q;
-  d.R = (T(1) - spec.r) * spec.Q;
   return d;
 }
 
