@@ -46,9 +46,7 @@ TEST(BlockControl, BuilderMatchesItem5And6Constants) {
 
 template <typename T>
 void check_reference_vectors() {
-  const auto vectors = reference_vectors("block_control.step");
-  ASSERT_EQ(vectors.size(), 4u);
-  for (const auto& v : vectors) {
+  for_each_reference_vector("block_control.step", 4, [&](const nlohmann::json& v) {
     const auto& rq = v["request"];
     const bool observer = rq["spec"]["mode"] == "observer";
     BlockControl<T> core(paper_gains<T>(observer ? BlockControlMode::kObserver : BlockControlMode::kFullState));
@@ -81,7 +79,7 @@ void check_reference_vectors() {
     }
     EXPECT_LE(std::fabs(out.Im_hat_next - ld(e["Im_hat_next"])), 1.01L * b.imh_next.e);
     EXPECT_EQ(core.im_hat(), out.Im_hat_next);
-  }
+  });
 }
 TEST(BlockControl, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
 TEST(BlockControl, ReferenceVectorsFloat) { check_reference_vectors<float>(); }

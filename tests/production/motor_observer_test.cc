@@ -32,10 +32,8 @@ FluxLoadObserverGains<T> observer_gains(LD l1 = 0.5L, LD l2 = -0.5L) {
 
 template <typename T>
 void motor_reference_vectors() {
-  const auto vectors = reference_vectors("motor.discrete_step");
-  ASSERT_EQ(vectors.size(), 4u);
   const char* names[6] = {"omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta"};
-  for (const auto& v : vectors) {
+  for_each_reference_vector("motor.discrete_step", 4, [&](const nlohmann::json& v) {
     const auto& rq = v["request"];
     std::array<LD, 6> x{};
     for (int j = 0; j < 6; ++j) x[j] = ld(rq["x"][names[j]]);
@@ -49,7 +47,7 @@ void motor_reference_vectors() {
       // Tolerance: running-error budget of the exact sequence (inputs and gains rounded), x1.01.
       EXPECT_LE(std::fabs(got[j] - ld(v["expected"]["x"][names[j]])), 1.01L * b[j].e) << names[j];
     }
-  }
+  });
 }
 TEST(MotorDiscrete, ReferenceVectorsDouble) { motor_reference_vectors<double>(); }
 TEST(MotorDiscrete, ReferenceVectorsFloat) { motor_reference_vectors<float>(); }
@@ -133,9 +131,7 @@ TEST(MotorDiscrete, BadInputsFloat) { motor_bad_inputs<float>(); }
 // ------------------------------------------------------------------------------------------
 template <typename T>
 void observer_reference_vectors() {
-  const auto vectors = reference_vectors("flux_load_observer.step");
-  ASSERT_EQ(vectors.size(), 3u);
-  for (const auto& v : vectors) {
+  for_each_reference_vector("flux_load_observer.step", 3, [&](const nlohmann::json& v) {
     const auto& rq = v["request"];
     const LD w = ld(rq["omega"]), ia = ld(rq["i"][0]), ib = ld(rq["i"][1]), wh = ld(rq["omega_hat"]),
              tlh = ld(rq["TL_hat"]), pha = ld(rq["psi_hat"][0]), phb = ld(rq["psi_hat"][1]);
@@ -149,7 +145,7 @@ void observer_reference_vectors() {
     EXPECT_LE(std::fabs(out.next.TL_hat - ld(e["TL_hat"])), 1.01L * b[1].e);
     EXPECT_LE(std::fabs(out.next.psi_hat_alpha - ld(e["psi_hat"][0])), 1.01L * b[2].e);
     EXPECT_LE(std::fabs(out.next.psi_hat_beta - ld(e["psi_hat"][1])), 1.01L * b[3].e);
-  }
+  });
 }
 TEST(FluxLoadObserver, ReferenceVectorsDouble) { observer_reference_vectors<double>(); }
 TEST(FluxLoadObserver, ReferenceVectorsFloat) { observer_reference_vectors<float>(); }

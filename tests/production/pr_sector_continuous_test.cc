@@ -87,9 +87,7 @@ template <typename T>
 void check_reference_vectors() {
   const ContinuousDesign d = design();
   Core<T> core(paper_gains<T>());
-  const auto vectors = reference_vectors("pr_sector_continuous.step");
-  ASSERT_EQ(vectors.size(), 5u);
-  for (const auto& v : vectors) {
+  for_each_reference_vector("pr_sector_continuous.step", 5, [&](const nlohmann::json& v) {
     const Vector<LD, 2> xe{ld(v["request"]["x"][0]), ld(v["request"]["x"][1])};
     core.set_sigma(v["request"]["sigma_prev"].get<int>() != 0);
     const auto out = core.step({static_cast<T>(xe[0]), static_cast<T>(xe[1])});
@@ -106,7 +104,7 @@ void check_reference_vectors() {
     EXPECT_LE(std::fabs(out.u - ld(e["u"])), b.u) << "u=" << out.u;
     EXPECT_LE(std::fabs(out.s - ld(e["s"])), b.s) << "s=" << out.s;
     EXPECT_LE(std::fabs(out.delta - ld(e["delta"])), b.delta) << "delta=" << out.delta;
-  }
+  });
 }
 TEST(PrSectorContinuous, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
 TEST(PrSectorContinuous, ReferenceVectorsFloat) { check_reference_vectors<float>(); }

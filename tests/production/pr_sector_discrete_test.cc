@@ -64,9 +64,7 @@ template <typename T>
 void check_reference_vectors() {
   const DiscreteDesign d = paper1_discrete_design();
   Core<T> core(paper_gains<T>());
-  const auto vectors = reference_vectors("pr_sector_discrete.step");
-  ASSERT_EQ(vectors.size(), 5u);
-  for (const auto& v : vectors) {
+  for_each_reference_vector("pr_sector_discrete.step", 5, [&](const nlohmann::json& v) {
     const Vector<LD, 2> x_exact{ld(v["request"]["x"][0]), ld(v["request"]["x"][1])};
     const typename Core<T>::State x{static_cast<T>(x_exact[0]), static_cast<T>(x_exact[1])};
     const auto out = core.step(x);
@@ -78,7 +76,7 @@ void check_reference_vectors() {
     EXPECT_LE(std::fabs(out.u - ld(e["u"])), b.u) << "u=" << out.u;
     EXPECT_LE(std::fabs(out.s - ld(e["s"])), b.s) << "s=" << out.s;
     EXPECT_LE(std::fabs(out.delta - ld(e["delta"])), b.delta) << "delta=" << out.delta;
-  }
+  });
 }
 
 TEST(PrSectorDiscrete, ReferenceVectorsDouble) { check_reference_vectors<double>(); }

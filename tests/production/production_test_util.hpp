@@ -4,9 +4,11 @@
 #ifndef IMSMC_TESTS_PRODUCTION_TEST_UTIL_HPP
 #define IMSMC_TESTS_PRODUCTION_TEST_UTIL_HPP
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -44,6 +46,14 @@ inline std::vector<nlohmann::json> reference_vectors(const std::string& op) {
   }
   if (out.empty()) throw std::runtime_error("no reference vector with op " + op);
   return out;
+}
+
+/// check(v) for each reference vector of `op`, of which there must be exactly `count`.
+template <typename Check>
+void for_each_reference_vector(const std::string& op, std::size_t count, Check check) {
+  const auto vectors = reference_vectors(op);
+  ASSERT_EQ(vectors.size(), count);
+  for (const auto& v : vectors) check(v);
 }
 
 template <std::size_t N>
