@@ -70,23 +70,18 @@ T from_bigint(const BigInt& n) {
   return n < 0 ? T(-result) : result;
 }
 
-template <typename T>
-long min_normal_exponent() {
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> ||
-                std::is_same_v<T, Float128>) {
-    return std::numeric_limits<T>::min_exponent;
-  } else {
-    return LONG_MIN;  // MPFR and cpp_bin_float: exponent range far beyond any input literal
-  }
-}
+// The exponents of numeric_limits: a normal T is 2^(e-1) <= |x| < 2^e with min <= e <= max.
+struct ExponentRange {
+  long min, max;
+};
 
 template <typename T>
-long max_exponent() {
+ExponentRange exponent_range() {
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> ||
                 std::is_same_v<T, Float128>) {
-    return std::numeric_limits<T>::max_exponent;
+    return {std::numeric_limits<T>::min_exponent, std::numeric_limits<T>::max_exponent};
   } else {
-    return LONG_MAX;
+    return {LONG_MIN, LONG_MAX};  // MPFR and cpp_bin_float: exponent range far beyond any input literal
   }
 }
 
@@ -97,6 +92,41 @@ int bits_of() {
   } else {
     return precision_bits<T>();
   }
+}
+
+// The digits of a literal from `pos` (base 16 or 10, at most one point, at least one digit),
+// then an optional exponent after `marker` (either case, at most max_exponent), to the end of s:
+// value = mantissa * radix^scale, each fraction digit lowering scale by point_shift.
+struct Numeral {
+  BigInt mantissa = 0;
+  long scale = 0;
+};
+
+std::optional<Numeral> read_numeral(std::string_view s, std::size_t pos, int base, long point_shift, char marker,
+                                    long max_exponent) {
+  Numeral n;
+  std::size_t digits = 0;
+  bool seen_point = false;
+  for (; pos < s.size(); ++pos) {
+    if (s[pos] == '.' && !seen_point) {
+      seen_point = true;
+      continue;
+    }
+    const int d = base == 16 ? hex_value(s[pos]) : (is_digit(s[pos]) ? s[pos] - '0' : -1);
+    if (d < 0) break;
+    n.mantissa = n.mantissa * base + d;
+    ++digits;
+    if (seen_point) n.scale -= point_shift;
+  }
+  if (digits == 0) return std::nullopt;
+  const char upper = static_cast<char>(marker - 'a' + 'A');
+  if (pos < s.size() && (s[pos] == marker || s[pos] == upper)) {
+    long e = 0;
+    if (!read_exponent(s, ++pos, max_exponent, e)) return std::nullopt;
+    n.scale += e;
+  }
+  if (pos != s.size()) return std::nullopt;
+  return n;
 }
 
 using std::abs;
@@ -113,54 +143,17 @@ std::optional<Rational> parse_exact(std::string_view s) {
   std::size_t pos = 0;
   bool negative = false;
   if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) negative = s[pos++] == '-';
-  BigInt mantissa = 0;
-  long scale = 0;  // value = mantissa * base^scale
-  std::size_t digits = 0;
   Rational value;
   if (s.size() - pos >= 2 && s[pos] == '0' && (s[pos + 1] == 'x' || s[pos + 1] == 'X')) {
-    pos += 2;
-    bool seen_point = false;
-    for (; pos < s.size(); ++pos) {
-      if (s[pos] == '.' && !seen_point) {
-        seen_point = true;
-        continue;
-      }
-      const int h = hex_value(s[pos]);
-      if (h < 0) break;
-      mantissa = (mantissa << 4) + h;
-      ++digits;
-      if (seen_point) scale -= 4;
-    }
-    if (digits == 0) return std::nullopt;
-    if (pos < s.size() && (s[pos] == 'p' || s[pos] == 'P')) {
-      long e = 0;
-      if (!read_exponent(s, ++pos, kMaxBinaryExponent, e)) return std::nullopt;
-      scale += e;
-    }
-    if (pos != s.size()) return std::nullopt;
-    value = scale >= 0 ? Rational(mantissa * pow2(scale)) : Rational(mantissa, pow2(-scale));
+    const auto n = read_numeral(s, pos + 2, 16, 4, 'p', kMaxBinaryExponent);  // mantissa * 2^scale
+    if (!n) return std::nullopt;
+    value = n->scale >= 0 ? Rational(n->mantissa * pow2(n->scale)) : Rational(n->mantissa, pow2(-n->scale));
   } else {
-    bool seen_point = false;
-    for (; pos < s.size(); ++pos) {
-      if (s[pos] == '.' && !seen_point) {
-        seen_point = true;
-        continue;
-      }
-      if (!is_digit(s[pos])) break;
-      mantissa = mantissa * 10 + (s[pos] - '0');
-      ++digits;
-      if (seen_point) --scale;
-    }
-    if (digits == 0) return std::nullopt;
-    if (pos < s.size() && (s[pos] == 'e' || s[pos] == 'E')) {
-      long e = 0;
-      if (!read_exponent(s, ++pos, kMaxDecimalExponent, e)) return std::nullopt;
-      scale += e;
-    }
-    if (pos != s.size()) return std::nullopt;
+    const auto n = read_numeral(s, pos, 10, 1, 'e', kMaxDecimalExponent);  // mantissa * 10^scale
+    if (!n) return std::nullopt;
     const long max_scale = kMaxDecimalExponent + static_cast<long>(kMaxLiteralChars);
-    if (scale > max_scale || scale < -max_scale) return std::nullopt;
-    value = scale >= 0 ? Rational(mantissa * pow10(scale)) : Rational(mantissa, pow10(-scale));
+    if (n->scale > max_scale || n->scale < -max_scale) return std::nullopt;
+    value = n->scale >= 0 ? Rational(n->mantissa * pow10(n->scale)) : Rational(n->mantissa, pow10(-n->scale));
   }
   return negative ? Rational(-value) : value;
 }
@@ -184,10 +177,11 @@ BinaryValue round_to_binary(const Rational& value, int precision, long min_expon
 
 template <typename T>
 T from_rational(const Rational& value, const std::string& field) {
-  const BinaryValue b = round_to_binary(value, bits_of<T>(), min_normal_exponent<T>());
+  const ExponentRange range = exponent_range<T>();
+  const BinaryValue b = round_to_binary(value, bits_of<T>(), range.min);
   if (b.significand == 0) return value < 0 ? T(-T(0)) : T(0);
   const long top = b.exponent + static_cast<long>(boost::multiprecision::msb(abs(b.significand)));
-  if (top >= max_exponent<T>()) {
+  if (top >= range.max) {
     throw InputError("out_of_range", field, "magnitude overflows the working precision");
   }
   return ldexp(from_bigint<T>(b.significand), static_cast<int>(b.exponent));

@@ -10,7 +10,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "imsmc/production/flux_load_observer.hpp"
 #include "imsmc/production/motor_discrete.hpp"
@@ -43,9 +46,7 @@ TEST(BlockControl, BuilderMatchesItem5And6Constants) {
 
 template <typename T>
 void check_reference_vectors() {
-  const auto vectors = reference_vectors("block_control.step");
-  ASSERT_EQ(vectors.size(), 4u);
-  for (const auto& v : vectors) {
+  for_each_reference_vector("block_control.step", 4, [&](const nlohmann::json& v) {
     const auto& rq = v["request"];
     const bool observer = rq["spec"]["mode"] == "observer";
     BlockControl<T> core(paper_gains<T>(observer ? BlockControlMode::kObserver : BlockControlMode::kFullState));
@@ -78,7 +79,7 @@ void check_reference_vectors() {
     }
     EXPECT_LE(std::fabs(out.Im_hat_next - ld(e["Im_hat_next"])), 1.01L * b.imh_next.e);
     EXPECT_EQ(core.im_hat(), out.Im_hat_next);
-  }
+  });
 }
 TEST(BlockControl, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
 TEST(BlockControl, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
@@ -142,12 +143,16 @@ void k1_identity_property() {
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorDouble, ()) { k1_identity_property<double>(); }
 RC_GTEST_PROP(BlockControlProp, NextErrorIsK1TimesErrorFloat, ()) { k1_identity_property<float>(); }
 
+/// Either mode of the block control, chosen by RapidCheck.
+BlockControlMode gen_mode() {
+  return *rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver : BlockControlMode::kFullState;
+}
+
 /// ||u||_2 <= u0 (1 + gamma_4) always ([P2 (12)] saturation; budget in block_control.hpp step 16),
 /// and a saturated u is parallel to u_eq.
 template <typename T>
 void saturation_property() {
-  BlockControl<T> core(paper_gains<T>(*rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver
-                                                                   : BlockControlMode::kFullState));
+  BlockControl<T> core(paper_gains<T>(gen_mode()));
   const double imax = *rc::gen::element(0.5, 30.0);  // small demands stay unsaturated
   const T w = T(*imsmc::test::gen_real(-200, 200)), ia = T(*imsmc::test::gen_real(-imax, imax)),
           ib = T(*imsmc::test::gen_real(-imax, imax)), pa = T(*imsmc::test::gen_real(-1, 1)),
@@ -175,8 +180,7 @@ RC_GTEST_PROP(BlockControlProp, VoltageWithinU0Float, ()) { saturation_property<
 /// kNonFiniteInput with the safe output, and Im_hat does not move.
 template <typename T>
 void non_finite_input_property() {
-  BlockControl<T> core(paper_gains<T>(*rc::gen::arbitrary<bool>() ? BlockControlMode::kObserver
-                                                                   : BlockControlMode::kFullState));
+  BlockControl<T> core(paper_gains<T>(gen_mode()));
   const T im_hat = T(*imsmc::test::gen_real(0, 50));
   core.set_im_hat(im_hat);
   const double flux = *rc::gen::element(1e-7, 1e-3, 1.0);  // includes |Psi|^2 below psi2_min
@@ -379,24 +383,22 @@ TEST(BlockControl, InvalidGains) {
     EXPECT_EQ(o.status, st);
     EXPECT_EQ(o.u[0], 0.0);
   };
-  auto g = base;
-  g.k1 = 1.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.g = 2.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.u0 = 0.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.psi2_min = 0.0;
-  check(g, Status::kInvalidGains);
-  g = base;
-  g.inv_c1 = 0.0;
-  check(g, Status::kSingularGain);
-  g = base;
-  g.c_theta = std::numeric_limits<double>::quiet_NaN();
-  check(g, Status::kInvalidGains);
+  using G = BlockControlGains<double>;
+  // Each case spoils one field of the base gains.
+  const std::pair<void (*)(G&), Status> cases[] = {
+      {[](G& g) { g.k1 = 1.0; }, Status::kInvalidGains},
+      {[](G& g) { g.g = 2.0; }, Status::kInvalidGains},
+      {[](G& g) { g.u0 = 0.0; }, Status::kInvalidGains},
+      {[](G& g) { g.psi2_min = 0.0; }, Status::kInvalidGains},
+      {[](G& g) { g.inv_c1 = 0.0; }, Status::kSingularGain},
+      {[](G& g) { g.c_theta = std::numeric_limits<double>::quiet_NaN(); }, Status::kInvalidGains},
+  };
+  for (std::size_t i = 0; i < std::size(cases); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    auto g = base;
+    cases[i].first(g);
+    check(g, cases[i].second);
+  }
   // Builder: Ls Lr <= M^2 (sigma <= 0) is not a motor.
   MotorParameters<double> m{14, 0.4, 0.5, 10.1, 0.4128, 2, 0.01};
   EXPECT_EQ((BlockControlGains<double>::from_motor(m, 0.001, 0.9, 0.9, 330.0, 1.9, BlockControlMode::kFullState).status),
