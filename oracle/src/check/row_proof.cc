@@ -18,12 +18,10 @@ namespace {
 
 using reference::Rational;
 using rigorous::Decision;
+using rigorous::exact;
 using rigorous::DeployedCoefficients;
 using rigorous::Interval;
 using rigorous::Proof;
-
-Rational exact(const Ref& v) { return reference::to_rational(v); }
-Rational exact(double v) { return reference::to_rational(v); }
 
 Json interval_json(const Interval& i) { return Json{{"lo", i.lo_text}, {"hi", i.hi_text}}; }
 

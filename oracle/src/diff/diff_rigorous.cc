@@ -33,12 +33,10 @@ namespace {
 
 using reference::Rational;
 using rigorous::Decision;
+using rigorous::exact;
 using rigorous::EnclosedStep;
 using rigorous::Interval;
 using rigorous::Proof;
-
-Rational exact(const Ref& x) { return reference::to_rational(x); }
-Rational exact(double x) { return reference::to_rational(x); }
 
 // The deployed coefficients of `core` in the deployment of `spec`, rounded to the scalar.
 const rigorous::DeployedCoefficients& coefficients(const char* spec, const std::string& core, bool single,

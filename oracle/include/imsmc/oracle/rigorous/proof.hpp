@@ -9,6 +9,7 @@
 
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/rigorous/enclosure.hpp"
+#include "imsmc/reference/numeric_io.hpp"
 
 namespace imsmc::oracle::rigorous {
 
@@ -20,6 +21,13 @@ const char* proof_name(Proof p);
 /// The verdict of a sample from the verdicts of its parts: any proved mismatch makes it a proved
 /// mismatch; else any undecided part makes it undecided; else it is a proved match.
 Proof combine(Proof a, Proof b);
+
+/// The exact rational value of a binary number (a double, or the oracle's Float128 tolerances
+/// and sensitivities): what a proof compares, never a rounding of it.
+template <typename T>
+reference::Rational exact(const T& value) {
+  return reference::to_rational(value);
+}
 
 /// An output `produced` (an exact binary number) against the enclosure of the exact value, with
 /// an absolute error budget `budget` >= 0 (an exact rational; the budget is the claim judged):
