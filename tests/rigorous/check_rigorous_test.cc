@@ -128,7 +128,12 @@ json check(const std::string& spec, const std::string& trace, const std::string&
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_imsmc(args);
   EXPECT_EQ(r.exit_code, expected_exit) << r.out.substr(0, 3000) << r.err;
-  return r.exit_code == 2 ? json() : json::parse(r.out);
+  if (r.exit_code == 2) return json();
+  json report = json::parse(r.out);
+  // A proved mismatch is announced as the proof it is, and only then.
+  const bool proved = report.contains("rigorous") && report["rigorous"]["proved_mismatch"].get<long>() > 0;
+  EXPECT_EQ(r.err.find("a proof of a defect") != std::string::npos, proved) << r.err;
+  return report;
 }
 
 /// The observer-only form of an observer-mode loop's trace: without an omega_r0 column the

@@ -21,6 +21,14 @@ int run_check(const CheckOptions& options) {
   if (!options.report_path.empty()) write_file_atomic(options.report_path, text);
   if (!options.junit_path.empty()) write_file_atomic(options.junit_path, junit_xml(report));
   std::cout << text;
+  if (const std::uint64_t proved = checked.tally.proofs.proved_mismatch; proved > 0) {
+    // Outside its tolerance at every point of the enclosure of the exact deployed law (or a
+    // certain decision beyond its rounding sensitivity): a proof, not a suspicion.
+    const Json& first = checked.tally.proved_mismatches.front();
+    std::cerr << "imsmc check: " << proved << " proved mismatches (first: k=" << first["k"].dump() << ", line "
+              << first["line"].dump() << "): a proof of a defect in the controller or in its stated tolerance"
+              << std::endl;
+  }
   const bool violation = checked.tally.mismatch > 0 || checked.tally.proofs.proved_mismatch > 0;
   return violation ? kExitViolation : kExitOk;
 }

@@ -79,6 +79,18 @@ CampaignSummary run_shard(const DiffOptions& options) {
   return run_campaign(bindings, law, cases, seed, shard, threads, progress, options.rigorous, options.budgets);
 }
 
+// A proved mismatch is a proof, not a suspicion: the production output lies outside its error
+// budget at every point of the enclosure of the exact deployed law (or took a certain decision
+// beyond its rounding sensitivity), so the production code or its stated budget is wrong.
+void report_proved_mismatches(const CampaignSummary& summary) {
+  for (const CoreSummary& c : summary.results) {
+    if (!c.rigorous || c.rigorous->proofs.proved_mismatch == 0) continue;
+    std::cerr << "imsmc diff: " << c.core << " " << c.scalar << ": " << c.rigorous->proofs.proved_mismatch
+              << " proved mismatches (first: case " << c.rigorous->first_proved_mismatch_index
+              << "): a proof of a defect in the production code or in its error budget" << std::endl;
+  }
+}
+
 }  // namespace
 
 int run_diff(const DiffOptions& options) {
@@ -87,6 +99,7 @@ int run_diff(const DiffOptions& options) {
   const std::string text = summary.to_json().dump(2) + "\n";
   if (!options.out_path.empty()) write_file_atomic(options.out_path, text);
   std::cout << text;
+  report_proved_mismatches(summary);
   const bool failed = summary.any_mismatch() || (summary.budgets && summary.any_budget_exceeded());
   return failed ? kExitViolation : kExitOk;
 }
