@@ -5,14 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "proofs/proof_test_helpers.hpp"
+
 namespace imsmc::proofs {
 namespace {
 
-const ObligationResult& find(const std::vector<ObligationResult>& results, const std::string& id) {
-  for (const auto& r : results)
-    if (r.id == id) return r;
-  throw std::runtime_error("no obligation " + id);
-}
+using test::find;
 
 // Table 1 motor and Table 2 gains, as the production builders take them.
 template <typename T>

@@ -10,9 +10,12 @@
 
 #include "imsmc/reference/errors.hpp"
 #include "proofs/rational_builders.hpp"
+#include "proofs/proof_test_helpers.hpp"
 
 namespace imsmc::proofs {
 namespace {
+
+using test::pow2;
 
 using test::cayley;
 using test::poly_from_roots;
@@ -21,9 +24,6 @@ using test::unit_lower;
 using test::with_eigenvalues;
 
 Rational q(long n, long d = 1) { return Rational(n) / Rational(d); }
-Rational pow2(int e) {
-  return e >= 0 ? Rational(BigInt(1) << e) : Rational(1) / Rational(BigInt(1) << -e);
-}
 
 // Every refutation must carry a witness whose value, recomputed here from M, has the sign the
 // claim forbids.

@@ -13,20 +13,15 @@
 #include "imsmc/proofs/kernel.hpp"
 #include "imsmc/reference/errors.hpp"
 #include "support/test_data.hpp"
+#include "proofs/proof_test_helpers.hpp"
 
 namespace imsmc::proofs {
 namespace {
 
-Rational dec(const char* text) { return exact_text(text); }
-Rational pow2(int e) {
-  return e >= 0 ? Rational(BigInt(1) << e) : Rational(1) / Rational(BigInt(1) << -e);
-}
+using test::pow2;
+using test::find;
 
-const ObligationResult& find(const std::vector<ObligationResult>& results, const std::string& id) {
-  for (const auto& r : results)
-    if (r.id == id) return r;
-  throw std::runtime_error("no obligation " + id);
-}
+Rational dec(const char* text) { return exact_text(text); }
 
 Rational from_json(const nlohmann::json& j) { return exact_text(j.get<std::string>()); }
 Vector vector_from_json(const nlohmann::json& j) {
