@@ -41,10 +41,13 @@ target_compile_definitions(deployment_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}
 
 imsmc_add_test(NAME diff_campaign_tests SOURCES diff_pr_sector_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME check_tests SOURCES check_test.cc LABELS differential)
-imsmc_add_test(NAME evidence_tests SOURCES evidence_test.cc LABELS unit)
-imsmc_add_test(NAME evidence_coverage_tests SOURCES evidence_coverage_test.cc LABELS unit)
-imsmc_add_test(NAME evidence_pil_tests SOURCES evidence_pil_test.cc LABELS unit)
-imsmc_add_test(NAME evidence_report_tests SOURCES evidence_report_test.cc LABELS unit PRIVATE_ORACLE)
+# The evidence bundle through `imsmc evidence`: its contents, coverage and PIL sections and the
+# report, in one executable compiled as one unity unit (docs/building.md).
+imsmc_add_test(NAME evidence_tests
+  SOURCES evidence_test.cc evidence_coverage_test.cc evidence_pil_test.cc evidence_report_test.cc
+  LABELS unit
+  PRIVATE_ORACLE
+  UNITY)
 # report.html rendered in headless Chromium (/usr/bin/chromium, scripts/install-deps).
 imsmc_add_test(NAME evidence_render_tests SOURCES evidence_render_test.cc LABELS unit TIMEOUT 120)
 imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differential)
