@@ -79,29 +79,13 @@ class Parts {
   Proof proof_ = Proof::kProvedMatch;
 };
 
-/// The margin |s| - c delta (c >= 0) from the enclosures of s and delta lies outside
-/// [-sensitivity, sensitivity].
-bool sector_margin_beyond(const Interval& s, const Interval& delta, const Rational& c, const Rational& sensitivity) {
-  Rational abs_lo = 0, abs_hi = std::max(abs(s.lo), abs(s.hi));
-  if (s.lo > 0) abs_lo = s.lo;
-  if (s.hi < 0) abs_lo = -s.hi;
-  return abs_lo - c * delta.hi > sensitivity || abs_hi - c * delta.lo < -sensitivity;
-}
-
-/// [min, max] of v^2 over an interval.
-std::pair<Rational, Rational> square_of(const Interval& v) {
-  const Rational a = v.lo * v.lo, b = v.hi * v.hi;
-  const Rational hi = std::max(a, b);
-  return {v.lo <= 0 && v.hi >= 0 ? Rational(0) : std::min(a, b), hi};
-}
-
 /// The saturation margin ||u_eq|| - u0 from the enclosure of u_eq lies outside [-sens, sens]
 /// (compared squared: ||u_eq||^2 > (u0 + sens)^2 or < (u0 - sens)^2).
 bool saturation_beyond(const std::vector<Interval>& u_eq, const Rational& u0, const Rational& sens) {
-  const auto [a_lo, a_hi] = square_of(u_eq[0]);
-  const auto [b_lo, b_hi] = square_of(u_eq[1]);
+  const auto [a_lo, a_hi] = rigorous::abs_range(u_eq[0]);
+  const auto [b_lo, b_hi] = rigorous::abs_range(u_eq[1]);
   const Rational above = u0 + sens, below = u0 - sens;
-  return a_lo + b_lo > above * above || (below > 0 && a_hi + b_hi < below * below);
+  return a_lo * a_lo + b_lo * b_lo > above * above || (below > 0 && a_hi * a_hi + b_hi * b_hi < below * below);
 }
 
 /// The flux guard's margins |Psi|^2 - psi2_min and |Psi_{k+1}|^2 - psi2_min ([P2 step 10]),
@@ -167,8 +151,8 @@ Proof prove_sector(const DeployedCoefficients& g, bool continuous, const SectorR
   const Interval& s = e.output("s").values.front();
   const Interval& delta = e.output("delta").values.front();
   const Rational sens = exact(row.sensitivity);
-  const bool beyond = sector_margin_beyond(s, delta, Rational(1), sens) &&
-                      (!continuous || sector_margin_beyond(s, delta, exact(g.at("alpha")), sens));
+  const bool beyond = rigorous::sector_margin_beyond(s, delta, Rational(1), sens) &&
+                      (!continuous || rigorous::sector_margin_beyond(s, delta, exact(g.at("alpha")), sens));
   parts.decision(continuous ? "sigma" : "u", continuous ? Json(row.sigma_ext) : Json(parts.hex(row.u_ext)),
                  continuous ? "sigma" : "active (u != 0)", law, produced, beyond,
                  Json{{"s", interval_json(s)}, {"delta", interval_json(delta)}},

@@ -57,24 +57,12 @@ const rigorous::DeployedCoefficients& coefficients(const char* spec, const std::
 }
 
 // [lo, hi] of |v| for v in the interval.
-std::pair<Rational, Rational> abs_range(const Interval& v) {
-  if (v.lo >= 0) return {v.lo, v.hi};
-  if (v.hi <= 0) return {-v.hi, -v.lo};
-  return {Rational(0), std::max(Rational(-v.lo), v.hi)};
-}
-
-// The margin |s| - c delta lies wholly outside [-sens, sens].
-bool beyond(const Interval& s, const Interval& delta, const Rational& c, const Rational& sens) {
-  const auto [s_lo, s_hi] = abs_range(s);
-  return s_lo - c * delta.hi > sens || s_hi - c * delta.lo < -sens;
-}
-
 // ||u_eq|| - sqrt(u0_sq) outside [-sens, sens], read on squares: with U >= sqrt(u0_sq) a
 // rational, ||u_eq||^2 > u0_sq + 2 sens U + sens^2 >= (sqrt(u0_sq) + sens)^2, or
 // ||u_eq||^2 < u0_sq - 2 sens U + sens^2 <= (sqrt(u0_sq) - sens)^2 with sqrt(u0_sq) > sens.
 bool saturation_beyond(const Interval& ua, const Interval& ub, double u0_sq, const Rational& sens) {
-  const auto [a_lo, a_hi] = abs_range(ua);
-  const auto [b_lo, b_hi] = abs_range(ub);
+  const auto [a_lo, a_hi] = rigorous::abs_range(ua);
+  const auto [b_lo, b_hi] = rigorous::abs_range(ub);
   const Rational n2_lo = a_lo * a_lo + b_lo * b_lo, n2_hi = a_hi * a_hi + b_hi * b_hi, q = exact(u0_sq);
   double root = std::sqrt(u0_sq);
   while (exact(root) * exact(root) < q) root = std::nextafter(root, INFINITY);
@@ -146,12 +134,12 @@ RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool
   if (!discrete) in.sigma_prev = c.inputs.at(2) != 0 ? 1 : 0;
   const EnclosedStep step = discrete ? enclose_pr_sector_discrete(g, in) : enclose_pr_sector_continuous(g, in);
   const Interval &s = step.output("s").values[0], &delta = step.output("delta").values[0];
-  const bool outer = beyond(s, delta, 1, exact(c.sensitivities.at(0)));
+  const bool outer = rigorous::sector_margin_beyond(s, delta, 1, exact(c.sensitivities.at(0)));
   RigorousSample r;
   if (discrete) {
     r.proof = rigorous::prove_decision(step.decision("in_sector"), c.decisions.at(0), outer);
   } else {
-    const bool inner = beyond(s, delta, exact(g.at("alpha")), exact(c.sensitivities.at(1)));
+    const bool inner = rigorous::sector_margin_beyond(s, delta, exact(g.at("alpha")), exact(c.sensitivities.at(1)));
     r.proof = rigorous::combine(
         rigorous::prove_decision(certain(step.region == "outside"), c.decisions.at(0), outer),
         rigorous::combine(rigorous::prove_decision(certain(step.region == "inner"), c.decisions.at(1), inner),

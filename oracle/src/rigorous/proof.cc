@@ -38,6 +38,17 @@ Rational worst_error(const Interval& exact, const Rational& produced) {
   return compare_exact(below, above) < 0 ? above : below;
 }
 
+std::pair<Rational, Rational> abs_range(const Interval& v) {
+  if (v.lo >= 0) return {v.lo, v.hi};
+  if (v.hi <= 0) return {-v.hi, -v.lo};
+  return {Rational(0), std::max(Rational(-v.lo), v.hi)};
+}
+
+bool sector_margin_beyond(const Interval& s, const Interval& delta, const Rational& c, const Rational& sensitivity) {
+  const auto [s_lo, s_hi] = abs_range(s);
+  return s_lo - c * delta.hi > sensitivity || s_hi - c * delta.lo < -sensitivity;
+}
+
 void ProofTally::add(Proof p) {
   if (p == Proof::kProvedMatch) ++proved_match;
   if (p == Proof::kUndecided) ++undecided;

@@ -6,6 +6,7 @@
 #define IMSMC_ORACLE_RIGOROUS_PROOF_HPP
 
 #include <cstdint>
+#include <utility>
 
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/rigorous/enclosure.hpp"
@@ -53,6 +54,15 @@ reference::Rational worst_error(const Interval& exact, const reference::Rational
 /// 1.74's rational comparison expands continued fractions, many times slower on the wide dyadic
 /// endpoints of an enclosure (what a campaign of 10^6 proofs per core compares).
 int compare_exact(const reference::Rational& a, const reference::Rational& b);
+
+/// [min, max] of |v| over an enclosure (exact).
+std::pair<reference::Rational, reference::Rational> abs_range(const Interval& v);
+
+/// The sector margin |s| - c delta (c >= 0; [P1 (39)]'s sector c = 1, its inner region c = alpha)
+/// lies wholly outside [-sensitivity, sensitivity] for every s and delta of their enclosures:
+/// rounding within that sensitivity cannot have flipped the decision (prove_decision's `beyond`).
+bool sector_margin_beyond(const Interval& s, const Interval& delta, const reference::Rational& c,
+                          const reference::Rational& sensitivity);
 
 /// Counts of proved verdicts (summed over rows, cases, shards).
 struct ProofTally {
