@@ -1,4 +1,6 @@
-imsmc_add_test(NAME oracle_engine_tests
+# Every test of this folder is one executable, `oracle_tests`, compiled as one translation unit
+# (GROUP, docs/building.md); each call below labels its own suites.
+imsmc_add_test(NAME oracle_engine_tests GROUP oracle_tests
   SOURCES diff_engine_test.cc trace_csv_test.cc
   LABELS unit)
 
@@ -33,30 +35,29 @@ foreach(pair "double;gains_a" "float;gains_b::inner")
   list(APPEND _generated_headers ${hdr})
 endforeach()
 add_custom_target(generated_gains DEPENDS ${_generated_headers})
-imsmc_add_test(NAME deployment_tests SOURCES deployment_test.cc LABELS unit)
-imsmc_add_test(NAME deploy_tests SOURCES deploy_test.cc LABELS unit)
-add_dependencies(deployment_tests generated_gains)
-target_include_directories(deployment_tests PRIVATE ${_gen})
-target_compile_definitions(deployment_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")
+imsmc_add_test(NAME deployment_tests GROUP oracle_tests SOURCES deployment_test.cc LABELS unit)
+imsmc_add_test(NAME deploy_tests GROUP oracle_tests SOURCES deploy_test.cc LABELS unit)
+add_dependencies(oracle_tests generated_gains)
+target_include_directories(oracle_tests PRIVATE ${_gen})
+target_compile_definitions(oracle_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")
 
-imsmc_add_test(NAME diff_campaign_tests SOURCES diff_pr_sector_test.cc LABELS differential PRIVATE_ORACLE)
-imsmc_add_test(NAME check_tests SOURCES check_test.cc LABELS differential)
+imsmc_add_test(NAME diff_campaign_tests GROUP oracle_tests SOURCES diff_pr_sector_test.cc LABELS differential PRIVATE_ORACLE)
+imsmc_add_test(NAME check_tests GROUP oracle_tests SOURCES check_test.cc LABELS differential)
 # The evidence bundle through `imsmc evidence`: its contents, coverage and PIL sections and the
-# report, in one executable compiled as one unity unit (docs/building.md).
-imsmc_add_test(NAME evidence_tests
+# report.
+imsmc_add_test(NAME evidence_tests GROUP oracle_tests
   SOURCES evidence_test.cc evidence_coverage_test.cc evidence_pil_test.cc evidence_report_test.cc
   LABELS unit
-  PRIVATE_ORACLE
-  UNITY)
+  PRIVATE_ORACLE)
 # report.html rendered in headless Chromium (/usr/bin/chromium, scripts/install-deps).
-imsmc_add_test(NAME evidence_render_tests SOURCES evidence_render_test.cc LABELS unit TIMEOUT 120)
-imsmc_add_test(NAME diff_paper2_tests SOURCES diff_paper2_test.cc LABELS differential)
-imsmc_add_test(NAME diff_closed_loop_tests SOURCES diff_closed_loop_test.cc LABELS differential PRIVATE_ORACLE)
-imsmc_add_test(NAME prove_tests SOURCES prove_test.cc LABELS proof)
-imsmc_add_test(NAME prove_gains_tests SOURCES prove_gains_test.cc LABELS proof)
-imsmc_add_test(NAME prove_gains_property_tests SOURCES prove_gains_property_test.cc LABELS proof property)
-imsmc_add_test(NAME check_paper2_tests SOURCES check_paper2_test.cc LABELS differential)
-imsmc_add_test(NAME check_parts_tests SOURCES check_parts_test.cc LABELS differential)
-imsmc_add_test(NAME diff_closed_loop_paper2_tests SOURCES diff_closed_loop_paper2_test.cc LABELS differential)
-imsmc_add_test(NAME check_memory_tests SOURCES check_memory_test.cc LABELS slow)
-imsmc_add_test(NAME diff_cli_tests SOURCES diff_cli_test.cc LABELS differential)
+imsmc_add_test(NAME evidence_render_tests GROUP oracle_tests SOURCES evidence_render_test.cc LABELS unit TIMEOUT 120)
+imsmc_add_test(NAME diff_paper2_tests GROUP oracle_tests SOURCES diff_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME diff_closed_loop_tests GROUP oracle_tests SOURCES diff_closed_loop_test.cc LABELS differential PRIVATE_ORACLE)
+imsmc_add_test(NAME prove_tests GROUP oracle_tests SOURCES prove_test.cc LABELS proof)
+imsmc_add_test(NAME prove_gains_tests GROUP oracle_tests SOURCES prove_gains_test.cc LABELS proof)
+imsmc_add_test(NAME prove_gains_property_tests GROUP oracle_tests SOURCES prove_gains_property_test.cc LABELS proof property)
+imsmc_add_test(NAME check_paper2_tests GROUP oracle_tests SOURCES check_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME check_parts_tests GROUP oracle_tests SOURCES check_parts_test.cc LABELS differential)
+imsmc_add_test(NAME diff_closed_loop_paper2_tests GROUP oracle_tests SOURCES diff_closed_loop_paper2_test.cc LABELS differential)
+imsmc_add_test(NAME check_memory_tests GROUP oracle_tests SOURCES check_memory_test.cc LABELS slow)
+imsmc_add_test(NAME diff_cli_tests GROUP oracle_tests SOURCES diff_cli_test.cc LABELS differential)

@@ -10,33 +10,34 @@
 
 #include "imsmc/oracle/diff/diff.hpp"
 
-namespace imsmc::oracle::test {
+namespace imsmc::test {
 
 /// A campaign of one binding on two threads.
-inline CampaignSummary campaign(std::unique_ptr<CoreBinding> b, std::uint64_t cases, std::uint64_t seed,
-                                Shard shard = {}) {
-  std::vector<std::unique_ptr<CoreBinding>> list;
+inline oracle::CampaignSummary campaign(std::unique_ptr<oracle::CoreBinding> b, std::uint64_t cases,
+                                        std::uint64_t seed,
+                                        oracle::Shard shard = {}) {
+  std::vector<std::unique_ptr<oracle::CoreBinding>> list;
   list.push_back(std::move(b));
-  return run_campaign(list, "all", cases, seed, shard, 2, {});
+  return oracle::run_campaign(list, "all", cases, seed, shard, 2, {});
 }
 
 /// `shards` shard summaries, each round-tripped through JSON as jobs on other machines would
 /// hand them over, merge to exactly the unsharded summary (all but the shard list).
-inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr<CoreBinding>()>& make,
+inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr<oracle::CoreBinding>()>& make,
                                              std::uint64_t cases, std::uint64_t seed, std::uint64_t shards = 3) {
-  const Json whole = campaign(make(), cases, seed).to_json();
-  std::vector<CampaignSummary> parts;
+  const oracle::Json whole = campaign(make(), cases, seed).to_json();
+  std::vector<oracle::CampaignSummary> parts;
   for (std::uint64_t k = 0; k < shards; ++k) {
-    parts.push_back(CampaignSummary::from_json(campaign(make(), cases, seed, Shard{k, shards}).to_json(), "p"));
+    parts.push_back(oracle::CampaignSummary::from_json(campaign(make(), cases, seed, oracle::Shard{k, shards}).to_json(), "p"));
   }
-  Json merged = merge_summaries(parts).to_json();
+  oracle::Json merged = oracle::merge_summaries(parts).to_json();
   EXPECT_EQ(merged["shards"].size(), shards);
   merged.erase("shards");
-  Json expected = whole;
+  oracle::Json expected = whole;
   expected.erase("shards");
   EXPECT_EQ(merged.dump(), expected.dump());
 }
 
-}  // namespace imsmc::oracle::test
+}  // namespace imsmc::test
 
 #endif  // IMSMC_TESTS_ORACLE_CAMPAIGN_UTIL_HPP

@@ -18,8 +18,8 @@
 namespace imsmc::oracle {
 namespace {
 
-struct Files : test::TempDir {
-  Files() : TempDir("check_paper2") {}
+struct Paper2CheckFiles : test::TempDir {
+  Paper2CheckFiles() : TempDir("check_paper2") {}
 };
 
 std::string observer_mode_spec() {
@@ -94,7 +94,7 @@ Traces traces_of(const std::string& scalar, bool observer_mode, int steps, int c
 }
 
 TEST(CheckPaper2, FaithfulProductionTracesPass) {
-  Files f;
+  Paper2CheckFiles f;
   const std::string full = f.put("full.json", kPaper2BlockControlSpec);
   const std::string obs = f.put("obs.json", observer_mode_spec());
   for (const std::string scalar : {"double", "float"}) {
@@ -118,7 +118,7 @@ TEST(CheckPaper2, FaithfulProductionTracesPass) {
 }
 
 TEST(CheckPaper2, ACorruptedSampleIsReportedWithItsKAndField) {
-  Files f;
+  Paper2CheckFiles f;
   const std::string spec = f.put("full.json", kPaper2BlockControlSpec);
   for (const std::string scalar : {"double", "float"}) {
     const Traces t = traces_of(scalar, false, 120, 77);
@@ -139,7 +139,7 @@ TEST(CheckPaper2, ACorruptedSampleIsReportedWithItsKAndField) {
 }
 
 TEST(CheckPaper2, MalformedTracesExit2) {
-  Files f;
+  Paper2CheckFiles f;
   const std::string spec = f.put("full.json", kPaper2BlockControlSpec);
   const Traces t = traces_of("double", false, 5);
   // Missing column: the header names "u_b" instead of "u_beta" (rows stay as long as the header).
@@ -165,7 +165,7 @@ TEST(CheckPaper2, MalformedTracesExit2) {
 // values, the tolerance, its kind and basis. u_alpha is off by a relative 2^-20 on every 7th
 // sample: far beyond the double tolerance (a few running-error bounds of the formula).
 TEST(CheckPaper2, EveryMismatchIsCountedAndTheFirst20Listed) {
-  Files f;
+  Paper2CheckFiles f;
   const std::string spec = f.put("full.json", kPaper2BlockControlSpec);
   std::istringstream lines(traces_of("double", false, 300).block_control);
   std::string csv, line;

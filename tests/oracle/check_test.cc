@@ -20,8 +20,8 @@
 namespace imsmc::oracle {
 namespace {
 
-struct Files : test::TempDir {
-  Files() : TempDir("check") {}
+struct CheckFiles : test::TempDir {
+  CheckFiles() : TempDir("check") {}
 };
 
 // Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of
@@ -49,7 +49,7 @@ std::string discrete_trace(int steps, int corrupt_k = -1) {
 }
 
 TEST(Check, FaithfulProductionTracePasses) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   for (const char* scalar : {"double", "float"}) {
     const std::string trace = f.put(std::string("t_") + scalar + ".csv",
@@ -64,7 +64,7 @@ TEST(Check, FaithfulProductionTracePasses) {
 }
 
 TEST(Check, CorruptedSampleIsReportedWithItsIndex) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   const std::string trace = f.put("t.csv", discrete_trace<double>(50, /*corrupt_k=*/0));
   const auto r = test::run_imsmc({"check", "--spec", spec, "--trace", trace});
@@ -78,7 +78,7 @@ TEST(Check, CorruptedSampleIsReportedWithItsIndex) {
 }
 
 TEST(Check, MalformedTracesExit2NamingTheLine) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   struct Case {
     const char* csv;
@@ -102,7 +102,7 @@ TEST(Check, MalformedTracesExit2NamingTheLine) {
 
 // Item: the sample index is read and checked through the real binary.
 TEST(Check, BadSampleIndicesExit2NamingTheCell) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   const std::string good = discrete_trace<double>(4);  // rows k = 0..3 on lines 2..5
   auto with_k = [&](int line, const std::string& k) {  // replaces the k cell of a line
@@ -141,7 +141,7 @@ TEST(Check, BadSampleIndicesExit2NamingTheCell) {
 }
 
 TEST(Check, UndecodableAndHugeCellsExit2Cleanly) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   std::string csv = discrete_trace<double>(3);
   csv.insert(csv.find("\n1,") + 3, "\xFF");  // line 3, start of x1
@@ -163,7 +163,7 @@ TEST(Check, UndecodableAndHugeCellsExit2Cleanly) {
 }
 
 TEST(Check, ReadsTheTraceFromStdinAndWritesWellFormedJunit) {
-  Files f;
+  CheckFiles f;
   const std::string spec = f.put("spec.json", kPaper1DiscreteSpec);
   // An ignored column whose name needs XML escaping ends up in the report only.
   std::istringstream lines(discrete_trace<double>(50));
