@@ -12,6 +12,11 @@ target_include_directories(imsmc_proofs PUBLIC
 target_link_libraries(imsmc_proofs PUBLIC imsmc_reference imsmc_production Boost::headers)
 imsmc_project_warnings(imsmc_proofs)
 imsmc_reuse_precompiled_headers(imsmc_proofs imsmc_reference)  # the same flags
+# One translation unit (docs/building.md), but for search.cc: the obligation files' `using
+# namespace detail` would put the exact Matrix operators beside its long double Eigen products,
+# and Boost 1.74's convertibility test of an Eigen matrix to a rational is a hard error.
+imsmc_unity_by_folder(imsmc_proofs)
+set_source_files_properties(src/search.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 install(TARGETS imsmc_proofs EXPORT imsmc-proofs-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT imsmc-proofs-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -7,6 +7,7 @@
 #include "imsmc/proofs/certificate_json.hpp"
 #include "imsmc/proofs/deployed_gains.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "obligation_parts.hpp"
 
 namespace imsmc::proofs {
 namespace {
@@ -56,11 +57,6 @@ bool representable(const Rational& q, const std::string& scalar) {
   }
 }
 
-std::string hex_of(const Rational& v, const std::string& scalar) {
-  return scalar == "float" ? reference::to_hex(reference::from_rational<float>(v))
-                           : reference::to_hex(reference::from_rational<double>(v));
-}
-
 // The entries of an exact input (a "p/q" string or a matrix of them), row-major.
 std::vector<Rational> flattened(const Json& v, const std::string& field) {
   std::vector<Rational> out;
@@ -82,7 +78,7 @@ Json deployed_to_json(const DeployedGainsInput& in) {
   }
   for (const DeployedCoefficient& c : in.coefficients) {
     Json given = Json::array();
-    for (const Rational& v : c.given) given.push_back(hex_of(v, in.scalar));
+    for (const Rational& v : c.given) given.push_back(detail::hex_of(v, in.scalar));
     Json entry{{"core", c.core}, {"field", c.field}, {"given", given}};
     if (!in.block_control_spec) {
       Json exact_values = Json::array();

@@ -4,15 +4,14 @@
 #include <stdexcept>
 
 #include "imsmc/reference/errors.hpp"
+#include "obligation_parts.hpp"
 
 namespace imsmc::proofs {
 namespace {
 
 constexpr int kGridBits = 256;
 
-Rational pow2(int e) {
-  return e >= 0 ? Rational(BigInt(1) << e) : Rational(1) / Rational(BigInt(1) << -e);
-}
+using detail::pow2;
 
 BigInt floor_of(const Rational& v) {
   BigInt q = boost::multiprecision::numerator(v) / boost::multiprecision::denominator(v);

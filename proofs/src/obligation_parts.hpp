@@ -12,6 +12,7 @@
 #include "imsmc/proofs/kernel.hpp"
 #include "imsmc/proofs/obligations.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/numeric_io.hpp"
 
 namespace imsmc::proofs::detail {
 
@@ -33,6 +34,12 @@ inline Rational frobenius_upper_bound(const Matrix& M) {
   for (std::size_t i = 0; i < M.rows(); ++i)
     for (std::size_t j = 0; j < M.cols(); ++j) sum += M(i, j) * M(i, j);
   return sqrt_upper_bound(sum);
+}
+
+// The hex literal of v rounded to nearest in `scalar` ("float" or "double").
+inline std::string hex_of(const Rational& v, const std::string& scalar) {
+  return scalar == "float" ? reference::to_hex(reference::from_rational<float>(v))
+                           : reference::to_hex(reference::from_rational<double>(v));
 }
 
 inline Rational pow2(int e) {

@@ -51,11 +51,6 @@ Interval outward(const Iv& v) {
   return {round_to_grid(v.lo, bits, false), round_to_grid(v.hi, bits, true)};
 }
 
-std::string hex_of(const Rational& v, const std::string& scalar) {
-  return scalar == "float" ? reference::to_hex(reference::from_rational<float>(v))
-                           : reference::to_hex(reference::from_rational<double>(v));
-}
-
 }  // namespace
 
 std::vector<std::string> deployed_coefficient_names(const std::string& law) {

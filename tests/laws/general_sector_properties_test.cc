@@ -25,6 +25,7 @@
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/sector_design.hpp"
 #include "support/generators.hpp"
+#include "support/sector_generators.hpp"
 
 namespace imsmc::test::laws {
 namespace {
@@ -33,13 +34,7 @@ using reference::Mat;
 using reference::Mp50;
 using reference::Vec;
 
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-
 Mp50 rounding(Eigen::Index n) { return Mp50(64) * Mp50(static_cast<int>(n)) * reference::unit_roundoff<Mp50>(); }
-Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
 Mp50 lambda_min(const Mat<Mp50>& M) {
   return Eigen::SelfAdjointEigenSolver<Mat<Mp50>>(M, Eigen::EigenvaluesOnly).eigenvalues()(0);
 }

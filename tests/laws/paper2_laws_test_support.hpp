@@ -11,6 +11,7 @@
 
 #include "imsmc/reference/block_control.hpp"
 #include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/scalar.hpp"
 #include "support/generators.hpp"
 #include "support/paper_configs.hpp"
 
@@ -29,12 +30,11 @@ reference::BlockControlSpec<T> table2_spec() {
   return s;
 }
 
-/// RapidCheck scales integer ranges by `size`; the properties want the full range at once.
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
 inline rc::Gen<double> uniform(double lo, double hi) { return full_range(gen_real(lo, hi)); }
+
+/// Room for the rounding of every chain of Mp50 operations the paper-2 properties compare:
+/// about 2e6 unit roundoffs of Mp50.
+inline const reference::Mp50 kRound("1e-44");
 
 /// Plant state of the [P2 (4)] discrete model.
 template <typename T>

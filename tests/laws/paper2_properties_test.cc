@@ -27,8 +27,6 @@ namespace {
 using reference::AlphaBetaVec;
 using reference::Mp50;
 
-const Mp50 kRound("1e-44");  // ~2e6 unit roundoffs of Mp50: room for every chain below
-
 // ---------------------------------------------------------------------------------------------
 // Block control: deadbeat on the [P2 (4)] model.
 RC_GTEST_PROP(BlockControlProperties, ExactImGivesZ1ContractionByK1, ()) {

@@ -22,8 +22,6 @@ namespace {
 using reference::AlphaBetaVec;
 using reference::Mp50;
 
-const Mp50 kRound("1e-44");  // ~2e6 unit roundoffs of Mp50
-
 struct Reaching {
   AlphaBetaVec<Mp50> S, d, S_next;
   Mp50 radius;  // r = (T/sigma) u0 [A]

@@ -27,8 +27,7 @@ using reference::Mp50;
 using reference::SectorRegion;
 using reference::Vec;
 
-const Mp50 kRound("1e-44");
-
+const Mp50 kRoundPerTerm("1e-44");
 
 /// A continuous design with n in {2, 3}; designs the core rejects (uncontrollable) are discarded.
 reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
@@ -37,7 +36,7 @@ reference::ContinuousSectorDesign<Mp50> gen_continuous_design() {
 
 /// Uniform states and states on the design's sector and band edges (sector_generators.hpp).
 template <typename Design>
-Vec<Mp50> gen_state(const Design& d) {
+Vec<Mp50> gen_design_state(const Design& d) {
   return gen_sector_state(d);
 }
 
@@ -50,7 +49,7 @@ Mp50 care_residual_norm(const reference::ContinuousSectorDesign<Mp50>& d) {
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, ContinuousLyapunovDecreasesInsideSector, ()) {
   const auto d = gen_continuous_design();
-  const Vec<Mp50> x = gen_state(d);
+  const Vec<Mp50> x = gen_design_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 0);
   RC_PRE(step.region != SectorRegion::kOutside);
   RC_TAG(d.spec.A.rows());
@@ -59,7 +58,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ContinuousLyapunovDecreasesInsideSector,
   const Mp50 Ldot = quad(lyap, x) + Mp50(2) * (x.transpose() * d.P * d.spec.B).value() * step.u;
   const Mp50 terms = (max_abs(lyap) + max_abs(d.P * d.spec.B * d.spec.B.transpose() * d.P) + max_abs(d.spec.Q)) *
                      Mp50(d.spec.A.rows());
-  const Mp50 tol = (care_residual_norm(d) + kRound * terms) * x.squaredNorm();
+  const Mp50 tol = (care_residual_norm(d) + kRoundPerTerm * terms) * x.squaredNorm();
   RC_ASSERT(Ldot <= -quad(d.R, x) + tol);
 }
 
@@ -68,7 +67,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ActiveControlDecreasesLyapunovAboveKmin,
   // K above K_min = max(SB/2, K0) by a generated factor; the record is re-derived for this K.
   d.spec.K = d.K_min * Mp50(*full_range(gen_real(1.01, 4.0)));
   d.K_ok = true;
-  const Vec<Mp50> x = gen_state(d);
+  const Vec<Mp50> x = gen_design_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 1);
   RC_PRE(step.region != SectorRegion::kInner);
   RC_ASSERT(step.sigma == 1);
@@ -77,12 +76,12 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ActiveControlDecreasesLyapunovAboveKmin,
   const Mp50 a2r = d.spec.alpha * d.spec.alpha * d.spec.r;
   const Mp50 rate = Mp50(1) - a2r + Mp50(2) * a2r * (d.spec.K - d.K0) / d.SB;
   // Slack: E of the CARE, and the (40) term 2 K0 alpha^2 r Q + N, PSD at the exact K0_min but
-  // singular, so its computed K0 may sit a rounding below: |N|, K0 |Q| times kRound.
+  // singular, so its computed K0 may sit a rounding below: |N|, K0 |Q| times kRoundPerTerm.
   const Mat<Mp50> SA = d.S * d.spec.A;
   const Mat<Mp50> N = d.S.transpose() * SA + SA.transpose() * d.S;
   const Mp50 n = Mp50(d.spec.A.rows());
   const Mp50 tol = (care_residual_norm(d) +
-                    kRound * n * (max_abs(lyap) + max_abs(N) / d.SB + d.K0 * max_abs(d.spec.Q) +
+                    kRoundPerTerm * n * (max_abs(lyap) + max_abs(N) / d.SB + d.K0 * max_abs(d.spec.Q) +
                                   d.spec.K * d.S.squaredNorm() / d.SB)) *
                    x.squaredNorm();
   RC_ASSERT(Ldot <= -rate * quad(d.spec.Q, x) + tol);
@@ -94,7 +93,7 @@ reference::DiscreteSectorDesign<Mp50> gen_discrete_design() {
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteLyapunovDecreasesInsideSector, ()) {
   const auto d = gen_discrete_design();
-  const Vec<Mp50> x = gen_state(d);
+  const Vec<Mp50> x = gen_design_state(d);
   const auto step = reference::pr_sector_discrete_step(d, x);
   RC_PRE(step.in_sector);
   RC_ASSERT(step.u == Mp50(0));
@@ -106,21 +105,21 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteLyapunovDecreasesInsideSector, (
   const Mat<Mp50> E = d.Phi.transpose() * d.P * d.Phi - d.P - PhiPG * PhiPG.transpose() / (Mp50(1) + g) + d.spec.Q;
   const Mp50 terms = (max_abs(d.P) * (Mp50(1) + max_abs(d.Phi) * max_abs(d.Phi)) + max_abs(d.spec.Q)) *
                      Mp50(d.spec.A.rows() * d.spec.A.rows());
-  const Mp50 tol = (E.norm() + kRound * terms) * x.squaredNorm();
+  const Mp50 tol = (E.norm() + kRoundPerTerm * terms) * x.squaredNorm();
   RC_ASSERT(dL <= -quad(d.R, x) + tol);
 }
 
 RC_GTEST_PROP(PrSectorGeneratedDesigns, DiscreteActiveStepLandsAtKdDelta, ()) {
   const auto d = gen_discrete_design();
-  const Vec<Mp50> x = gen_state(d);
+  const Vec<Mp50> x = gen_design_state(d);
   const auto step = reference::pr_sector_discrete_step(d, x);
   RC_PRE(step.sigma == 1);
   using std::abs;
   const Vec<Mp50> x_next = d.Phi * x + d.Gamma * step.u;
   const Mp50 s_next = d.S.dot(x_next.transpose());
   // SGamma = S Gamma at working precision, so the cancellation leaves rounding only:
-  // kRound * (|S||Phi x| + |S||Gamma||u| + K_d delta).
-  const Mp50 tol = kRound * (d.S.norm() * ((d.Phi * x).norm() + d.Gamma.norm() * abs(step.u)) + d.spec.Kd * step.delta);
+  // kRoundPerTerm * (|S||Phi x| + |S||Gamma||u| + K_d delta).
+  const Mp50 tol = kRoundPerTerm * (d.S.norm() * ((d.Phi * x).norm() + d.Gamma.norm() * abs(step.u)) + d.spec.Kd * step.delta);
   RC_ASSERT(abs(abs(s_next) - d.spec.Kd * step.delta) <= tol);
   // and on the side opposite to s_k when S_d Gamma > 0 ([P1 (47)]: -K_d sign(S_d Gamma) sign(s_k) delta_k).
   const Mp50 target = -d.spec.Kd * (d.SGamma > 0 ? 1 : -1) * (step.s > 0 ? 1 : -1) * step.delta;

@@ -17,6 +17,7 @@
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "law_vectors.hpp"
 #include "support/generators.hpp"
+#include "support/sector_generators.hpp"
 
 namespace imsmc::test::laws {
 namespace {
@@ -39,13 +40,6 @@ const reference::DiscreteSectorDesign<Mp50>& paper_discrete() {  // T = 0.01, Q_
   return d;
 }
 
-/// RapidCheck scales integer ranges (and so gen_real) by the size parameter, which would keep
-/// early samples near the low end; the laws' properties want the whole range from the start.
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-
 /// A 2-state on a polar grid: angle in [0, 2 pi), radius spanning 1e-3 .. 1e2 (the paper's
 /// step is 3.14 rad; speeds reach ~10 rad/s).
 rc::Gen<Vec<Mp50>> gen_state2() {
@@ -59,7 +53,6 @@ rc::Gen<Vec<Mp50>> gen_state2() {
       full_range(gen_real(0.0, 6.283185307179586)), full_range(gen_real(-3.0, 2.0)));
 }
 
-Mp50 quad(const Mat<Mp50>& M, const Vec<Mp50>& x) { return x.dot(M * x); }
 
 /// Relative error bound of the 45-digit design data after the few products below: each entry
 /// is within 5e-46 relative; the residuals they induce (CARE/DARE) are a few times that, times

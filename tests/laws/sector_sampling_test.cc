@@ -160,11 +160,6 @@ TEST(SectorSampling, PaperDesignGapShrinksLikeTs) {
   }
 }
 
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-
 // Generated designs (n = 2, 3; Ts in [0.001, 0.05]): the sectors approach each other like Ts (a
 // tenfold smaller Ts shrinks the gap at least fivefold; first order is tenfold, the slack covers
 // the second-order term at the largest Ts), and the containment excess, where positive, is bounded

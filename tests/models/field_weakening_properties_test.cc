@@ -23,11 +23,6 @@ namespace {
 
 using reference::Mp50;
 
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-
 /// psi_rated in [0.05, 2] Wb, omega_rated in [1, 1000] rad/s, speeds up to 4 times rated.
 struct Case {
   double psi, wr, w1, w2;

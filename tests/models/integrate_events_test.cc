@@ -11,6 +11,7 @@
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "support/compare.hpp"
+#include "support/paper_configs.hpp"
 
 namespace {
 
@@ -18,7 +19,7 @@ using imsmc::reference::Mp50;
 using imsmc::reference::Vec;
 using R = Mp50;
 
-R dec(const char* s) { return imsmc::reference::parse_scalar<R>(s); }
+using imsmc::test::dec;
 R u_round() { return imsmc::reference::unit_roundoff<R>(); }
 
 Vec<R> vec1(const R& a) {

@@ -27,7 +27,7 @@ using imsmc::reference::Vec;
 using imsmc::reference::Voltage2;
 using R = Mp50;
 
-R dec(const char* s) { return imsmc::reference::parse_scalar<R>(s); }
+using imsmc::test::dec;
 
 /// Paper 2, Table 1 (exact decimals).
 MotorParams<R> table1() { return imsmc::test::table1_machine<R>(); }

@@ -1,14 +1,14 @@
-# The papers' scenarios: closed-loop properties and the `imsmc simulate` CLI.
-imsmc_add_test(NAME scenario_property_tests SOURCES scenario_properties_test.cc LABELS property)
-imsmc_add_test(NAME scenario_extension_tests SOURCES scenario_extensions_test.cc LABELS property)
-imsmc_add_test(NAME scenario_field_weakening_tests SOURCES field_weakening_scenario_test.cc LABELS property)
+# The papers' scenarios: closed-loop properties and the `imsmc simulate` CLI. All but the
+# full-length round trip are one executable, `scenario_tests`, compiled as one translation unit
+# (GROUP, docs/building.md); each call labels its own tests.
+imsmc_add_test(NAME scenario_property_tests GROUP scenario_tests SOURCES scenario_properties_test.cc LABELS property)
+imsmc_add_test(NAME scenario_extension_tests GROUP scenario_tests SOURCES scenario_extensions_test.cc LABELS property)
+imsmc_add_test(NAME scenario_field_weakening_tests GROUP scenario_tests SOURCES field_weakening_scenario_test.cc LABELS property)
 # `imsmc simulate` through the binary, the simulate -> check round trip on shortened scenarios,
-# and the evidence bundle's production-against-reference overlays through `imsmc evidence`: one
-# executable, one unity unit (docs/building.md).
-imsmc_add_test(NAME scenario_unit_tests
+# and the evidence bundle's production-against-reference overlays through `imsmc evidence`.
+imsmc_add_test(NAME scenario_unit_tests GROUP scenario_tests
   SOURCES simulate_cli_test.cc simulate_check_roundtrip_test.cc overlay_evidence_test.cc
-  LABELS unit
-  UNITY)
+  LABELS unit)
 # The round trip at full length, under `slow`.
 imsmc_add_test(NAME scenario_check_roundtrip_slow_tests SOURCES simulate_check_roundtrip_test.cc LABELS slow)
 target_compile_definitions(scenario_check_roundtrip_slow_tests PRIVATE IMSMC_ROUNDTRIP_FULL_LENGTH)

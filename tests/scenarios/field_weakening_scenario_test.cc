@@ -14,16 +14,17 @@
 
 #include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "scenario_constants.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
 constexpr const char* kName = "paper1-field-weakening-dq";
-// Paper 2 Table 1 (the machine of [P1 defaults]), written out as the independent source.
-constexpr double kLm = 0.377, kLr = 0.4128, kRr = 10.1;       // [H], [H], [Ohm]
-constexpr double kTr = kLr / kRr;                              // rotor time constant [s]
-constexpr double kOmegaC = 2.0 * std::numbers::pi * 500.0;     // PI bandwidth [rad/s] ([P1 defaults])
-constexpr double kTs = 0.01;                                   // controller period [s]
+// Paper 2 Table 1 (the machine of [P1 defaults]) and paper 1's period: the independent source.
+using test::scenario_constants::kLm;
+using test::scenario_constants::kOmegaC;
+using test::scenario_constants::kTr;
+using test::scenario_constants::kTs;
 constexpr double kPsiRated = 1.0, kOmegaRated = 150.0, kOmegaSet = 300.0, kRamp = 1.5;  // the scenario
 constexpr double kU = 0x1p-53;                                 // unit roundoff of double
 

@@ -12,19 +12,20 @@
 
 #include "imsmc/oracle/scenarios/scenarios.hpp"
 #include "imsmc/reference/errors.hpp"
+#include "scenario_constants.hpp"
 #include "support/compare.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
-constexpr double kStep = 3.14;  // paper 1's position step [rad]
-
-// Paper 2 Table 1 (the machine of [P1 defaults]), written out here as the independent
-// source of the constants the bounds below need.
-constexpr double kLm = 0.377, kLr = 0.4128, kRr = 10.1;  // [H], [H], [Ohm]
-constexpr double kTr = kLr / kRr;                         // rotor time constant [s]
-constexpr double kOmegaC = 2.0 * std::numbers::pi * 500.0;  // PI bandwidth [rad/s] ([P1 defaults])
-constexpr double kTs = 0.01;                                // controller period [s]
+// Paper 1's step and period, and the Table 1 machine: the independent source of the constants
+// the bounds below need.
+using test::scenario_constants::kLm;
+using test::scenario_constants::kLr;
+using test::scenario_constants::kOmegaC;
+using test::scenario_constants::kStep;
+using test::scenario_constants::kTr;
+using test::scenario_constants::kTs;
 
 class DqScenario : public ::testing::TestWithParam<const char*> {};
 

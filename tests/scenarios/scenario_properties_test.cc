@@ -13,12 +13,13 @@
 #include <string>
 
 #include "imsmc/oracle/scenarios/scenarios.hpp"
+#include "scenario_constants.hpp"
 
 namespace imsmc::oracle {
 namespace {
 
-constexpr double kStep = 3.14;  // paper 1's position step [rad]
-constexpr double kTs = 0.01;    // paper 1's controller period [s]
+using test::scenario_constants::kStep;
+using test::scenario_constants::kTs;
 
 // The time from which |x1| stays below 1 % of the step (3 s runs, reference laws), measured:
 // paper1-continuous 1.74 s, paper1-continuous-certified 0.67 s, paper1-discrete 2.10 s (the

@@ -8,8 +8,16 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <utility>
 
 namespace imsmc::test {
+
+/// `gen` at RapidCheck's nominal size: values spread over the whole range from the first case
+/// on, not crowded at the small end (RapidCheck scales ranges by the size parameter).
+template <typename G>
+auto full_range(G gen) {
+  return rc::gen::resize(rc::kNominalSize, std::move(gen));
+}
 
 /// A double uniformly spread in [lo, hi] on a grid of 2^-20 of the range (exact in binary).
 inline rc::Gen<double> gen_real(double lo, double hi) {

@@ -1,14 +1,21 @@
 // The papers' configurations as the tests use them, written once: the Table 1 machine of paper 2
-// (also paper 1's defaults) in exact decimals, at any reference scalar.
+// (also paper 1's defaults) in exact decimals, at any reference scalar, and the decimal reader.
 #ifndef IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
 #define IMSMC_TESTS_SUPPORT_PAPER_CONFIGS_HPP
 
 #include <utility>
 
 #include "imsmc/reference/numeric_io.hpp"
+#include "imsmc/reference/scalar.hpp"
 #include "imsmc/reference/specs.hpp"
 
 namespace imsmc::test {
+
+/// A decimal parsed exactly at the reference scalar R (the papers' values are decimals).
+template <typename R = reference::Mp50>
+R dec(const char* decimal) {
+  return reference::parse_scalar<R>(decimal);
+}
 
 /// Paper 2, Table 1 machine ([P2 (1)] parameters; [P1 defaults]): Rs = 14 Ohm, Ls = 0.4 H,
 /// M = 0.377 H, Rr = 10.1 Ohm, Lr = 0.4128 H, np = 2, J = 0.01 kg m^2, viscous friction f [N m s/rad]

@@ -18,13 +18,6 @@
 
 namespace imsmc::test {
 
-/// `gen` at RapidCheck's nominal size: values spread over the whole range from the first case
-/// on, not crowded at the small end.
-template <typename G>
-auto full_range(G gen) {
-  return rc::gen::resize(rc::kNominalSize, std::move(gen));
-}
-
 inline reference::Mat<reference::Mp50> to_mp(const Eigen::MatrixXd& M) { return M.cast<reference::Mp50>(); }
 inline reference::Mp50 quad(const reference::Mat<reference::Mp50>& M, const reference::Vec<reference::Mp50>& x) {
   return x.dot(M * x);

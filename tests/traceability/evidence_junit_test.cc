@@ -31,7 +31,7 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
-Json shipped_requirements() { return Json::parse(read_text(IMSMC_SOURCE_DIR "/docs/requirements.json"))["requirements"]; }
+Json shipped_requirement_list() { return Json::parse(read_text(IMSMC_SOURCE_DIR "/docs/requirements.json"))["requirements"]; }
 
 // The handmade verdicts: the tests of the first ten requirements pass, except one test of each
 // of four requirements (one that no other requirement names): in the first it fails (a
@@ -106,7 +106,7 @@ std::string expected_result(const Json& requirement, const Handmade& h) {
 
 TEST(EvidenceJunit, HandmadeJunitDecidesEachRequirement) {
   const std::string dir = make_temp_dir("evidence-junit");
-  const Json requirements = shipped_requirements();
+  const Json requirements = shipped_requirement_list();
   const Handmade h = handmade_junit(requirements);
   write_text(dir + "/junit.xml", h.xml);
   const auto r = run_imsmc({"evidence", "--cases", "50", "--seed", "1", "--junit", dir + "/junit.xml", "--out", dir + "/b"});
@@ -148,7 +148,7 @@ TEST(EvidenceJunit, HandmadeJunitDecidesEachRequirement) {
 
 TEST(EvidenceJunit, WithoutJunitOnlyTheTraceabilityDiffers) {
   const std::string dir = make_temp_dir("evidence-junit");
-  const Handmade h = handmade_junit(shipped_requirements());
+  const Handmade h = handmade_junit(shipped_requirement_list());
   write_text(dir + "/junit.xml", h.xml);
   ASSERT_EQ(run_imsmc({"evidence", "--cases", "50", "--seed", "1", "--out", dir + "/plain"}).exit_code, 0);
   ASSERT_EQ(run_imsmc({"evidence", "--cases", "50", "--seed", "1", "--junit", dir + "/junit.xml", "--out", dir + "/j"})
