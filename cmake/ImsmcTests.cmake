@@ -1,5 +1,28 @@
 # Test registration: imsmc_add_test (docs/building.md, docs/testing.md).
 
+# The optimisation of the tests' own code (docs/building.md). The libraries a test drives are
+# built at the build type's level (-O3 in Release); the test drivers of the reference, proofs and
+# oracle (everything but PRODUCTION tests, which compile the header-only cores they test and stay
+# at the build type's level) at -O1, which costs g++ about a third less. No optimisation level
+# reorders or contracts floating-point operations without -ffast-math (and x86-64's baseline has
+# no FMA to contract into), so a driver computes the same values at -O1 as at -O3.
+# Empty: the build type's level for every test.
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_imsmc_default_test_optimization -O1)
+else()
+  set(_imsmc_default_test_optimization "")
+endif()
+set(IMSMC_TEST_OPTIMIZATION "${_imsmc_default_test_optimization}" CACHE STRING
+    "Optimisation flag of the non-production test drivers ('' = the build type's)")
+
+# imsmc_test_driver_options(target): IMSMC_TEST_OPTIMIZATION on target (after the build type's
+# flags, so it is the one in force).
+function(imsmc_test_driver_options target)
+  if(IMSMC_TEST_OPTIMIZATION)
+    target_compile_options(${target} PRIVATE ${IMSMC_TEST_OPTIMIZATION})
+  endif()
+endfunction()
+
 # imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s]
 #                [GROUP executable] [PRIVATE_ORACLE] [PRODUCTION] [UNITY] [PROPERTY_LABELS label...])
 # Every GoogleTest case of SOURCES becomes a CTest test carrying LABELS and TIMEOUT.
@@ -76,6 +99,7 @@ function(_imsmc_test_executable target production_only)
   else()
     target_link_libraries(${target} PRIVATE test_support)
     imsmc_reuse_precompiled_headers(${target} test_support)
+    imsmc_test_driver_options(${target})
   endif()
   imsmc_project_warnings(${target})
 endfunction()

@@ -10,6 +10,7 @@ target_link_libraries(test_support PUBLIC imsmc_test_core imsmc_oracle)
 target_compile_definitions(test_support PUBLIC IMSMC_EXE="$<TARGET_FILE:imsmc>")
 add_dependencies(test_support imsmc)
 imsmc_project_warnings(test_support)
+imsmc_test_driver_options(test_support)  # the flags its precompiled header is reused with
 imsmc_precompile_headers(test_support ${IMSMC_TEST_PCH_HEADERS})
 
 file(GLOB _test_areas CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

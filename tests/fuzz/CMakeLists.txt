@@ -58,10 +58,15 @@ if(IMSMC_BUILD_FUZZ)
 endif()
 
 if(IMSMC_BUILD_TESTS)
+  # The corpus replayer's main, compiled once for every target.
+  add_library(imsmc_fuzz_replay_main OBJECT replay_main.cc)
+  imsmc_project_warnings(imsmc_fuzz_replay_main)
+  imsmc_test_driver_options(imsmc_fuzz_replay_main)
   foreach(target IN LISTS IMSMC_FUZZ_TARGETS)
-    add_executable(fuzz_replay_${target} fuzz_${target}.cc replay_main.cc)
-    target_link_libraries(fuzz_replay_${target} PRIVATE imsmc_oracle)
+    add_executable(fuzz_replay_${target} fuzz_${target}.cc)
+    target_link_libraries(fuzz_replay_${target} PRIVATE imsmc_fuzz_replay_main imsmc_oracle)
     imsmc_project_warnings(fuzz_replay_${target})
+    imsmc_test_driver_options(fuzz_replay_${target})
     add_test(NAME fuzz_replay.${target}
              COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
     set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS unit TIMEOUT 120)
@@ -74,6 +79,7 @@ if(IMSMC_BUILD_TESTS)
   target_link_libraries(mutation_campaign PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(mutation_campaign PRIVATE IMSMC_EXE="$<TARGET_FILE:imsmc>")
   imsmc_project_warnings(mutation_campaign)
+  imsmc_test_driver_options(mutation_campaign)
   set(campaign_args --imsmc $<TARGET_FILE:imsmc> --driver $<TARGET_FILE:mutation_campaign>
                     --seed 20261217 --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)
   add_test(NAME mutation_campaign.small
