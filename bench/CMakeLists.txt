@@ -13,6 +13,12 @@ if(_bench_sources)
   if(IMSMC_TIMED_PRODUCTION_OPTIONS)
     set_source_files_properties(bench_production.cc PROPERTIES COMPILE_OPTIONS "${IMSMC_TIMED_PRODUCTION_OPTIONS}")
   endif()
+  # The benchmarks of library calls (design, models, check, oracle, rigorous) as one translation
+  # unit (docs/building.md); the files that compile what they time (the production cores, the
+  # reference implementations) and the report stay alone, so their code is what it was.
+  imsmc_unity_by_folder(imsmc_bench)
+  set_source_files_properties(bench_production.cc bench_reference_impls.cc goals_report.cc
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
   # Smoke test of the binary and its speed-goal summary (no assertion on speed: the row must
   # show the two production impls timed, the reference columns not run, and 0 allocations).

@@ -71,12 +71,14 @@ endfunction()
 # leans on a header another file of its folder included is caught there).
 option(IMSMC_UNITY_BUILD "Compile each source folder of a library or test as one translation unit" ON)
 
-# imsmc_unity_by_folder(target): one unity translation unit per folder of the target's sources
-# (generated sources, outside the source tree, stay separate).
+# imsmc_unity_by_folder(target [MERGE a+b ...]): one unity translation unit per folder of the
+# target's sources (generated sources, outside the source tree, stay separate); MERGE puts the
+# folders named a, b, ... (last path component) in one unit.
 function(imsmc_unity_by_folder target)
   if(NOT IMSMC_UNITY_BUILD)
     return()
   endif()
+  cmake_parse_arguments(U "" "" "MERGE" ${ARGN})
   get_target_property(sources ${target} SOURCES)
   get_target_property(source_dir ${target} SOURCE_DIR)
   foreach(source IN LISTS sources)
@@ -88,6 +90,13 @@ function(imsmc_unity_by_folder target)
     endif()
     get_filename_component(folder "${path}" DIRECTORY)
     file(RELATIVE_PATH group "${PROJECT_SOURCE_DIR}" "${folder}")
+    get_filename_component(folder_name "${folder}" NAME)
+    foreach(merged IN LISTS U_MERGE)
+      string(REPLACE "+" ";" members "${merged}")
+      if(folder_name IN_LIST members)
+        set(group "${merged}")
+      endif()
+    endforeach()
     set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP "${group}")
   endforeach()
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

@@ -41,7 +41,9 @@ target_include_directories(imsmc_oracle PRIVATE ${IMSMC_ARB_INCLUDE_DIR})
 target_compile_definitions(imsmc_oracle PRIVATE IMSMC_VERSION_STRING="${PROJECT_VERSION}")
 imsmc_project_warnings(imsmc_oracle)
 imsmc_precompile_headers(imsmc_oracle ${IMSMC_ORACLE_PCH_HEADERS})
-imsmc_unity_by_folder(imsmc_oracle)
+# Rooms compiled together share the parsing of the heavy headers and the instantiation of the
+# templates they use (docs/building.md: io with deploy did not pay).
+imsmc_unity_by_folder(imsmc_oracle MERGE prove+rigorous+eval diff+check scenarios+evidence+cli)
 
 add_executable(imsmc app/main.cc)
 target_link_libraries(imsmc PRIVATE imsmc_oracle CLI11::CLI11)
