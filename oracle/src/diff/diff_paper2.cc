@@ -67,12 +67,6 @@ OutputCheck budget_check(const char* name, F y_hat, const Ref& y_ref, const Er<F
   return check_output<F>(name, y_hat, y_ref, tol, kBudgetBasis);
 }
 
-Json checks_json(const std::vector<OutputCheck>& checks) {
-  Json outputs = Json::object();
-  for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
-  return outputs;
-}
-
 template <typename F>
 Json hex_list(std::initializer_list<F> values) {
   Json a = Json::array();
@@ -82,65 +76,84 @@ Json hex_list(std::initializer_list<F> values) {
 
 // A current of magnitude up to 8 A with |a Psi + m_i i| >= 0.02 Wb (the predicted flux stays
 // far from the kFluxTooSmall threshold 1e-10 Wb^2 and from the reference's singular_flux).
-void generate_flux_and_current(CaseRng& rng, const Paper2Coefficients& k, double& pa, double& pb,
-                               double& ia, double& ib) {
+struct FluxAndCurrent {
+  double pa, pb, ia, ib;  // Psi_alpha, Psi_beta [Wb], i_alpha, i_beta [A]
+};
+
+FluxAndCurrent generate_flux_and_current(CaseRng& rng, const Paper2Coefficients& k) {
+  FluxAndCurrent fc{};
   const double rho = rng.uniform(0.05, 0.7), th = rng.uniform(0, 2 * std::numbers::pi);
-  pa = rho * std::cos(th), pb = rho * std::sin(th);
+  fc.pa = rho * std::cos(th), fc.pb = rho * std::sin(th);
   const double a = static_cast<double>(k.a), mi = static_cast<double>(k.m_i);
   for (int attempt = 0; attempt < 64; ++attempt) {
     const double im = rng.uniform(0, 8), ph = rng.uniform(0, 2 * std::numbers::pi);
-    ia = im * std::cos(ph), ib = im * std::sin(ph);
-    if (std::hypot(a * pa + mi * ia, a * pb + mi * ib) >= 0.02) return;
+    fc.ia = im * std::cos(ph), fc.ib = im * std::sin(ph);
+    if (std::hypot(a * fc.pa + mi * fc.ia, a * fc.pb + mi * fc.ib) >= 0.02) return fc;
   }
-  ia = ib = 0;
+  fc.ia = fc.ib = 0;
+  return fc;
 }
+
+template <typename Member>
+struct GainsOfMember;
+template <typename G, typename D>
+struct GainsOfMember<std::optional<G> D::*> {
+  using type = G;
+};
+
+// ---------------------------------------------------------------------------------------------
+// What the three one-step paper-2 bindings do alike, in one place: built from the built-in
+// design, they hold the exact coefficients (for the running-error budgets), the production's
+// rounded Gains of their core `kCoreGains` (with the tests' perturbation of one coefficient), the
+// reference spec and the constants of [P2 (4)]; every case starts from its own stream and a flux
+// and current drawn from it (generate_flux_and_current), and `sample` draws the rest and judges.
+template <typename F, auto kCoreGains, Core kCore>
+class Paper2OneStepBinding : public CoreBinding {
+ public:
+  using Gains = typename GainsOfMember<decltype(kCoreGains)>::type;
+
+  Paper2OneStepBinding(int perturb, Paper2Perturbation which)
+      : coef_(coefficients_of(paper2_deployment())),
+        gains_(required(paper2_deployment().gains<F>().*kCoreGains, kCore)),
+        spec_(read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec))),
+        constants_(reference::paper2_constants(spec_.motor, spec_.T_s)) {
+    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
+    if constexpr (requires { gains_.inv_c1; }) {  // block control only
+      if (which == Paper2Perturbation::kInvC1) gains_.inv_c1 = nudge_ulps(gains_.inv_c1, perturb);
+    }
+    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
+  }
+  std::string core() const override { return core_name(kCore); }
+  std::string scalar() const override { return scalar_name<F>(); }
+  bool enclosed() const override { return true; }
+  const Gains& gains() const { return gains_; }
+
+  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const final {
+    CaseRng rng(seed, core(), index);
+    const FluxAndCurrent fc = generate_flux_and_current(rng, coef_);
+    return sample(rng, index, fc);
+  }
+
+ protected:
+  /// Case `index` after its flux and current `fc`: the rest of its inputs drawn from `rng`, the
+  /// production stepped and judged.
+  virtual SampleVerdict sample(CaseRng& rng, std::uint64_t index, const FluxAndCurrent& fc) const = 0;
+
+  Paper2Coefficients coef_;
+  Gains gains_{};
+  reference::BlockControlSpec<Ref> spec_;
+  reference::Paper2Constants<Ref> constants_;
+};
 
 // ---------------------------------------------------------------------------------------------
 template <typename F>
-class BlockControlBinding final : public CoreBinding {
+class BlockControlBinding final
+    : public Paper2OneStepBinding<F, &DeployedGains<F>::block_control, Core::kBlockControl> {
  public:
-  BlockControlBinding(int perturb, Paper2Perturbation which) {
-    const Deployment& deployment = paper2_deployment();
-    coef_ = coefficients_of(deployment);
-    gains_ = required(deployment.gains<F>().block_control, Core::kBlockControl);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kInvC1) gains_.inv_c1 = nudge_ulps(gains_.inv_c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
-    spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
-    constants_ = reference::paper2_constants(spec_.motor, spec_.T_s);
-  }
-  std::string core() const override { return "block_control"; }
-  std::string scalar() const override { return scalar_name<F>(); }
-  bool enclosed() const override { return true; }
+  using Paper2OneStepBinding<F, &DeployedGains<F>::block_control, Core::kBlockControl>::Paper2OneStepBinding;
 
-  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
-    CaseRng rng(seed, core(), index);
-    const bool observer = index % 2 == 1;
-    const bool target_boundary = (index / 2) % 4 == 3;  // a quarter of the cases: ||u_eq|| ~ u0
-    double pa, pb, ia, ib;
-    generate_flux_and_current(rng, coef_, pa, pb, ia, ib);
-    production::BlockControlInput<F> in{};
-    in.omega = static_cast<F>(rng.uniform(-170, 170));
-    in.psi_alpha = static_cast<F>(pa), in.psi_beta = static_cast<F>(pb);
-    in.i_alpha = static_cast<F>(ia), in.i_beta = static_cast<F>(ib);
-    in.TL = static_cast<F>(rng.uniform(-1.5, 1.5));
-    const double im = std::hypot(ia, ib), psi = pa * pa + pb * pb;
-    const F im_hat = static_cast<F>(im * rng.uniform(0.9, 1.1));
-    for (int j = 0; j < 3; ++j) {
-      in.omega_r[j] = static_cast<F>(static_cast<double>(in.omega) + rng.uniform(-5, 5));
-      in.psi_r[j] = static_cast<F>(psi * rng.uniform(0.9, 1.1));
-    }
-    if (target_boundary) aim_at_saturation_boundary(in, im_hat, observer, rng);
-
-    production::BlockControlGains<F> g = gains_;
-    g.mode = observer ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
-    production::BlockControl<F> law(g, im_hat);
-    return judge(in, im_hat, observer, law.step(in));
-  }
-
-  const production::BlockControlGains<F>& gains() const { return gains_; }
-  const reference::BlockControlSpec<Ref>& spec() const { return spec_; }
-  const reference::Paper2Constants<Ref>& constants() const { return constants_; }
+  const reference::BlockControlSpec<Ref>& spec() const { return this->spec_; }
+  const reference::Paper2Constants<Ref>& constants() const { return this->constants_; }
 
   /// The one-step verdict of the production's output `out` at its exact inputs `in` with the
   /// current-magnitude observer state `im_hat` it held before the step, in the given mode.
@@ -148,8 +161,8 @@ class BlockControlBinding final : public CoreBinding {
                       const production::BlockControlOutput<F>& out) const {
     const budget::BlockControlPoint point = to_point(in, im_hat);
     const auto ref = reference_step(point, observer);
-    const auto ev = budget::block_control_budget<F>(coef_, observer, point);
-    const Ref u0 = spec_.u0;
+    const auto ev = budget::block_control_budget<F>(this->coef_, observer, point);
+    const Ref u0 = this->spec_.u0;
     const DecisionMargin decision{"saturated: ||u_eq|| - u0", ref.margin_saturation,
                                   ev.ueq_norm.e + Ref(gamma_n<F>(2)) * u0};
     const bool prod_sat = out.saturated;
@@ -167,11 +180,8 @@ class BlockControlBinding final : public CoreBinding {
         budget_check<F>("S_alpha", out.S[0], ref.S(0), ev.S[0]),
         budget_check<F>("S_beta", out.S[1], ref.S(1), ev.S[1]),
         budget_check<F>("Im_hat_next", out.Im_hat_next, ref.Im_hat_next, ev.im_hat_next)};
-    SampleVerdict v;
-    bool ok = out.status == production::Status::kOk || out.status == production::Status::kSaturated;
-    for (const OutputCheck& c : checks) ok = ok && c.ok;
-    take_worst(v, checks);
-    v.verdict = classify(ok, decision.near_boundary(), prod_sat == ref_sat);
+    const bool status_ok = out.status == production::Status::kOk || out.status == production::Status::kSaturated;
+    SampleVerdict v = verdict_of(checks, status_ok, decision.near_boundary(), prod_sat == ref_sat);
     v.claims = [in, im_hat, observer, checks, prod_sat, sens = decision.sensitivity, status = out.status] {
       return SampleClaims{kPaper2BlockControlSpec, {double(in.omega), double(in.psi_alpha), double(in.psi_beta),
           double(in.i_alpha), double(in.i_beta), double(in.TL), double(im_hat), double(in.omega_r[0]), double(in.omega_r[1]),
@@ -179,24 +189,45 @@ class BlockControlBinding final : public CoreBinding {
           checks, {prod_sat, status == production::Status::kFluxTooSmall}, {sens, Ref(0)}};
     };
     v.detail = [in, im_hat, observer, checks, decision, prod_sat, ref_sat, status = out.status] {
-      return Json{{"mode", observer ? "observer" : "full_state"},
-                  {"omega", reference::to_hex(in.omega)},
-                  {"psi", hex_list<F>({in.psi_alpha, in.psi_beta})},
-                  {"i", hex_list<F>({in.i_alpha, in.i_beta})},
-                  {"TL", reference::to_hex(in.TL)},
-                  {"Im_hat", reference::to_hex(im_hat)},
-                  {"omega_r", hex_list<F>({in.omega_r[0], in.omega_r[1], in.omega_r[2]})},
-                  {"psi_r", hex_list<F>({in.psi_r[0], in.psi_r[1], in.psi_r[2]})},
-                  {"outputs", checks_json(checks)},
-                  {"decision", decision.to_json()},
-                  {"production_saturated", prod_sat},
-                  {"reference_saturated", ref_sat},
-                  {"status", production::to_string(status)}};
+      Json d = branch_detail(checks, "saturated", prod_sat, ref_sat, production::to_string(status));
+      d.update(Json{{"mode", observer ? "observer" : "full_state"},
+                    {"omega", reference::to_hex(in.omega)},
+                    {"psi", hex_list<F>({in.psi_alpha, in.psi_beta})},
+                    {"i", hex_list<F>({in.i_alpha, in.i_beta})},
+                    {"TL", reference::to_hex(in.TL)},
+                    {"Im_hat", reference::to_hex(im_hat)},
+                    {"omega_r", hex_list<F>({in.omega_r[0], in.omega_r[1], in.omega_r[2]})},
+                    {"psi_r", hex_list<F>({in.psi_r[0], in.psi_r[1], in.psi_r[2]})},
+                    {"decision", decision.to_json()}});
+      return d;
     };
     return v;
   }
 
  private:
+  SampleVerdict sample(CaseRng& rng, std::uint64_t index, const FluxAndCurrent& fc) const override {
+    const bool observer = index % 2 == 1;
+    const bool target_boundary = (index / 2) % 4 == 3;  // a quarter of the cases: ||u_eq|| ~ u0
+    const auto [pa, pb, ia, ib] = fc;
+    production::BlockControlInput<F> in{};
+    in.omega = static_cast<F>(rng.uniform(-170, 170));
+    in.psi_alpha = static_cast<F>(pa), in.psi_beta = static_cast<F>(pb);
+    in.i_alpha = static_cast<F>(ia), in.i_beta = static_cast<F>(ib);
+    in.TL = static_cast<F>(rng.uniform(-1.5, 1.5));
+    const double im = std::hypot(ia, ib), psi = pa * pa + pb * pb;
+    const F im_hat = static_cast<F>(im * rng.uniform(0.9, 1.1));
+    for (int j = 0; j < 3; ++j) {
+      in.omega_r[j] = static_cast<F>(static_cast<double>(in.omega) + rng.uniform(-5, 5));
+      in.psi_r[j] = static_cast<F>(psi * rng.uniform(0.9, 1.1));
+    }
+    if (target_boundary) aim_at_saturation_boundary(in, im_hat, observer, rng);
+
+    production::BlockControlGains<F> g = this->gains_;
+    g.mode = observer ? production::BlockControlMode::kObserver : production::BlockControlMode::kFullState;
+    production::BlockControl<F> law(g, im_hat);
+    return judge(in, im_hat, observer, law.step(in));
+  }
+
   static budget::BlockControlPoint to_point(const production::BlockControlInput<F>& in, F im_hat) {
     budget::BlockControlPoint p;
     p.omega = Ref(in.omega), p.i_alpha = Ref(in.i_alpha), p.i_beta = Ref(in.i_beta);
@@ -206,9 +237,9 @@ class BlockControlBinding final : public CoreBinding {
   }
 
   reference::BlockControlStep<Ref> reference_step(const budget::BlockControlPoint& p, bool observer) const {
-    reference::BlockControlSpec<Ref> spec = spec_;
+    reference::BlockControlSpec<Ref> spec = this->spec_;
     spec.mode = observer ? reference::BlockControlMode::kObserver : reference::BlockControlMode::kFullState;
-    return reference_block_control_step(spec, constants_, p);
+    return reference_block_control_step(spec, this->constants_, p);
   }
 
   // u_eq is affine in omega_r[2] (it enters x2d_{k+1} linearly through vb0): u_eq(t) = A + t B
@@ -221,7 +252,7 @@ class BlockControlBinding final : public CoreBinding {
     const auto s1 = reference_step(p, observer);
     const Ref ax = s0.u_eq(0), ay = s0.u_eq(1), bx = s1.u_eq(0) - ax, by = s1.u_eq(1) - ay;
     const Ref bb = bx * bx + by * by, ab = ax * bx + ay * by, aa = ax * ax + ay * ay;
-    const Ref u0 = spec_.u0;
+    const Ref u0 = this->spec_.u0;
     const Ref disc = ab * ab - bb * (aa - u0 * u0);
     if (!(bb > 0) || disc < 0) return;
     const Ref root_a = (-ab + sqrt(disc)) / bb, root_b = (-ab - sqrt(disc)) / bb;
@@ -230,44 +261,14 @@ class BlockControlBinding final : public CoreBinding {
     const int off = static_cast<int>(rng.below(7)) - 3;
     in.omega_r[2] = nudge_ulps(wr2, off);
   }
-
-  Paper2Coefficients coef_;
-  production::BlockControlGains<F> gains_{};
-  reference::BlockControlSpec<Ref> spec_;
-  reference::Paper2Constants<Ref> constants_;
 };
 
 // ---------------------------------------------------------------------------------------------
 template <typename F>
-class FluxLoadObserverBinding final : public CoreBinding {
+class FluxLoadObserverBinding final
+    : public Paper2OneStepBinding<F, &DeployedGains<F>::flux_load_observer, Core::kFluxLoadObserver> {
  public:
-  FluxLoadObserverBinding(int perturb, Paper2Perturbation which) {
-    const Deployment& deployment = paper2_deployment();
-    coef_ = coefficients_of(deployment);
-    gains_ = required(deployment.gains<F>().flux_load_observer, Core::kFluxLoadObserver);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
-    spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
-    constants_ = reference::paper2_constants(spec_.motor, spec_.T_s);
-  }
-  std::string core() const override { return "flux_load_observer"; }
-  std::string scalar() const override { return scalar_name<F>(); }
-  bool enclosed() const override { return true; }
-
-  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
-    CaseRng rng(seed, core(), index);
-    double pa, pb, ia, ib;
-    generate_flux_and_current(rng, coef_, pa, pb, ia, ib);
-    const F omega = static_cast<F>(rng.uniform(-170, 170));
-    const F i_a = static_cast<F>(ia), i_b = static_cast<F>(ib);
-    // Estimates near the state: speed within 10 rad/s, load in [-1.5, 1.5], flux as generated.
-    const production::FluxLoadEstimate<F> est{static_cast<F>(static_cast<double>(omega) + rng.uniform(-10, 10)),
-                                              static_cast<F>(rng.uniform(-1.5, 1.5)), static_cast<F>(pa),
-                                              static_cast<F>(pb)};
-    return judge(omega, i_a, i_b, est, production::FluxLoadObserver<F>::advance(gains_, est, omega, i_a, i_b));
-  }
-
-  const production::FluxLoadObserverGains<F>& gains() const { return gains_; }
+  using Paper2OneStepBinding<F, &DeployedGains<F>::flux_load_observer, Core::kFluxLoadObserver>::Paper2OneStepBinding;
 
   /// The one-step verdict of the production's next estimates `next` at its exact inputs
   /// (measurements omega, i and the estimates `est` before the step).
@@ -277,19 +278,16 @@ class FluxLoadObserverBinding final : public CoreBinding {
     i << Ref(i_a), Ref(i_b);
     reference::FluxLoadEstimate<Ref> e{Ref(est.omega_hat), Ref(est.TL_hat), {}};
     e.psi_hat << Ref(est.psi_hat_alpha), Ref(est.psi_hat_beta);
-    const auto ref = reference::flux_load_observer_step(spec_, constants_, Ref(omega), i, e);
-    const auto ev = budget::observer_budget<F>(coef_, Ref(omega), Ref(i_a), Ref(i_b), Ref(est.omega_hat),
+    const auto ref = reference::flux_load_observer_step(this->spec_, this->constants_, Ref(omega), i, e);
+    const auto ev = budget::observer_budget<F>(this->coef_, Ref(omega), Ref(i_a), Ref(i_b), Ref(est.omega_hat),
                                                Ref(est.TL_hat), Ref(est.psi_hat_alpha), Ref(est.psi_hat_beta));
     std::vector<OutputCheck> checks = {
         budget_check<F>("omega_hat_next", next.omega_hat, ref.omega_hat, ev[0]),
         budget_check<F>("TL_hat_next", next.TL_hat, ref.TL_hat, ev[1]),
         budget_check<F>("psi_hat_alpha_next", next.psi_hat_alpha, ref.psi_hat(0), ev[2]),
         budget_check<F>("psi_hat_beta_next", next.psi_hat_beta, ref.psi_hat(1), ev[3])};
-    SampleVerdict v;
-    bool ok = true;
-    for (const OutputCheck& c : checks) ok = ok && c.ok;
-    take_worst(v, checks);
-    v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
+    SampleVerdict v = verdict_of(checks, /*status_ok=*/true, /*decision_near_boundary=*/false,
+                                 /*same_branch=*/true);  // no discrete decision
     v.claims = [omega, i_a, i_b, est, checks] {
       return SampleClaims{kPaper2BlockControlSpec, {double(omega), double(i_a), double(i_b), double(est.omega_hat),
           double(est.TL_hat), double(est.psi_hat_alpha), double(est.psi_hat_beta)}, checks, {}, {}};
@@ -306,32 +304,29 @@ class FluxLoadObserverBinding final : public CoreBinding {
   }
 
  private:
-  Paper2Coefficients coef_;
-  production::FluxLoadObserverGains<F> gains_{};
-  reference::BlockControlSpec<Ref> spec_;
-  reference::Paper2Constants<Ref> constants_;
+  SampleVerdict sample(CaseRng& rng, std::uint64_t /*index*/, const FluxAndCurrent& fc) const override {
+    const auto [pa, pb, ia, ib] = fc;
+    const F omega = static_cast<F>(rng.uniform(-170, 170));
+    const F i_a = static_cast<F>(ia), i_b = static_cast<F>(ib);
+    // Estimates near the state: speed within 10 rad/s, load in [-1.5, 1.5], flux as generated.
+    const production::FluxLoadEstimate<F> est{static_cast<F>(static_cast<double>(omega) + rng.uniform(-10, 10)),
+                                              static_cast<F>(rng.uniform(-1.5, 1.5)), static_cast<F>(pa),
+                                              static_cast<F>(pb)};
+    return judge(omega, i_a, i_b, est,
+                 production::FluxLoadObserver<F>::advance(this->gains_, est, omega, i_a, i_b));
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
 template <typename F>
-class MotorDiscreteBinding final : public CoreBinding {
+class MotorDiscreteBinding final
+    : public Paper2OneStepBinding<F, &DeployedGains<F>::motor_discrete, Core::kMotorDiscrete> {
  public:
-  MotorDiscreteBinding(int perturb, Paper2Perturbation which) {
-    const Deployment& deployment = paper2_deployment();
-    coef_ = coefficients_of(deployment);
-    gains_ = required(deployment.gains<F>().motor_discrete, Core::kMotorDiscrete);
-    if (which == Paper2Perturbation::kC1) gains_.c1 = nudge_ulps(gains_.c1, perturb);
-    if (which == Paper2Perturbation::kA) gains_.a = nudge_ulps(gains_.a, perturb);
-    spec_ = read_block_control_spec<Ref>(parse_json_exact(kPaper2BlockControlSpec));
-  }
-  std::string core() const override { return "motor_discrete"; }
-  std::string scalar() const override { return scalar_name<F>(); }
-  bool enclosed() const override { return true; }
+  using Paper2OneStepBinding<F, &DeployedGains<F>::motor_discrete, Core::kMotorDiscrete>::Paper2OneStepBinding;
 
-  SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
-    CaseRng rng(seed, core(), index);
-    double pa, pb, ia, ib;
-    generate_flux_and_current(rng, coef_, pa, pb, ia, ib);
+ private:
+  SampleVerdict sample(CaseRng& rng, std::uint64_t /*index*/, const FluxAndCurrent& fc) const override {
+    const auto [pa, pb, ia, ib] = fc;
     const production::MotorState<F> x{static_cast<F>(rng.uniform(-170, 170)), static_cast<F>(pa),
                                       static_cast<F>(pb),                      static_cast<F>(ia),
                                       static_cast<F>(ib),                      static_cast<F>(rng.uniform(-100, 100))};
@@ -339,24 +334,21 @@ class MotorDiscreteBinding final : public CoreBinding {
     const double ur = rng.uniform(0, 330), uph = rng.uniform(0, 2 * std::numbers::pi);
     const F ua = static_cast<F>(ur * std::cos(uph)), ub = static_cast<F>(ur * std::sin(uph));
     const F load = static_cast<F>(rng.uniform(-1.5, 1.5));
-    const auto next = production::MotorDiscrete<F>::advance(gains_, x, ua, ub, load);
+    const auto next = production::MotorDiscrete<F>::advance(this->gains_, x, ua, ub, load);
     const reference::MotorState2<Ref> xr{Ref(x.omega), Ref(x.psi_alpha), Ref(x.psi_beta),
                                          Ref(x.i_alpha), Ref(x.i_beta),   Ref(x.theta)};
-    const auto ref = reference::paper2_discrete_step(spec_.motor, spec_.T_s, xr, reference::Voltage2<Ref>{Ref(ua), Ref(ub)},
-                                                     Ref(load));
-    const auto ev = budget::motor_budget<F>(coef_, {xr.omega, xr.psi_alpha, xr.psi_beta, xr.i_alpha, xr.i_beta, xr.theta},
-                                            Ref(ua), Ref(ub), Ref(load));
+    const auto ref = reference::paper2_discrete_step(this->spec_.motor, this->spec_.T_s, xr,
+                                                     reference::Voltage2<Ref>{Ref(ua), Ref(ub)}, Ref(load));
+    const auto ev = budget::motor_budget<F>(
+        this->coef_, {xr.omega, xr.psi_alpha, xr.psi_beta, xr.i_alpha, xr.i_beta, xr.theta}, Ref(ua), Ref(ub), Ref(load));
     std::vector<OutputCheck> checks = {budget_check<F>("omega", next.omega, ref.omega, ev[0]),
                                        budget_check<F>("psi_alpha", next.psi_alpha, ref.psi_alpha, ev[1]),
                                        budget_check<F>("psi_beta", next.psi_beta, ref.psi_beta, ev[2]),
                                        budget_check<F>("i_alpha", next.i_alpha, ref.i_alpha, ev[3]),
                                        budget_check<F>("i_beta", next.i_beta, ref.i_beta, ev[4]),
                                        budget_check<F>("theta", next.theta, ref.theta, ev[5])};
-    SampleVerdict v;
-    bool ok = true;
-    for (const OutputCheck& c : checks) ok = ok && c.ok;
-    take_worst(v, checks);
-    v.verdict = classify(ok, /*decision_near_boundary=*/false, /*same_branch=*/true);  // no discrete decision
+    SampleVerdict v = verdict_of(checks, /*status_ok=*/true, /*decision_near_boundary=*/false,
+                                 /*same_branch=*/true);  // no discrete decision
     v.claims = [x, ua, ub, load, checks] {
       return SampleClaims{kPaper2BlockControlSpec, {double(x.omega), double(x.psi_alpha), double(x.psi_beta),
           double(x.i_alpha), double(x.i_beta), double(x.theta), double(ua), double(ub), double(load)}, checks, {}, {}};
@@ -369,11 +361,6 @@ class MotorDiscreteBinding final : public CoreBinding {
     };
     return v;
   }
-
- private:
-  Paper2Coefficients coef_;
-  production::MotorDiscreteGains<F> gains_{};
-  reference::BlockControlSpec<Ref> spec_;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -55,11 +55,33 @@ std::vector<double> sector_edges(const double S[2], const double D[2][2], double
   return edges;
 }
 
+// The sector of a design in double, for drawing states: S, Delta and the edges |S v| = a sqrt(v^T
+// Delta v) for each scale a the law decides on (1, and alpha for the continuous law's inner sector).
+struct SectorGeometry {
+  double S[2], D[2][2];
+  std::vector<double> edges;
+};
+
+SectorGeometry sector_geometry(const reference::RowVec<Ref>& S, const reference::Mat<Ref>& Delta,
+                               std::initializer_list<double> scales) {
+  SectorGeometry g;
+  for (int i = 0; i < 2; ++i) {
+    g.S[i] = static_cast<double>(S(i));
+    for (int j = 0; j < 2; ++j) g.D[i][j] = static_cast<double>(Delta(i, j));
+  }
+  for (double a : scales) {
+    for (double e : sector_edges(g.S, g.D, a)) g.edges.push_back(e);
+  }
+  return g;
+}
+
 // A state of case `index`: a third inside the sector, a third outside, a third within a tiny
 // angle of an edge (exactly on it, or 2^-20 .. 2^-60 rad away), radius log-uniform in [1e-3, 1e3].
 template <typename F>
-std::array<F, kN> generate_state(CaseRng& rng, std::uint64_t index, const std::vector<double>& edges,
-                                 const double S[2], const double D[2][2], double edge_scale) {
+std::array<F, kN> generate_state(CaseRng& rng, std::uint64_t index, const SectorGeometry& g, double edge_scale) {
+  const std::vector<double>& edges = g.edges;
+  const auto& S = g.S;
+  const auto& D = g.D;
   double theta = 0;
   const int region = static_cast<int>(index % 3);
   if (region == 2 && !edges.empty()) {
@@ -124,11 +146,7 @@ class DiscreteSectorBinding final : public CoreBinding {
         read_discrete_sector_spec<Ref>(parse_json_exact(kPaper1DiscreteSpec)));
     F_exact_ = design_.S * design_.Phi / design_.SGamma;
     kappa_ = design_.spec.Kd / abs(design_.SGamma);
-    for (int i = 0; i < 2; ++i) {
-      S_[i] = static_cast<double>(design_.S(i));
-      for (int j = 0; j < 2; ++j) D_[i][j] = static_cast<double>(design_.Delta(i, j));
-    }
-    edges_ = sector_edges(S_, D_, 1.0);
+    geometry_ = sector_geometry(design_.S, design_.Delta, {1.0});
   }
   std::string core() const override { return "pr_sector_discrete"; }
   std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
@@ -136,7 +154,7 @@ class DiscreteSectorBinding final : public CoreBinding {
 
   SampleVerdict run_case(std::uint64_t seed, std::uint64_t index) const override {
     CaseRng rng(seed, core(), index);
-    const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, 1.0);
+    const std::array<F, kN> x = generate_state<F>(rng, index, geometry_, 1.0);
     production::PrSectorDiscrete<F, kN> law(gains_);
     return judge(x, law.step(x));
   }
@@ -172,23 +190,15 @@ class DiscreteSectorBinding final : public CoreBinding {
         check_output<F>("s", out.s, ref.s, b.e_s + b.ref, "gamma_3 sum|S_i x_i|"),
         check_output<F>("delta", out.delta, ref.delta, b.e_d + b.ref, "sqrt bound of gamma_4 |x|^T|Delta||x|"),
         check_output<F>("u", out.u, u_branch, u_tol, u_basis)};
-    SampleVerdict v;
-    bool ok = out.status == production::Status::kOk;
-    for (const OutputCheck& c : checks) ok = ok && c.ok;
-    take_worst(v, checks);
-    v.verdict = classify(ok, decision.near_boundary(), prod_active == ref_active);
+    SampleVerdict v = verdict_of(checks, out.status == production::Status::kOk, decision.near_boundary(),
+                                 prod_active == ref_active);
     v.claims = [x, checks, in_sector = out.in_sector, sens = decision.sensitivity] {
       return SampleClaims{kPaper1DiscreteSpec, {double(x[0]), double(x[1])}, checks, {in_sector}, {sens}};
     };
     v.detail = [x, checks, decision, prod_active, ref_active, status = out.status] {
-      Json outputs = Json::object();
-      for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
-      return Json{{"x", hex_state(x)},
-                  {"outputs", outputs},
-                  {"decision", decision.to_json()},
-                  {"production_active", prod_active},
-                  {"reference_active", ref_active},
-                  {"status", production::to_string(status)}};
+      Json d = branch_detail(checks, "active", prod_active, ref_active, production::to_string(status));
+      d["x"] = hex_state(x), d["decision"] = decision.to_json();
+      return d;
     };
     return v;
   }
@@ -196,10 +206,9 @@ class DiscreteSectorBinding final : public CoreBinding {
  private:
   production::PrSectorDiscreteGains<F, kN> gains_{};
   reference::DiscreteSectorDesign<Ref> design_;
+  SectorGeometry geometry_;
   reference::RowVec<Ref> F_exact_;
   Ref kappa_;
-  double S_[2], D_[2][2];
-  std::vector<double> edges_;
 };
 
 template <typename F>
@@ -215,13 +224,7 @@ class ContinuousSectorBinding final : public CoreBinding {
     design_ = reference::design_continuous_sector(
         read_continuous_sector_spec<Ref>(parse_json_exact(kPaper1ContinuousCertifiedSpec)));
     G_exact_ = (design_.S * design_.spec.A + design_.spec.K * design_.S) / design_.SB;
-    for (int i = 0; i < 2; ++i) {
-      S_[i] = static_cast<double>(design_.S(i));
-      for (int j = 0; j < 2; ++j) D_[i][j] = static_cast<double>(design_.Delta(i, j));
-    }
-    const double alpha = static_cast<double>(design_.spec.alpha);
-    edges_ = sector_edges(S_, D_, 1.0);
-    for (double e : sector_edges(S_, D_, alpha)) edges_.push_back(e);
+    geometry_ = sector_geometry(design_.S, design_.Delta, {1.0, static_cast<double>(design_.spec.alpha)});
   }
   std::string core() const override { return "pr_sector_continuous"; }
   std::string scalar() const override { return std::is_same_v<F, float> ? "float" : "double"; }
@@ -232,7 +235,7 @@ class ContinuousSectorBinding final : public CoreBinding {
     const int sigma_prev = static_cast<int>(rng.below(2));
     // Inside/outside relative to the outer edge or the inner edge, alternately.
     const double edge_scale = (index / 3) % 2 == 0 ? 1.0 : static_cast<double>(design_.spec.alpha);
-    const std::array<F, kN> x = generate_state<F>(rng, index, edges_, S_, D_, edge_scale);
+    const std::array<F, kN> x = generate_state<F>(rng, index, geometry_, edge_scale);
     production::PrSectorContinuous<F, kN> law(gains_);
     law.set_sigma(sigma_prev == 1);
     return judge(x, sigma_prev, law.step(x));
@@ -267,14 +270,10 @@ class ContinuousSectorBinding final : public CoreBinding {
         check_output<F>("s", out.s, ref.s, b.e_s + b.ref, "gamma_3 sum|S_i x_i|"),
         check_output<F>("delta", out.delta, ref.delta, b.e_d + b.ref, "sqrt bound of gamma_4 |x|^T|Delta||x|"),
         check_output<F>("u", out.u, u_branch, u_tol, u_basis)};
-    SampleVerdict v;
-    bool ok = out.status == production::Status::kOk;
-    for (const OutputCheck& c : checks) ok = ok && c.ok;
-    take_worst(v, checks);
     const bool same = prod_sigma == (ref.sigma == 1) &&
                       static_cast<int>(out.region) == static_cast<int>(ref.region);
     const bool near = outer.near_boundary() || inner.near_boundary();
-    v.verdict = classify(ok, near, same);
+    SampleVerdict v = verdict_of(checks, out.status == production::Status::kOk, near, same);
     v.claims = [x, sigma_prev, checks, out, outer = outer.sensitivity, inner = inner.sensitivity] {
       using production::SectorRegion;
       return SampleClaims{kPaper1ContinuousCertifiedSpec, {double(x[0]), double(x[1]), double(sigma_prev)}, checks,
@@ -283,16 +282,10 @@ class ContinuousSectorBinding final : public CoreBinding {
     };
     v.detail = [x, checks, outer, inner, sigma_prev, prod_sigma, ref_sigma = ref.sigma,
                 ref_region = reference::sector_region_name(ref.region), status = out.status] {
-      Json outputs = Json::object();
-      for (const OutputCheck& c : checks) outputs[c.name] = c.to_json();
-      return Json{{"x", hex_state(x)},
-                  {"sigma_prev", sigma_prev},
-                  {"outputs", outputs},
-                  {"decisions", Json::array({outer.to_json(), inner.to_json()})},
-                  {"production_sigma", prod_sigma},
-                  {"reference_sigma", ref_sigma},
-                  {"reference_region", ref_region},
-                  {"status", production::to_string(status)}};
+      Json d = branch_detail(checks, "sigma", prod_sigma, ref_sigma, production::to_string(status));
+      d["x"] = hex_state(x), d["sigma_prev"] = sigma_prev, d["reference_region"] = ref_region;
+      d["decisions"] = Json::array({outer.to_json(), inner.to_json()});
+      return d;
     };
     return v;
   }
@@ -301,8 +294,7 @@ class ContinuousSectorBinding final : public CoreBinding {
   production::PrSectorContinuousGains<F, kN> gains_{};
   reference::ContinuousSectorDesign<Ref> design_;
   reference::RowVec<Ref> G_exact_;
-  double S_[2], D_[2][2];
-  std::vector<double> edges_;
+  SectorGeometry geometry_;
 };
 
 // Closed-loop trajectory comparison (core "closed_loop/<law>"): the design model (6) sampled

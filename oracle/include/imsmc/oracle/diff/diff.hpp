@@ -146,6 +146,41 @@ void take_worst(SampleVerdict& v, const Checks& checks) {
   }
 }
 
+/// The one-step verdict of a sample from its output checks (classify: match, boundary or
+/// mismatch), with its worst errors filled: every binding judges its outputs the same way.
+/// `status_ok`: the production's status is one the sample accepts; `decision_near_boundary`: a
+/// decision margin lies within its sensitivity; `same_branch`: production and reference took the
+/// same discrete decisions.
+template <typename Checks>
+SampleVerdict verdict_of(const Checks& checks, bool status_ok, bool decision_near_boundary, bool same_branch) {
+  SampleVerdict v;
+  bool ok = status_ok;
+  for (const auto& c : checks) ok = ok && c.ok;
+  take_worst(v, checks);
+  v.verdict = classify(ok, decision_near_boundary, same_branch);
+  return v;
+}
+
+/// The output checks as one JSON object keyed by output name (a sample detail's "outputs").
+template <typename Checks>
+Json checks_json(const Checks& checks) {
+  Json outputs = Json::object();
+  for (const auto& c : checks) outputs[c.name] = c.to_json();
+  return outputs;
+}
+
+/// What the detail of every one-step sample with a discrete decision reports: "outputs" (the
+/// checks), "status" (the production's) and the branch each side took, as "production_<branch>"
+/// and "reference_<branch>". The binding adds its inputs and decision margins.
+template <typename Checks, typename Production, typename Reference>
+Json branch_detail(const Checks& checks, const std::string& branch, const Production& production_branch,
+                   const Reference& reference_branch, const std::string& status) {
+  return Json{{"outputs", checks_json(checks)},
+              {"production_" + branch, production_branch},
+              {"reference_" + branch, reference_branch},
+              {"status", status}};
+}
+
 /// The PR-sector bindings (diff_pr_sector.cc). A deliberately wrong production for the tests
 /// (every coefficient moved by some ulps) is made by the overloads in the non-installed header
 /// oracle/src/diff/fault_injection.hpp.
