@@ -12,19 +12,18 @@
 
 namespace {
 
-using imsmc::reference::MotorParams;
 using imsmc::reference::MotorState2;
-using imsmc::reference::parse_scalar;
 using imsmc::reference::Voltage2;
+using imsmc::test::dec;
 
 template <typename R>
 void BM_Paper2ContinuousFlow1ms(benchmark::State& state) {
   const imsmc::reference::ScopedDigits digits(static_cast<unsigned>(state.range(0)));
-  const MotorParams<R> m = imsmc::test::table1_machine<R>();
-  const MotorState2<R> x{parse_scalar<R>("-146.34"), parse_scalar<R>("-0.2879"), parse_scalar<R>("-0.4066"),
-                         parse_scalar<R>("-0.9148"), parse_scalar<R>("1.328"),   parse_scalar<R>("1.598")};
-  const Voltage2<R> u{parse_scalar<R>("119.2"), parse_scalar<R>("5.83")};
-  const R TL = parse_scalar<R>("1.03"), T = parse_scalar<R>("0.001");
+  const imsmc::reference::MotorParams<R> m = imsmc::test::table1_machine<R>();
+  const MotorState2<R> x{dec<R>("-146.34"), dec<R>("-0.2879"), dec<R>("-0.4066"),
+                         dec<R>("-0.9148"), dec<R>("1.328"),   dec<R>("1.598")};
+  const Voltage2<R> u{dec<R>("119.2"), dec<R>("5.83")};
+  const R TL = dec<R>("1.03"), T = dec<R>("0.001");
   imsmc::reference::FlowStats stats;
   for (auto _ : state) {
     auto next = imsmc::reference::paper2_continuous_flow(m, T, x, u, TL, &stats);

@@ -1,7 +1,10 @@
 // Proof obligations of the paper-1 PR-sector designs (continuous: the sector [P1 (30)], the law
 // [P1 (39)] and its gain condition [P1 (40)];
 // discrete: [P1 (47)]); see obligations.hpp. Verdicts come from the kernel (kernel.hpp).
+#include <array>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "imsmc/proofs/kernel.hpp"
 #include "imsmc/proofs/obligations.hpp"
@@ -13,6 +16,34 @@ namespace imsmc::proofs {
 
 using namespace detail;
 
+namespace {
+
+// The parts the continuous and the discrete sector certificates both carry, for an n-state
+// model, checked the same way and in the same order (the first bad field is the one named): the
+// Lyapunov matrix P, the surface S, the cone matrix Delta, the decrease matrix R and the margin eps.
+template <typename CertificateInput>
+void require_sector_certificate_parts(const CertificateInput& in, std::size_t n) {
+  require_shape(in.P, n, n, "P");
+  require_shape(in.S, 1, n, "S");
+  require_shape(in.Delta, n, n, "Delta");
+  require_shape(in.R, n, n, "R");
+  require_margin(in.eps);
+}
+
+// The matrix hypotheses both sector certificates start with, in this order: P > 0, Delta >= 0
+// and nonzero, R >= 0 (obligations `<law>.P_positive_definite`, `<law>.Delta_psd_nonzero`,
+// `<law>.R_psd`); `sub` is the matrices' subscript in the paper ("" or "_d"), `equations` the
+// three citations.
+void prove_sector_matrices(std::vector<ObligationResult>& out, const std::string& law, const std::string& sub,
+                           const Matrix& P, const Matrix& Delta, const Matrix& R,
+                           const std::array<std::string, 3>& equations) {
+  out.push_back(prove_positive_definite(law + ".P_positive_definite", "P" + sub, equations[0], P));
+  out.push_back(prove_sector_matrix(law + ".Delta_psd_nonzero", equations[1], Delta));
+  out.push_back(prove_positive_semidefinite(law + ".R_psd", "R" + sub, equations[2], R));
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // Paper 1, continuous sector
 
@@ -22,11 +53,7 @@ void validate(const ContinuousSectorCertificateInput& in) {
   require_shape(in.A, n, n, "A");
   require_shape(in.B, n, 1, "B");
   require_shape(in.Q, n, n, "Q");
-  require_shape(in.P, n, n, "P");
-  require_shape(in.S, 1, n, "S");
-  require_shape(in.Delta, n, n, "Delta");
-  require_shape(in.R, n, n, "R");
-  require_margin(in.eps);
+  require_sector_certificate_parts(in, n);
   if (!(in.r > 0 && in.r < 1)) throw InputError("out_of_range", "r", "needs 0 < r < 1");
   if (!(in.alpha > 0 && in.alpha < 1))
     throw InputError("out_of_range", "alpha", "needs 0 < alpha < 1");
@@ -181,15 +208,9 @@ ObligationResult prove_active_decrease(const ContinuousSectorCertificateInput& i
 std::vector<ObligationResult> prove_continuous_sector(const ContinuousSectorCertificateInput& in) {
   validate(in);
   std::vector<ObligationResult> out;
-  out.push_back(prove_positive_definite("pr_continuous.P_positive_definite", "P",
-                                        "paper 1 eq. (30) (P > 0 solves the Riccati equation); "
-                                        "[P1 (30)]",
-                                        in.P));
-  out.push_back(prove_sector_matrix("pr_continuous.Delta_psd_nonzero",
-                                    "paper 1 eqs. (35)-(36); [P1 (30)]", in.Delta));
-  out.push_back(prove_positive_semidefinite("pr_continuous.R_psd", "R",
-                                            "paper 1 eq. (36) (R >= 0); [P1 (30)]",
-                                            in.R));
+  prove_sector_matrices(out, "pr_continuous", "", in.P, in.Delta, in.R,
+                        {"paper 1 eq. (30) (P > 0 solves the Riccati equation); [P1 (30)]",
+                         "paper 1 eqs. (35)-(36); [P1 (30)]", "paper 1 eq. (36) (R >= 0); [P1 (30)]"});
   out.push_back(prove_gain_hypothesis(in));
   out.push_back(prove_sector_decrease(
       "pr_continuous.sector_decrease",
@@ -228,11 +249,7 @@ void validate(const DiscreteSectorCertificateInput& in) {
   if (n == 0) throw InputError("dimension_mismatch", "Phi", "empty model matrix");
   require_shape(in.Phi, n, n, "Phi");
   require_shape(in.Gamma, n, 1, "Gamma");
-  require_shape(in.P, n, n, "P");
-  require_shape(in.S, 1, n, "S");
-  require_shape(in.Delta, n, n, "Delta");
-  require_shape(in.R, n, n, "R");
-  require_margin(in.eps);
+  require_sector_certificate_parts(in, n);
   if (in.F) require_shape(*in.F, 1, n, "F");
   if (in.kd_over_abs_sg && *in.kd_over_abs_sg < 0)
     throw InputError("out_of_range", "kd_over_abs_sg", "needs K_d/|S_d Gamma| >= 0");
@@ -245,15 +262,9 @@ std::vector<ObligationResult> prove_discrete_sector(const DiscreteSectorCertific
   const std::size_t n = in.Phi.rows();
 
   std::vector<ObligationResult> out;
-  out.push_back(prove_positive_definite("pr_discrete.P_positive_definite", "P_d",
-                                        "paper 1 eq. (47) (P_d > 0 solves the DARE); "
-                                        "[P1 (47)]",
-                                        in.P));
-  out.push_back(prove_sector_matrix("pr_discrete.Delta_psd_nonzero",
-                                    "paper 1 sec. 5.1 (Delta_d = Q_d - R_d); [P1 (47)]",
-                                    in.Delta));
-  out.push_back(prove_positive_semidefinite("pr_discrete.R_psd", "R_d",
-                                            "paper 1 sec. 5.1; [P1 (47)]", in.R));
+  prove_sector_matrices(out, "pr_discrete", "_d", in.P, in.Delta, in.R,
+                        {"paper 1 eq. (47) (P_d > 0 solves the DARE); [P1 (47)]",
+                         "paper 1 sec. 5.1 (Delta_d = Q_d - R_d); [P1 (47)]", "paper 1 sec. 5.1; [P1 (47)]"});
 
   ObligationResult sg = make("pr_discrete.S_Gamma_nonzero",
                              "S_d Gamma != 0 (the discrete law divides by it)",

@@ -15,7 +15,9 @@
 #include <string_view>
 
 #include "imsmc/oracle/io/contract.hpp"
+#include "imsmc/oracle/io/spec_io.hpp"  // kDefaultDigits
 #include "imsmc/reference/errors.hpp"
+#include "imsmc/reference/scalar.hpp"
 
 namespace imsmc::fuzz {
 
@@ -27,6 +29,15 @@ inline std::string_view& current_input() {
 }
 inline void set_current_input(const std::uint8_t* data, std::size_t size) {
   current_input() = std::string_view(reinterpret_cast<const char*>(data), size);
+}
+
+/// The start of a harness that reads its input as text at the CLI's default precision: records
+/// the input, sets kDefaultDigits once (as the CLI does before reading anything) and returns the
+/// bytes as text.
+inline std::string text_input_at_default_digits(const std::uint8_t* data, std::size_t size) {
+  set_current_input(data, size);
+  static const reference::ScopedDigits digits(oracle::kDefaultDigits);
+  return std::string(reinterpret_cast<const char*>(data), size);
 }
 
 /// Prints the finding and aborts (never returns).

@@ -17,9 +17,7 @@ constexpr const char* kTarget = "eval_line";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  static const imsmc::reference::ScopedDigits digits(imsmc::oracle::kDefaultDigits);
-  const std::string line(reinterpret_cast<const char*>(data), size);
+  const std::string line = imsmc::fuzz::text_input_at_default_digits(data, size);
   imsmc::oracle::Json answer;
   try {
     answer = imsmc::oracle::evaluate_line(line);

@@ -47,9 +47,7 @@ void parse_as(std::string_view text, bool is_literal, const char* scalar) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  static const ref::ScopedDigits digits(imsmc::oracle::kDefaultDigits);
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const std::string text = imsmc::fuzz::text_input_at_default_digits(data, size);
   bool is_literal = false;
   imsmc::fuzz::expect_success_or_input_error(kTarget, [&] { is_literal = ref::parse_exact(text).has_value(); });
   parse_as<float>(text, is_literal, "float");

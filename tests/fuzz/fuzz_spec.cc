@@ -22,10 +22,8 @@ constexpr const char* kTarget = "spec";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  imsmc::fuzz::set_current_input(data, size);
-  // The CLI's default precision; set once, as `imsmc design` does before reading the spec.
-  static const imsmc::reference::ScopedDigits digits(imsmc::oracle::kDefaultDigits);
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  // The CLI's default precision, set as `imsmc design` does before reading the spec.
+  const std::string text = imsmc::fuzz::text_input_at_default_digits(data, size);
   Json spec;
   const bool valid = imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
     spec = imsmc::oracle::parse_json_exact(text);

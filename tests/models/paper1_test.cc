@@ -19,18 +19,13 @@
 namespace {
 
 using imsmc::reference::Mat;
-using imsmc::reference::MotorParams;
 using imsmc::reference::Mp50;
 using imsmc::reference::Vec;
-
-template <typename R>
-R dec(const char* s) {
-  return imsmc::reference::parse_scalar<R>(s);
-}
+using imsmc::test::dec;
 
 /// Paper 2's Table 1 machine with f = 1e-3 N m s/rad ([P1 defaults]).
 template <typename R>
-MotorParams<R> machine(const char* f = "0.001") {
+imsmc::reference::MotorParams<R> machine(const char* f = "0.001") {
   return imsmc::test::table1_machine<R>(f);
 }
 

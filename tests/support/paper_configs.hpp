@@ -10,6 +10,12 @@
 
 namespace imsmc::test {
 
+/// The decimal `s` parsed exactly at R's precision: the papers give their values as decimals.
+template <typename R>
+R dec(const char* s) {
+  return reference::parse_scalar<R>(s);
+}
+
 /// Paper 2, Table 1 machine ([P2 (1)] parameters; [P1 defaults]): Rs = 14 Ohm, Ls = 0.4 H,
 /// M = 0.377 H, Rr = 10.1 Ohm, Lr = 0.4128 H, np = 2, J = 0.01 kg m^2, viscous friction f [N m s/rad]
 /// (paper 2: none; paper 1's defaults: 0.001), each parsed exactly at the scalar's precision.

@@ -13,6 +13,13 @@ namespace {
 
 const char* const kKinds[] = {"line", "branch", "mcdc"};
 
+const char* const kCoverageHeading = "Structural coverage of the production cores";
+const char* const kCoverageNote =
+    "Measured by scripts/coverage on the production unit tests: statements and branches with g++ --coverage "
+    "(gcovr), MC/DC with clang 19 -fcoverage-mcdc (llvm-cov; decisions of two or more conditions). The "
+    "figures, what is measured and the justified deviations: docs/coverage.md; the measured file: "
+    "coverage.json.";
+
 // A percentage as written in the file (JSON number; the exact parser hands floats over as their
 // decimal text), checked to lie in [0, 100]; null only where `nullable` (a file with nothing of
 // that kind, e.g. no decision of two or more conditions).
@@ -54,32 +61,17 @@ evidence::Table coverage_table(const std::vector<std::vector<std::string>>& rows
   return evidence::Table{{"scope", "statements", "branches", "MC/DC"}, rows, "coverage", 1};
 }
 
-const char* const kCoverageNote =
-    "Measured by scripts/coverage on the production unit tests: statements and branches with g++ --coverage "
-    "(gcovr), MC/DC with clang 19 -fcoverage-mcdc (llvm-cov; decisions of two or more conditions). The "
-    "figures, what is measured and the justified deviations: docs/coverage.md; the measured file: "
-    "coverage.json.";
-
 }  // namespace
 
 CoverageSection CoverageSection::load(const std::string& dir) {
   CoverageSection section;
   if (dir.empty()) return section;
+  std::vector<std::vector<std::string>> rows;
   section.text_ = evidence::read_tool_output(dir, "--coverage", "coverage.json", "scripts/coverage",
-                                             [&](const Json& doc) { section.rows_ = validated_rows(doc); });
+                                             [&](const Json& doc) { rows = validated_rows(doc); });
+  evidence::render_tool_section(section.markdown_, section.html_, kCoverageHeading, coverage_table(rows),
+                                kCoverageNote);
   return section;
-}
-
-std::string CoverageSection::markdown() const {
-  if (empty()) return "";
-  return "\n## Structural coverage of the production cores\n\n" + coverage_table(rows_).markdown() + "\n" +
-         kCoverageNote + "\n";
-}
-
-std::string CoverageSection::html() const {
-  if (empty()) return "";
-  return "<h2>Structural coverage of the production cores</h2>\n" + coverage_table(rows_).html() + "<p>" +
-         evidence::html_escape(kCoverageNote) + "</p>\n";
 }
 
 }  // namespace imsmc::oracle

@@ -18,6 +18,14 @@ constexpr std::size_t kMaxRuns = 1000;
 const char* const kCores[] = {"pr_sector_discrete", "pr_sector_continuous", "block_control", "flux_load_observer",
                               "motor_discrete"};
 
+const char* const kPilHeading = "Target-in-the-loop (Cortex-M under QEMU)";
+const char* const kPilNote =
+    "Measured by scripts/pil under qemu-system-arm -icount (docs/target.md): each production core built for the "
+    "Cortex-M4 (float) and Cortex-M7 (double) with -ffp-contract=off and fast, its trace judged by imsmc check "
+    "(the motor model by pil_motor_check). Instruction counts are executed instructions, not cycles; sizes from "
+    "arm-none-eabi-size and -fstack-usage. The verdict is re-derived here from the counts: pass means no "
+    "mismatch and the fault injection's trace mismatched. The measured file: pil-report.json.";
+
 std::uint64_t count(const Json& object, const char* key, const std::string& path) {
   const Json& v = require(object, key, path);
   if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0)) {
@@ -73,18 +81,12 @@ evidence::Table pil_table(const std::vector<std::vector<std::string>>& rows) {
                          rows, "pil", 4};
 }
 
-const char* const kPilNote =
-    "Measured by scripts/pil under qemu-system-arm -icount (docs/target.md): each production core built for the "
-    "Cortex-M4 (float) and Cortex-M7 (double) with -ffp-contract=off and fast, its trace judged by imsmc check "
-    "(the motor model by pil_motor_check). Instruction counts are executed instructions, not cycles; sizes from "
-    "arm-none-eabi-size and -fstack-usage. The verdict is re-derived here from the counts: pass means no "
-    "mismatch and the fault injection's trace mismatched. The measured file: pil-report.json.";
-
 }  // namespace
 
 PilSection PilSection::load(const std::string& dir) {
   PilSection section;
   if (dir.empty()) return section;
+  std::vector<std::vector<std::string>> rows;
   section.text_ = evidence::read_tool_output(dir, "--pil", "pil-report.json", "scripts/pil", [&](const Json& doc) {
     require_object(doc, "");
     const Json& runs = require(doc, "runs");
@@ -93,22 +95,12 @@ PilSection PilSection::load(const std::string& dir) {
     }
     for (std::size_t i = 0; i < runs.size(); ++i) {
       bool pass = false;
-      section.rows_.push_back(run_row(runs[i], "runs[" + std::to_string(i) + "]", pass));
+      rows.push_back(run_row(runs[i], "runs[" + std::to_string(i) + "]", pass));
       if (!pass) ++section.failed_;
     }
   });
+  evidence::render_tool_section(section.markdown_, section.html_, kPilHeading, pil_table(rows), kPilNote);
   return section;
-}
-
-std::string PilSection::markdown() const {
-  if (empty()) return "";
-  return "\n## Target-in-the-loop (Cortex-M under QEMU)\n\n" + pil_table(rows_).markdown() + "\n" + kPilNote + "\n";
-}
-
-std::string PilSection::html() const {
-  if (empty()) return "";
-  return "<h2>Target-in-the-loop (Cortex-M under QEMU)</h2>\n" + pil_table(rows_).html() + "<p>" +
-         evidence::html_escape(kPilNote) + "</p>\n";
 }
 
 }  // namespace imsmc::oracle

@@ -7,6 +7,7 @@
 #include <string>
 #include <system_error>
 
+#include "evidence_report.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -35,6 +36,14 @@ std::string read_tool_output(const std::string& dir, const char* option, const c
     throw InputError(e.code(), e.field(), sanitize_text(path, 300) + ": " + e.message());
   }
   return text;
+}
+
+/// Renders a tool's section of report.md and of report.html: its heading, its table and the note
+/// saying what was measured.
+inline void render_tool_section(std::string& markdown, std::string& html, const std::string& heading,
+                                const Table& table, const char* note) {
+  markdown = "\n## " + heading + "\n\n" + table.markdown() + "\n" + note + "\n";
+  html = "<h2>" + heading + "</h2>\n" + table.html() + "<p>" + html_escape(note) + "</p>\n";
 }
 
 }  // namespace imsmc::oracle::evidence

@@ -4,14 +4,15 @@
 #define IMSMC_ORACLE_EVIDENCE_COVERAGE_SECTION_HPP
 
 #include <string>
-#include <vector>
+
+#include "imsmc/oracle/evidence/tool_output_section.hpp"
 
 namespace imsmc::oracle {
 
 /// The coverage table of the report: one row for the production total, one per file, each with
 /// the statement (line), branch and MC/DC percentages as written in coverage.json ("n/a" where a
-/// file has nothing of that kind). Empty without --coverage: then it adds no text.
-class CoverageSection {
+/// file has nothing of that kind; rows: scope, line, branch, mcdc). Empty without --coverage.
+class CoverageSection : public ToolOutputSection {
  public:
   /// Reads and validates DIR/coverage.json ("" gives the empty section).
   /// @throws InputError naming DIR or the file and the JSON field: ("io_error", ...) for a
@@ -19,18 +20,6 @@ class CoverageSection {
   ///         ...), ("wrong_type", ...) or ("out_of_range", ...) for a member that is absent, not
   ///         an object / number, or a percentage outside [0, 100].
   static CoverageSection load(const std::string& dir);
-
-  bool empty() const noexcept { return text_.empty(); }
-  /// The bytes of coverage.json, unchanged (the bundle's copy).
-  const std::string& text() const noexcept { return text_; }
-  /// "## Structural coverage ..." with the table, or "" when empty.
-  std::string markdown() const;
-  /// The same section as HTML, or "" when empty.
-  std::string html() const;
-
- private:
-  std::string text_;
-  std::vector<std::vector<std::string>> rows_;  // scope, line, branch, mcdc
 };
 
 }  // namespace imsmc::oracle
