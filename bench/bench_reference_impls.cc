@@ -68,6 +68,14 @@ ref::BlockControlSpec<T> paper2_spec(ref::BlockControlMode mode) {
   return spec;
 }
 
+/// The paper-2 reference design in `kMode` and its constants of [P2 (4)]: what the block control
+/// and observer adapters step with, formed once per adapter outside the timed loop.
+template <typename T, ref::BlockControlMode kMode>
+struct Paper2Reference {
+  ref::BlockControlSpec<T> spec = paper2_spec<T>(kMode);
+  ref::Paper2Constants<T> constants = ref::paper2_constants(spec.motor, spec.T_s);
+};
+
 // ---- adapters: one per (core, scalar); each has Input, inputs(), step(const Input&) ---------
 /// Printed discrete law (no hysteresis; DiscreteProd uses hysteresis = false), paper 1 sec. 5.
 template <typename T>
@@ -98,13 +106,11 @@ struct ContinuousRef {
 /// Full-state block control (BlockProd: kFullState, k1 = k2 = 0.9, u0 = 330, g = 1.9), with
 /// the current-magnitude observer state Im_hat carried from step to step as the core does.
 template <typename T>
-struct BlockRef {
+struct BlockRef : Paper2Reference<T, ref::BlockControlMode::kFullState> {
   struct Input {
     ref::BlockControlInput<T> in;
     ref::BlockControlRefs<T> refs;
   };
-  ref::BlockControlSpec<T> spec = paper2_spec<T>(ref::BlockControlMode::kFullState);
-  ref::Paper2Constants<T> constants = ref::paper2_constants(spec.motor, spec.T_s);
   T Im_hat = T(0);
   static std::vector<Input> inputs() {
     std::vector<Input> v;
@@ -134,7 +140,7 @@ struct BlockRef {
   auto step(const Input& in) {
     work = in.in;
     work.Im_hat = Im_hat;
-    auto out = ref::block_control_step(spec, constants, work, in.refs);
+    auto out = ref::block_control_step(this->spec, this->constants, work, in.refs);
     Im_hat = out.Im_hat_next;
     return out;
   }
@@ -142,14 +148,12 @@ struct BlockRef {
 
 /// Flux/load observer (15), l1 = 0.5, l2 = -0.5 (ObserverProd).
 template <typename T>
-struct ObserverRef {
+struct ObserverRef : Paper2Reference<T, ref::BlockControlMode::kObserver> {
   struct Input {
     ref::FluxLoadEstimate<T> e;
     T omega;
     ref::AlphaBetaVec<T> i;
   };
-  ref::BlockControlSpec<T> spec = paper2_spec<T>(ref::BlockControlMode::kObserver);
-  ref::Paper2Constants<T> constants = ref::paper2_constants(spec.motor, spec.T_s);
   static std::vector<Input> inputs() {
     std::vector<Input> v;
     for (const auto& s : motor_samples()) {
@@ -163,7 +167,9 @@ struct ObserverRef {
     }
     return v;
   }
-  auto step(const Input& in) { return ref::flux_load_observer_step(spec, constants, in.omega, in.i, in.e); }
+  auto step(const Input& in) {
+    return ref::flux_load_observer_step(this->spec, this->constants, in.omega, in.i, in.e);
+  }
 };
 
 /// Discrete motor model, paper 2 eq. (4) corrected (MotorProd), Ts = 0.001 s.

@@ -24,7 +24,6 @@ namespace {
 
 using reference::Mat;
 using reference::Mp50;
-using reference::SectorRegion;
 using reference::Vec;
 
 const Mp50 kRound("1e-44");
@@ -52,7 +51,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ContinuousLyapunovDecreasesInsideSector,
   const auto d = gen_continuous_design();
   const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 0);
-  RC_PRE(step.region != SectorRegion::kOutside);
+  RC_PRE(step.region != reference::SectorRegion::kOutside);
   RC_TAG(d.spec.A.rows());
   RC_ASSERT(step.u == Mp50(0));
   const Mat<Mp50> lyap = d.spec.A.transpose() * d.P + d.P * d.spec.A;
@@ -70,7 +69,7 @@ RC_GTEST_PROP(PrSectorGeneratedDesigns, ActiveControlDecreasesLyapunovAboveKmin,
   d.K_ok = true;
   const Vec<Mp50> x = gen_state(d);
   const auto step = reference::pr_sector_continuous_step(d, x, 1);
-  RC_PRE(step.region != SectorRegion::kInner);
+  RC_PRE(step.region != reference::SectorRegion::kInner);
   RC_ASSERT(step.sigma == 1);
   const Mat<Mp50> lyap = d.spec.A.transpose() * d.P + d.P * d.spec.A;
   const Mp50 Ldot = quad(lyap, x) + Mp50(2) * (x.transpose() * d.P * d.spec.B).value() * step.u;

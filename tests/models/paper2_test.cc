@@ -62,6 +62,13 @@ MotorState2<R> sample_state() {
   return {dec("-68.966"), dec("-0.235"), dec("-0.4808"), dec("4.634"), dec("2.264"), dec("2.675")};
 }
 
+/// The one sample the flow tests integrate: the Table 1 machine over T = 1 ms from sample_state().
+struct FlowSample {
+  MotorParams<R> m = table1();
+  R T = dec("0.001");
+  MotorState2<R> x = sample_state();
+};
+
 imsmc::reference::HeldInputRhs<R> voltage_fed_rhs(const MotorParams<R>& m) {
   return [m](const Vec<R>& x, const Vec<R>& u, Vec<R>& dx, const R&) {
     dx = as_vec(imsmc::reference::paper2_continuous_rhs(m, from_vec(x), Voltage2<R>{u(0), u(1)}, u(2)));
@@ -74,9 +81,7 @@ TEST(Paper2Flow, TaylorFlowAgreesWithIndependentRkf78) {
   // solution while controlling the 7(8) difference, so its actual error is below the tolerance;
   // over the O(10^3) steps of one 1 ms sample the bound is 1e-33 * steps * (1 + |x|) relative
   // to the max-norm floor 1, i.e. 1e-33 * 3e3 * 171 / 171 ~ 3e-30: tolerance 1e-29 per sample.
-  const MotorParams<R> m = table1();
-  const R T = dec("0.001");
-  const MotorState2<R> x = sample_state();
+  const auto [m, T, x] = FlowSample{};
   const Voltage2<R> u{dec("83.19"), dec("70.13")};
   const R TL = dec("0.631");
   imsmc::reference::FlowStats taylor;
@@ -98,9 +103,7 @@ TEST(Paper2Flow, SplittingTheSampleGivesTheSameFlow) {
   // The flow is a semigroup: phi_T = phi_{T/2} o phi_{T/2}. Both sides are Taylor flows at
   // truncation < u per step and ~N^2 roundings per step of relative size u; with <= 20 steps and
   // state scale <= 171 the difference is far below 1e-45 relative.
-  const MotorParams<R> m = table1();
-  const R T = dec("0.001");
-  const MotorState2<R> x = sample_state();
+  const auto [m, T, x] = FlowSample{};
   const Voltage2<R> u{dec("-123.1"), dec("-241.1")};
   const R TL = dec("-0.146");
   const auto whole = imsmc::reference::paper2_continuous_flow(m, T, x, u, TL);

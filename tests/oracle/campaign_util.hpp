@@ -6,6 +6,8 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "imsmc/oracle/diff/diff.hpp"
@@ -36,6 +38,23 @@ inline void expect_shards_merge_to_the_whole(const std::function<std::unique_ptr
   expected.erase("shards");
   EXPECT_EQ(merged.dump(), expected.dump());
 }
+
+/// The tests run once per PR-sector law and scalar: GetParam() is (discrete, single precision),
+/// read through discrete() and single(); instances are named "discrete_float", "continuous_double", ...
+class SectorLawAndScalar : public ::testing::TestWithParam<std::tuple<bool, bool>> {
+ protected:
+  bool discrete() const { return std::get<0>(GetParam()); }
+  bool single() const { return std::get<1>(GetParam()); }
+
+ public:
+  /// The four parameters, for INSTANTIATE_TEST_SUITE_P.
+  static auto all() { return ::testing::Combine(::testing::Bool(), ::testing::Bool()); }
+  /// The instance name of a parameter.
+  static std::string name(const ::testing::TestParamInfo<std::tuple<bool, bool>>& info) {
+    return std::string(std::get<0>(info.param) ? "discrete" : "continuous") +
+           (std::get<1>(info.param) ? "_float" : "_double");
+  }
+};
 
 }  // namespace imsmc::oracle::test
 

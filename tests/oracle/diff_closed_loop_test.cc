@@ -16,11 +16,10 @@ namespace {
 
 using test::campaign;
 
-class ClosedLoop : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
+class ClosedLoop : public test::SectorLawAndScalar {};
 
 TEST_P(ClosedLoop, ProductionInTheLoopMatchesTheReferenceAtEveryStep) {
-  const auto [discrete, single] = GetParam();
-  const CampaignSummary s = campaign(make_closed_loop_sector_binding(discrete, single), 9000, 21);
+  const CampaignSummary s = campaign(make_closed_loop_sector_binding(discrete(), single()), 9000, 21);
   const CoreSummary& r = s.results.at(0);
   EXPECT_EQ(r.samples_per_case, 300u);
   EXPECT_EQ(r.cases_run, 30u) << "9000 one-step comparisons = 30 trajectories of 300 steps";
@@ -34,7 +33,7 @@ TEST_P(ClosedLoop, ProductionInTheLoopMatchesTheReferenceAtEveryStep) {
   // zero (the production does round: a zero would mean the loops were not independent).
   const double sep = r.maxima.at("free_run_max_separation_same_decisions");
   EXPECT_GT(sep, 0.0);
-  EXPECT_LT(sep, std::sqrt(single ? std::numeric_limits<float>::epsilon() : std::numeric_limits<double>::epsilon()));
+  EXPECT_LT(sep, std::sqrt(single() ? std::numeric_limits<float>::epsilon() : std::numeric_limits<double>::epsilon()));
   EXPECT_LE(sep, r.maxima.at("free_run_max_separation"));
   ASSERT_TRUE(r.worst_input.is_object());
   EXPECT_TRUE(r.worst_input.contains("free_run_separation"));
@@ -42,19 +41,16 @@ TEST_P(ClosedLoop, ProductionInTheLoopMatchesTheReferenceAtEveryStep) {
 }
 
 TEST_P(ClosedLoop, DoubleSeparatesLessThanFloat) {
-  const auto [discrete, unused] = GetParam();
-  (void)unused;
-  const double f = campaign(make_closed_loop_sector_binding(discrete, true), 3000, 4).results[0].maxima.at(
+  const double f = campaign(make_closed_loop_sector_binding(discrete(), true), 3000, 4).results[0].maxima.at(
       "free_run_max_separation_same_decisions");
-  const double d = campaign(make_closed_loop_sector_binding(discrete, false), 3000, 4).results[0].maxima.at(
+  const double d = campaign(make_closed_loop_sector_binding(discrete(), false), 3000, 4).results[0].maxima.at(
       "free_run_max_separation_same_decisions");
   // Rounding carried by the same loop scales with the unit roundoff (2^-24 against 2^-53).
   EXPECT_LT(d, f * 1e-6);
 }
 
 TEST_P(ClosedLoop, AWrongProductionIsCaughtInTheLoop) {
-  const auto [discrete, single] = GetParam();
-  const CampaignSummary s = campaign(make_closed_loop_sector_binding(discrete, single, 4096), 3000, 5);
+  const CampaignSummary s = campaign(make_closed_loop_sector_binding(discrete(), single(), 4096), 3000, 5);
   const CoreSummary& r = s.results.at(0);
   EXPECT_GT(r.counts.at("samples_mismatch"), 0u);
   EXPECT_GT(r.mismatch, 0u);
@@ -64,15 +60,10 @@ TEST_P(ClosedLoop, AWrongProductionIsCaughtInTheLoop) {
 }
 
 TEST_P(ClosedLoop, ShardsMergeToTheUnshardedRun) {
-  const auto [discrete, single] = GetParam();
-  test::expect_shards_merge_to_the_whole([&] { return make_closed_loop_sector_binding(discrete, single); }, 3000, 8);
+  test::expect_shards_merge_to_the_whole([&] { return make_closed_loop_sector_binding(discrete(), single()); }, 3000, 8);
 }
 
-INSTANTIATE_TEST_SUITE_P(Laws, ClosedLoop, ::testing::Combine(::testing::Bool(), ::testing::Bool()),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param) ? "discrete" : "continuous") +
-                                  (std::get<1>(info.param) ? "_float" : "_double");
-                         });
+INSTANTIATE_TEST_SUITE_P(Laws, ClosedLoop, ClosedLoop::all(), ClosedLoop::name);
 
 TEST(DiffEngine, CasesForRoundsUp) {
   EXPECT_EQ(cases_for(9000, 300), 30u);

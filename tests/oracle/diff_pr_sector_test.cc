@@ -13,11 +13,10 @@ namespace {
 
 using test::campaign;
 
-class SectorCampaign : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
+class SectorCampaign : public test::SectorLawAndScalar {};
 
 TEST_P(SectorCampaign, ProductionMatchesTheReference) {
-  const auto [discrete, single] = GetParam();
-  auto b = discrete ? make_pr_sector_discrete_binding(single) : make_pr_sector_continuous_binding(single);
+  auto b = discrete() ? make_pr_sector_discrete_binding(single()) : make_pr_sector_continuous_binding(single());
   const CampaignSummary s = campaign(std::move(b), 6000, 11);
   const CoreSummary& r = s.results.at(0);
   EXPECT_EQ(r.mismatch, 0u) << r.first_mismatch.dump(1);
@@ -28,8 +27,7 @@ TEST_P(SectorCampaign, ProductionMatchesTheReference) {
 }
 
 TEST_P(SectorCampaign, AWrongProductionIsCaught) {
-  const auto [discrete, single] = GetParam();
-  auto b = discrete ? make_pr_sector_discrete_binding(single, 4096) : make_pr_sector_continuous_binding(single, 4096);
+  auto b = discrete() ? make_pr_sector_discrete_binding(single(), 4096) : make_pr_sector_continuous_binding(single(), 4096);
   const CampaignSummary s = campaign(std::move(b), 600, 12);
   const CoreSummary& r = s.results.at(0);
   EXPECT_GT(r.mismatch, 0u);
@@ -39,12 +37,7 @@ TEST_P(SectorCampaign, AWrongProductionIsCaught) {
   EXPECT_GT(r.max_error_ratio, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Cores, SectorCampaign,
-                         ::testing::Combine(::testing::Bool(), ::testing::Bool()),
-                         [](const auto& info) {
-                           return std::string(std::get<0>(info.param) ? "discrete" : "continuous") +
-                                  (std::get<1>(info.param) ? "_float" : "_double");
-                         });
+INSTANTIATE_TEST_SUITE_P(Cores, SectorCampaign, SectorCampaign::all(), SectorCampaign::name);
 
 }  // namespace
 }  // namespace imsmc::oracle

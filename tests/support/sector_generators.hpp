@@ -89,24 +89,25 @@ Spec gen_sector_plant() {
   return spec;
 }
 
+/// A law parameter drawn from [lo, hi] over the whole range (full_range), as a Mp50.
+inline reference::Mp50 gen_mp50(double lo, double hi) { return reference::Mp50(*full_range(gen_real(lo, hi))); }
+
 /// A continuous spec: A, B, Q of gen_sector_plant, r in [0.1, 0.95], alpha in [0.1, 0.9],
 /// K = 1 (callers set the K they study).
 inline reference::ContinuousSectorSpec<reference::Mp50> gen_continuous_sector_spec() {
-  using reference::Mp50;
-  auto spec = gen_sector_plant<reference::ContinuousSectorSpec<Mp50>>();
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.alpha = Mp50(*full_range(gen_real(0.1, 0.9)));
-  spec.K = Mp50(1);
+  auto spec = gen_sector_plant<reference::ContinuousSectorSpec<reference::Mp50>>();
+  spec.r = gen_mp50(0.1, 0.95);
+  spec.alpha = gen_mp50(0.1, 0.9);
+  spec.K = reference::Mp50(1);
   return spec;
 }
 
 /// A discrete spec: A, B, Q as above, Ts in [0.005, 0.3] s, r in [0.1, 0.95], Kd in [0, 1].
 inline reference::DiscreteSectorSpec<reference::Mp50> gen_discrete_sector_spec() {
-  using reference::Mp50;
-  auto spec = gen_sector_plant<reference::DiscreteSectorSpec<Mp50>>();
-  spec.Ts = Mp50(*full_range(gen_real(0.005, 0.3)));
-  spec.r = Mp50(*full_range(gen_real(0.1, 0.95)));
-  spec.Kd = Mp50(*full_range(gen_real(0.0, 1.0)));
+  auto spec = gen_sector_plant<reference::DiscreteSectorSpec<reference::Mp50>>();
+  spec.Ts = gen_mp50(0.005, 0.3);
+  spec.r = gen_mp50(0.1, 0.95);
+  spec.Kd = gen_mp50(0.0, 1.0);
   return spec;
 }
 
