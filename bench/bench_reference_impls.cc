@@ -68,8 +68,8 @@ ref::BlockControlSpec<T> paper2_spec(ref::BlockControlMode mode) {
   return spec;
 }
 
-/// The paper-2 reference design in `kMode` and its constants of [P2 (4)]: what the block control
-/// and observer adapters step with, formed once per adapter outside the timed loop.
+/// The paper-2 reference design in `kMode` and its constants (ref::paper2_constants): what the
+/// block control and observer adapters step with, formed once per adapter outside the timed loop.
 template <typename T, ref::BlockControlMode kMode>
 struct Paper2Reference {
   ref::BlockControlSpec<T> spec = paper2_spec<T>(kMode);

@@ -105,8 +105,9 @@ struct GainsOfMember<std::optional<G> D::*> {
 // What the three one-step paper-2 bindings do alike, in one place: built from the built-in
 // design, they hold the exact coefficients (for the running-error budgets), the production's
 // rounded Gains of their core `kCoreGains` (with the tests' perturbation of one coefficient), the
-// reference spec and the constants of [P2 (4)]; every case starts from its own stream and a flux
-// and current drawn from it (generate_flux_and_current), and `sample` draws the rest and judges.
+// reference spec and its constants (reference::paper2_constants); every case starts from its own
+// stream and a flux and current drawn from it (generate_flux_and_current), and `sample` draws
+// the rest and judges.
 template <typename F, auto kCoreGains, Core kCore>
 class Paper2OneStepBinding : public CoreBinding {
  public:
