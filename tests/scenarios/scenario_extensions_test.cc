@@ -20,12 +20,7 @@ namespace {
 
 // Paper 1's step and period, and the Table 1 machine: the independent source of the constants
 // the bounds below need.
-using test::scenario_constants::kLm;
-using test::scenario_constants::kLr;
-using test::scenario_constants::kOmegaC;
-using test::scenario_constants::kStep;
-using test::scenario_constants::kTr;
-using test::scenario_constants::kTs;
+using namespace test::scenario_constants;  // kStep, kTs, kLm, kLr, kTr, kOmegaC
 
 class DqScenario : public ::testing::TestWithParam<const char*> {};
 
