@@ -50,8 +50,9 @@ function(imsmc_add_test)
     set(target ${T_GROUP})
     if(NOT TARGET ${target})
       _imsmc_test_executable(${target} ${production_only})
-      # After the folder's last call has added its sources.
+      # After the folder's last call has added its sources and its tests' patterns.
       cmake_language(EVAL CODE "cmake_language(DEFER CALL imsmc_unity_by_folder [[${target}]])")
+      cmake_language(EVAL CODE "cmake_language(DEFER CALL _imsmc_group_all_registered [[${target}]])")
     endif()
     get_target_property(group_production_only ${target} IMSMC_PRODUCTION_ONLY)
     if(NOT group_production_only STREQUAL production_only)
@@ -59,6 +60,7 @@ function(imsmc_add_test)
     endif()
     target_sources(${target} PRIVATE ${T_SOURCES})
     _imsmc_suite_filters(${T_SOURCES})  # sets plain_filter and prop_filter
+    set_property(TARGET ${target} APPEND PROPERTY IMSMC_GROUP_PATTERNS ${plain_filter} ${prop_filter})
   else()
     set(target ${T_NAME})
     _imsmc_test_executable(${target} ${production_only})
@@ -143,6 +145,19 @@ function(_imsmc_suite_filters)
   set(plain_filter "${joined}" PARENT_SCOPE)
   string(JOIN ":" joined ${prop})
   set(prop_filter "${joined}" PARENT_SCOPE)
+endfunction()
+
+# The test `<group>.every_test_registered`: the group's executable lists no test that no call's
+# patterns match (a test the scan of _imsmc_suite_filters could not read would otherwise be
+# silently left out of CTest).
+function(_imsmc_group_all_registered target)
+  get_target_property(patterns ${target} IMSMC_GROUP_PATTERNS)
+  string(JOIN ":" registered ${patterns})
+  add_test(NAME ${target}.every_test_registered
+           COMMAND ${target} --gtest_list_tests "--gtest_filter=*-${registered}")
+  # --gtest_list_tests prints each suite left (`Suite.`) and its tests indented under it.
+  set_tests_properties(${target}.every_test_registered PROPERTIES LABELS unit TIMEOUT 60
+                       FAIL_REGULAR_EXPRESSION "\n  [A-Za-z_]")
 endfunction()
 
 # gtest_discover_tests writes PROPERTIES unquoted into its generated script, so a list of
