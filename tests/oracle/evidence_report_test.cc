@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -48,16 +49,26 @@ std::vector<std::string> csv_column(const std::string& path, const std::string& 
 
 class EvidenceReport : public ::testing::Test {
  protected:
+  // The bundle of `imsmc evidence --cases 300 --seed 5`: under CTest, the one the fixture test
+  // evidence_report.bundle made for every test of this suite (IMSMC_EVIDENCE_REPORT_BUNDLE, read
+  // only); run alone, this process's own.
   static void SetUpTestSuite() {
-    dir_ = test::make_temp_dir("evidence-report");
-    const auto r = test::run_imsmc({"evidence", "--out", dir_ + "/b", "--cases", "300", "--seed", "5"});
-    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-    md_ = test::read_text(dir_ + "/b/report.md");
-    html_ = test::read_text(dir_ + "/b/report.html");
+    if (const char* shared = std::getenv("IMSMC_EVIDENCE_REPORT_BUNDLE"); shared && *shared) {
+      bundle_ = shared;
+    } else {
+      dir_ = test::make_temp_dir("evidence-report");
+      bundle_ = dir_ + "/b";
+      const auto r = test::run_imsmc({"evidence", "--out", bundle_, "--cases", "300", "--seed", "5"});
+      ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    }
+    md_ = test::read_text(bundle_ + "/report.md");
+    html_ = test::read_text(bundle_ + "/report.html");
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static Json bundle_json(const std::string& rel) { return read_json_file(dir_ + "/b/" + rel); }
-  static inline std::string dir_, md_, html_;
+  static void TearDownTestSuite() {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  static Json bundle_json(const std::string& rel) { return read_json_file(bundle_ + "/" + rel); }
+  static inline std::string dir_, bundle_, md_, html_;
 };
 
 TEST_F(EvidenceReport, VerdictComesFirstThenContentsAndNothingIsLeftUnfilled) {
@@ -80,15 +91,15 @@ TEST_F(EvidenceReport, VerdictComesFirstThenContentsAndNothingIsLeftUnfilled) {
   // Every figure links to itself at full size.
   for (auto at = html_.find("<img src=\""); at != std::string::npos; at = html_.find("<img src=\"", at + 1)) {
     const std::string src = html_.substr(at + 10, html_.find('"', at + 10) - at - 10);
-    EXPECT_TRUE(fs::exists(dir_ + "/b/" + src)) << src;
+    EXPECT_TRUE(fs::exists(bundle_ + "/" + src)) << src;
     EXPECT_TRUE(contains(html_, "<a href=\"" + src + "\"><img src=\"" + src + "\"")) << src;
   }
 }
 
 TEST_F(EvidenceReport, FindingsAreTheScenariosNumbers) {
   // Paper 1 discrete: the samples with sigma = 1, from the trace.
-  const auto k = csv_column(dir_ + "/b/scenarios/paper1-discrete/trace.csv", "k");
-  const auto sigma = csv_column(dir_ + "/b/scenarios/paper1-discrete/trace.csv", "sigma");
+  const auto k = csv_column(bundle_ + "/scenarios/paper1-discrete/trace.csv", "k");
+  const auto sigma = csv_column(bundle_ + "/scenarios/paper1-discrete/trace.csv", "sigma");
   ASSERT_EQ(k.size(), sigma.size());
   std::string ks;
   std::size_t active = 0;
