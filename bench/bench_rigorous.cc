@@ -25,7 +25,7 @@ imsmc::oracle::Json spec_of(const char* text) { return imsmc::oracle::parse_json
 void bm_enclose_discrete(benchmark::State& state) {
   const imsmc::reference::ScopedDigits digits(50);
   const auto g = rig::deployed_coefficients(spec_of(imsmc::oracle::kPaper1DiscreteSpec), "spec",
-                                            rig::GainsScalar::kDouble, "pr_sector_discrete");
+                                            rig::GainsScalar::kDouble, imsmc::oracle::Core::kPrSectorDiscrete);
   const auto states = imsmc::bench::sector_states(40);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -70,7 +70,7 @@ std::vector<rig::BlockInput> block_inputs() {
 void bm_enclose_block(benchmark::State& state) {
   const imsmc::reference::ScopedDigits digits(50);
   const auto g = rig::deployed_coefficients(spec_of(imsmc::oracle::kPaper2BlockControlSpec), "spec",
-                                            rig::GainsScalar::kDouble, "block_control");
+                                            rig::GainsScalar::kDouble, imsmc::oracle::Core::kBlockControl);
   const auto inputs = block_inputs();
   std::size_t k = 0;
   for (auto _ : state) {

@@ -12,6 +12,7 @@
 
 #include "imsmc/oracle/check/trace_check.hpp"
 #include "imsmc/oracle/compare/compare.hpp"
+#include "imsmc/oracle/deploy/core.hpp"
 #include "imsmc/oracle/diff/diff_paper2.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
@@ -96,7 +97,9 @@ int run(const Json& spec_json, const std::string& trace, const std::string& scal
     prev = cur;
     have_previous = true;
   }
-  const Json report{{"trace", reader.name()},  {"scalar", scalar},     {"core", "motor_discrete"},
+  const Json report{{"trace", reader.name()},
+                    {"scalar", scalar},
+                    {"core", imsmc::oracle::core_name(imsmc::oracle::Core::kMotorDiscrete)},
                     {"rows", transitions},     {"match", match},       {"boundary", 0},
                     {"mismatch", mismatch},    {"max_error_ulps", worst}, {"mismatches", listed}};
   std::cout << report.dump(2) << "\n";

@@ -58,7 +58,8 @@ TEST(Deploy, RecordsByCoreAndTypedGainsOfEveryCore) {
   const Deployment d = deploy(parse_json_exact(kPaper2BlockControlSpec), "abc");
   EXPECT_EQ(d.spec_sha256, "abc");
   EXPECT_EQ(d.law, Law::kBlockControl);
-  EXPECT_EQ(d.record(Core::kFluxLoadObserver).core, "flux_load_observer");
+  EXPECT_EQ(d.record(Core::kFluxLoadObserver).core, Core::kFluxLoadObserver);
+  EXPECT_STREQ(core_name(d.record(Core::kFluxLoadObserver).core), "flux_load_observer");
   EXPECT_THROW(d.record(Core::kPrSectorDiscrete), NumericalError);
   EXPECT_TRUE(d.gains<float>().block_control && d.gains<double>().motor_discrete);
   EXPECT_FALSE(d.gains<double>().pr_sector_continuous);

@@ -46,7 +46,7 @@ RC_GTEST_PROP(ProveGainsProperty, OneMovedEntryIsTheOnlyOneNotProved, ()) {
   record.erase("decimal");
 
   const Json cert = prove_gains_certificate(spec, "", gains, "", scalar);
-  const std::string moved_id = "deployed." + records[r].core + "." + f.name;
+  const std::string moved_id = "deployed." + std::string(core_name(records[r].core)) + "." + f.name;
   for (const Json& o : cert["obligations"]) {
     const std::string id = o["id"];
     if (id.rfind("deployed.", 0) != 0) continue;

@@ -132,7 +132,7 @@ TEST_F(ProveGains, EveryCoefficientOfTheDeploymentHasItsObligation) {
     const Json j = parse_json_exact(spec);
     std::vector<std::string> names;
     for (const GainsRecord& r : deploy(j, "").records)
-      for (const GainField& f : r.fields) names.push_back(r.core + "." + f.name);
+      for (const GainField& f : r.fields) names.push_back(std::string(core_name(r.core)) + "." + f.name);
     EXPECT_EQ(names, proofs::deployed_coefficient_names(j["law"])) << j["law"];
   }
 }
@@ -151,7 +151,7 @@ TEST(ProveGainsExact, BlockControlEnclosuresContainTheReferenceValues) {
   for (const proofs::DeployedCoefficient& c : proofs::block_control_exact_coefficients(s)) {
     Rational reference_value = 0;
     for (const GainsRecord& r : records)
-      if (r.core == c.core) reference_value = r.field(c.field).exact.at(0);
+      if (core_name(r.core) == c.core) reference_value = r.field(c.field).exact.at(0);
     const Rational slack = abs(reference_value) / Rational(boost::multiprecision::pow(proofs::BigInt(10), 45));
     EXPECT_LE(c.exact[0].lower - slack, reference_value) << c.core << "." << c.field;
     EXPECT_GE(c.exact[0].upper + slack, reference_value) << c.core << "." << c.field;

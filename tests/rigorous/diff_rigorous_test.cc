@@ -43,9 +43,9 @@ void expect_same_gains(GainsScalar scalar) {
   std::map<std::string, rigorous::DeployedCoefficients> record;
   for (const char* spec : {kPaper1DiscreteSpec, kPaper1ContinuousCertifiedSpec, kPaper2BlockControlSpec}) {
     for (const GainsRecord& r : paper_deployment(spec).records) {
-      record[r.core] = rigorous::deployed_coefficients(r, scalar);
+      record[core_name(r.core)] = rigorous::deployed_coefficients(r, scalar);
       const rigorous::DeployedCoefficients fresh = rigorous::deployed_coefficients(parse_json_exact(spec), "", scalar, r.core);
-      EXPECT_EQ(fresh.values, record[r.core].values) << r.core << ": the eval path's coefficients differ";
+      EXPECT_EQ(fresh.values, record[core_name(r.core)].values) << core_name(r.core) << ": the eval path's coefficients differ";
     }
   }
   const auto& d = *paper_deployment(kPaper1DiscreteSpec).gains<F>().pr_sector_discrete;

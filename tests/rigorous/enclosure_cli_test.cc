@@ -53,7 +53,7 @@ TEST(RigorousEvalCli, DiscreteStepIntervalsContainTheDeployedLaw) {
     const reference::ScopedDigits digits(50);  // the design precision of `imsmc eval`
     const auto g = rig::deployed_coefficients(request.at("spec"), "spec",
                                               std::string(gains) == "float" ? rig::GainsScalar::kFloat : rig::GainsScalar::kDouble,
-                                              "pr_sector_discrete");
+                                              oracle::Core::kPrSectorDiscrete);
     const MpStep ref = mp_sector(MpCoefficients(g), {0.5, -0.1875}, true, 0);
     for (const char* k : {"u", "s", "delta"}) expect_contains(out.at(k), ref.values.at(k), std::string(gains) + " " + k);
     EXPECT_EQ(out.at("in_sector"), ref.decisions.at("in_sector")) << out.dump();
@@ -87,7 +87,7 @@ TEST(RigorousEvalCli, Paper2StepsContainTheDeployedLaw) {
   ASSERT_EQ(out[0].at("ok"), true) << out[0].dump();
   ASSERT_EQ(out[1].at("ok"), true) << out[1].dump();
   const reference::ScopedDigits digits(50);
-  const auto gb = rig::deployed_coefficients(spec, "spec", rig::GainsScalar::kDouble, "block_control");
+  const auto gb = rig::deployed_coefficients(spec, "spec", rig::GainsScalar::kDouble, oracle::Core::kBlockControl);
   rig::BlockInput bin;
   bin.omega = 10, bin.psi_alpha = 0.5, bin.psi_beta = -0.25, bin.i_alpha = 1.5, bin.i_beta = -2, bin.TL = 0.5, bin.Im_hat = 1;
   bin.omega_r = {20, 20, 20};
@@ -100,7 +100,7 @@ TEST(RigorousEvalCli, Paper2StepsContainTheDeployedLaw) {
   }
   expect_contains(out[0].at("Im_hat_next"), rb.values.at("Im_hat_next"), "Im_hat_next");
   EXPECT_EQ(out[0].at("saturated"), rb.decisions.at("saturated"));
-  const auto gm = rig::deployed_coefficients(spec, "spec", rig::GainsScalar::kFloat, "motor_discrete");
+  const auto gm = rig::deployed_coefficients(spec, "spec", rig::GainsScalar::kFloat, oracle::Core::kMotorDiscrete);
   const MpStep rm = mp_motor(MpCoefficients(gm), rig::MotorInput{10, 0.5, -0.25, 1.5, -2, 0, 100, -50, 0.5});
   for (const char* k : {"omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta"}) {
     expect_contains(out[1].at("x").at(k), rm.values.at(k), k);

@@ -83,7 +83,7 @@ RC_GTEST_PROP(RigorousEnclosure, DiscreteSectorContainsTheReference, ()) {
   const bool hysteresis = *rc::gen::arbitrary<bool>();
   rig::DeployedCoefficients g;
   try {
-    g = rig::deployed_coefficients(discrete_spec(hysteresis), "spec", s, "pr_sector_discrete");
+    g = rig::deployed_coefficients(discrete_spec(hysteresis), "spec", s, oracle::Core::kPrSectorDiscrete);
   } catch (const InputError&) {
     RC_DISCARD("spec does not design");
   }
@@ -99,7 +99,7 @@ RC_GTEST_PROP(RigorousEnclosure, ContinuousSectorContainsTheReference, ()) {
   const rig::GainsScalar s = *gen_scalar();
   const char* spec = *rc::gen::element(oracle::kPaper1ContinuousSpec, oracle::kPaper1ContinuousCertifiedSpec);
   const rig::DeployedCoefficients g =
-      rig::deployed_coefficients(oracle::parse_json_exact(spec), "spec", s, "pr_sector_continuous");
+      rig::deployed_coefficients(oracle::parse_json_exact(spec), "spec", s, oracle::Core::kPrSectorContinuous);
   rig::SectorInput in;
   // Small states too, so that all three regions are reached.
   const double scale = *rc::gen::element(1e-3, 1.0, 50.0);
@@ -110,7 +110,7 @@ RC_GTEST_PROP(RigorousEnclosure, ContinuousSectorContainsTheReference, ()) {
   check_step(e, mp_sector(MpCoefficients(g), in.x, false, in.sigma_prev), "pr_sector_continuous");
 }
 
-rig::DeployedCoefficients paper2(const std::string& core, rig::GainsScalar s, bool observer) {
+rig::DeployedCoefficients paper2(oracle::Core core, rig::GainsScalar s, bool observer) {
   Json spec = oracle::parse_json_exact(oracle::kPaper2BlockControlSpec);
   if (observer) spec["mode"] = "observer";
   return rig::deployed_coefficients(spec, "spec", s, core);
@@ -118,7 +118,7 @@ rig::DeployedCoefficients paper2(const std::string& core, rig::GainsScalar s, bo
 
 RC_GTEST_PROP(RigorousEnclosure, BlockControlContainsTheReference, ()) {
   const rig::GainsScalar s = *gen_scalar();
-  const rig::DeployedCoefficients g = paper2("block_control", s, *rc::gen::arbitrary<bool>());
+  const rig::DeployedCoefficients g = paper2(oracle::Core::kBlockControl, s, *rc::gen::arbitrary<bool>());
   rig::BlockInput in;
   // Fluxes down to below the guard psi2_min; references anywhere, or near the state (small
   // errors, so that both saturation branches are reached).
@@ -146,7 +146,7 @@ RC_GTEST_PROP(RigorousEnclosure, BlockControlContainsTheReference, ()) {
 
 RC_GTEST_PROP(RigorousEnclosure, ObserverContainsTheReference, ()) {
   const rig::GainsScalar s = *gen_scalar();
-  const rig::DeployedCoefficients g = paper2("flux_load_observer", s, false);
+  const rig::DeployedCoefficients g = paper2(oracle::Core::kFluxLoadObserver, s, false);
   const rig::ObserverInput in{gen_value(-150.0, 150.0, s), gen_value(-10.0, 10.0, s), gen_value(-10.0, 10.0, s),
                               gen_value(-150.0, 150.0, s), gen_value(-5.0, 5.0, s),   gen_value(-1.0, 1.0, s),
                               gen_value(-1.0, 1.0, s)};
@@ -155,7 +155,7 @@ RC_GTEST_PROP(RigorousEnclosure, ObserverContainsTheReference, ()) {
 
 RC_GTEST_PROP(RigorousEnclosure, MotorContainsTheReference, ()) {
   const rig::GainsScalar s = *gen_scalar();
-  const rig::DeployedCoefficients g = paper2("motor_discrete", s, false);
+  const rig::DeployedCoefficients g = paper2(oracle::Core::kMotorDiscrete, s, false);
   const rig::MotorInput in{gen_value(-150.0, 150.0, s), gen_value(-1.0, 1.0, s),   gen_value(-1.0, 1.0, s),
                            gen_value(-10.0, 10.0, s),   gen_value(-10.0, 10.0, s), gen_value(-1e3, 1e3, s),
                            gen_value(-400.0, 400.0, s), gen_value(-400.0, 400.0, s), gen_value(-5.0, 5.0, s)};
@@ -175,7 +175,7 @@ namespace {
 // undecided and u is the hull of both branches: it contains u_eq and u0 u_eq / ||u_eq||.
 TEST(RigorousEnclosure, SaturationNearItsBoundaryIsUndecidedAtLowPrecisionAndHullsBothBranches) {
   const reference::ScopedDigits digits(50);
-  rig::DeployedCoefficients g = paper2("block_control", rig::GainsScalar::kDouble, false);
+  rig::DeployedCoefficients g = paper2(oracle::Core::kBlockControl, rig::GainsScalar::kDouble, false);
   rig::BlockInput in;
   in.omega = 10, in.psi_alpha = 0.5, in.psi_beta = -0.25, in.i_alpha = 1.5, in.i_beta = -2, in.TL = 0.5, in.Im_hat = 1;
   in.omega_r = {20, 20, 20};

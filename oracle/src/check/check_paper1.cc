@@ -60,7 +60,8 @@ class SectorJudge {
                          "check --rigorous of a pr_sector_discrete trace needs the printed law (no alpha): the "
                          "trace has no sigma_prev column");
       }
-      gains_ = row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double", law_name(law));
+      gains_ = row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double",
+                                continuous_ ? Core::kPrSectorContinuous : Core::kPrSectorDiscrete);
     }
   }
 

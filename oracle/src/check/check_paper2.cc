@@ -93,7 +93,7 @@ struct Columns {
 };
 
 template <typename F>
-std::optional<rigorous::DeployedCoefficients> rigorous_gains(bool rigorous, const Json& spec, const char* core) {
+std::optional<rigorous::DeployedCoefficients> rigorous_gains(bool rigorous, const Json& spec, Core core) {
   if (!rigorous) return std::nullopt;
   return row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double", core);
 }
@@ -114,7 +114,7 @@ class BlockControlJudge {
         constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
         coefficients_(paper2_coefficients(spec_json)),
         observer_(spec_.mode == reference::BlockControlMode::kObserver),
-        gains_(rigorous_gains<F>(rigorous, spec_json, "block_control")) {}
+        gains_(rigorous_gains<F>(rigorous, spec_json, Core::kBlockControl)) {}
 
   RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
     // Columns in kBlockControlColumns order: 0 k, 1 omega, 2 psi_alpha, 3 psi_beta, 4 i_alpha,
@@ -200,7 +200,7 @@ class ObserverJudge {
         spec_(read_block_control_spec<Ref>(spec_json)),
         constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
         coefficients_(paper2_coefficients(spec_json)),
-        gains_(rigorous_gains<F>(rigorous, spec_json, "flux_load_observer")) {}
+        gains_(rigorous_gains<F>(rigorous, spec_json, Core::kFluxLoadObserver)) {}
 
   RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
     // Columns in kObserverColumns order: 1 omega, 2 i_alpha, 3 i_beta, 4-5 u, 6 omega_hat,

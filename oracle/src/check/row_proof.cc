@@ -124,7 +124,7 @@ Json intervals_json(const std::vector<Interval>& v) {
 
 }  // namespace
 
-DeployedCoefficients gains(const Json& spec, const std::string& scalar, const std::string& core) {
+DeployedCoefficients gains(const Json& spec, const std::string& scalar, Core core) {
   const reference::ScopedDigits digits(kDefaultDigits);  // as `imsmc design --emit-gains` by default
   return rigorous::deployed_coefficients(spec, "", rigorous::read_gains_scalar(Json(scalar), "--scalar"), core);
 }

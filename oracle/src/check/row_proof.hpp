@@ -20,7 +20,7 @@ namespace imsmc::oracle::row_proof {
 /// The deployed coefficients of `core` at the scalar of the trace ("float" or "double"), at the
 /// default working precision (the values `imsmc design --emit-gains` writes).
 /// @throws InputError for a spec that does not deploy.
-rigorous::DeployedCoefficients gains(const Json& spec, const std::string& scalar, const std::string& core);
+rigorous::DeployedCoefficients gains(const Json& spec, const std::string& scalar, Core core);
 
 /// One row of a PR-sector trace, with the plain check's tolerance of u and sensitivity of the
 /// sector decision (both at Float128, converted exactly).

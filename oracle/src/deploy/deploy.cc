@@ -45,7 +45,7 @@ GainsRecord record_of(Core core, const char* type, std::size_t n, const producti
     throw NumericalError(std::string("the ") + core_name(core) + " gains builder rejects this design: " +
                          production::to_string(built.status));
   }
-  GainsRecord r{core_name(core), type, n, {}, false, ""};
+  GainsRecord r{core, type, n, {}, false, ""};
   production::for_each_field(built.gains, [&](const char* name, const auto& member) {
     r.fields.push_back(field_of(name, member));
   });
@@ -128,11 +128,11 @@ template <typename F>
 DeployedGains<F> deployed_gains(const std::vector<GainsRecord>& records) {
   DeployedGains<F> g;
   for (const GainsRecord& r : records) {
-    if (r.core == core_name(Core::kPrSectorContinuous) && r.n == 2) g.pr_sector_continuous = continuous_sector_gains<F, 2>(r);
-    if (r.core == core_name(Core::kPrSectorDiscrete) && r.n == 2) g.pr_sector_discrete = discrete_sector_gains<F, 2>(r);
-    if (r.core == core_name(Core::kBlockControl)) g.block_control = block_control_gains<F>(r);
-    if (r.core == core_name(Core::kFluxLoadObserver)) g.flux_load_observer = flux_load_observer_gains<F>(r);
-    if (r.core == core_name(Core::kMotorDiscrete)) g.motor_discrete = motor_discrete_gains<F>(r);
+    if (r.core == Core::kPrSectorContinuous && r.n == 2) g.pr_sector_continuous = continuous_sector_gains<F, 2>(r);
+    if (r.core == Core::kPrSectorDiscrete && r.n == 2) g.pr_sector_discrete = discrete_sector_gains<F, 2>(r);
+    if (r.core == Core::kBlockControl) g.block_control = block_control_gains<F>(r);
+    if (r.core == Core::kFluxLoadObserver) g.flux_load_observer = flux_load_observer_gains<F>(r);
+    if (r.core == Core::kMotorDiscrete) g.motor_discrete = motor_discrete_gains<F>(r);
   }
   return g;
 }
@@ -150,10 +150,23 @@ const char* core_name(Core core) {
   return "unknown";
 }
 
-const GainsRecord& Deployment::record(Core core) const {
-  for (const GainsRecord& r : records) {
-    if (r.core == core_name(core)) return r;
+std::optional<Core> core_from_name(const std::string& name) {
+  for (Core c : {Core::kPrSectorContinuous, Core::kPrSectorDiscrete, Core::kBlockControl, Core::kFluxLoadObserver,
+                 Core::kMotorDiscrete}) {
+    if (name == core_name(c)) return c;
   }
+  return std::nullopt;
+}
+
+const GainsRecord* Deployment::find(Core core) const {
+  for (const GainsRecord& r : records) {
+    if (r.core == core) return &r;
+  }
+  return nullptr;
+}
+
+const GainsRecord& Deployment::record(Core core) const {
+  if (const GainsRecord* r = find(core)) return *r;
   throw NumericalError(std::string("the deployment has no ") + core_name(core) + " gains");
 }
 
@@ -166,24 +179,25 @@ const DeployedGains<double>& Deployment::gains<double>() const {
   return double_gains;
 }
 
+LawDesign design_law(const LawSpec& spec) {
+  if (const auto* c = std::get_if<reference::ContinuousSectorSpec<MpDyn>>(&spec)) return reference::design_continuous_sector(*c);
+  if (const auto* s = std::get_if<reference::DiscreteSectorSpec<MpDyn>>(&spec)) return reference::design_discrete_sector(*s);
+  const auto& b = std::get<reference::BlockControlSpec<MpDyn>>(spec);
+  return BlockControlDesign{b, reference::paper2_constants(b.motor, b.T_s)};
+}
+
 Deployment deploy(const Json& spec, const std::string& spec_sha256, const std::string& path) {
   Deployment d;
   d.spec_sha256 = spec_sha256;
   d.law = read_law(spec, path);
-  const LawSpec any = read_spec<MpDyn>(spec, path);
+  d.design = design_law(read_spec<MpDyn>(spec, path));
   constexpr auto kDims = std::make_index_sequence<kMaxStateDimension>{};
-  if (const auto* c = std::get_if<reference::ContinuousSectorSpec<MpDyn>>(&any)) {
-    auto design = reference::design_continuous_sector(*c);
-    d.records = {sector_record(design, static_cast<std::size_t>(c->A.rows()), kDims)};
-    d.design = std::move(design);
-  } else if (const auto* s = std::get_if<reference::DiscreteSectorSpec<MpDyn>>(&any)) {
-    auto design = reference::design_discrete_sector(*s);
-    d.records = {sector_record(design, static_cast<std::size_t>(s->A.rows()), kDims)};
-    d.design = std::move(design);
+  if (const auto* c = std::get_if<reference::ContinuousSectorDesign<MpDyn>>(&d.design)) {
+    d.records = {sector_record(*c, static_cast<std::size_t>(c->spec.A.rows()), kDims)};
+  } else if (const auto* s = std::get_if<reference::DiscreteSectorDesign<MpDyn>>(&d.design)) {
+    d.records = {sector_record(*s, static_cast<std::size_t>(s->spec.A.rows()), kDims)};
   } else {
-    const auto& b = std::get<reference::BlockControlSpec<MpDyn>>(any);
-    d.records = block_control_records(b);
-    d.design = BlockControlDesign{b, reference::paper2_constants(b.motor, b.T_s)};
+    d.records = block_control_records(std::get<BlockControlDesign>(d.design).spec);
   }
   d.float_gains = deployed_gains<float>(d.records);
   d.double_gains = deployed_gains<double>(d.records);

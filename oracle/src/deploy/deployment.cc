@@ -64,7 +64,7 @@ const GainField& GainsRecord::field(const std::string& name) const {
   for (const GainField& f : fields) {
     if (f.name == name) return f;
   }
-  throw InputError("missing_field", core + "." + name, "gains record lacks this coefficient");
+  throw InputError("missing_field", std::string(core_name(core)) + "." + name, "gains record lacks this coefficient");
 }
 
 Json gains_json(const std::vector<GainsRecord>& records, const std::string& scalar,
@@ -88,10 +88,10 @@ Json gains_json(const std::vector<GainsRecord>& records, const std::string& scal
         decimal[f.name] = dec;
       }
     }
-    Json g{{"core", r.core}, {"type", r.gains_type}, {"fields", fields}, {"decimal", decimal}};
+    Json g{{"core", core_name(r.core)}, {"type", r.gains_type}, {"fields", fields}, {"decimal", decimal}};
     if (r.n > 0) g["n"] = r.n;
-    if (r.core == "pr_sector_discrete") g["hysteresis"] = r.hysteresis;
-    if (r.core == "block_control") g["mode"] = r.mode;
+    if (r.core == Core::kPrSectorDiscrete) g["hysteresis"] = r.hysteresis;
+    if (r.core == Core::kBlockControl) g["mode"] = r.mode;
     out["gains"].push_back(std::move(g));
   }
   return out;
@@ -105,7 +105,10 @@ std::vector<GainsRecord> records_from_gains_json(const Json& j, const std::strin
     const std::string at = join_path(path, "gains") + "[" + std::to_string(k) + "]";
     const Json& g = list[k];
     GainsRecord r;
-    r.core = require_string(g, "core", at);
+    const std::string& core = require_string(g, "core", at);
+    const std::optional<Core> known = core_from_name(core);
+    if (!known) throw InputError("wrong_value", join_path(at, "core"), "\"" + sanitize_text(core, 80) + "\" is not a core");
+    r.core = *known;
     r.gains_type = require_string(g, "type", at);
     if (const Json* n = optional(g, "n", at)) {
       if (!n->is_number_unsigned() || n->get<std::uint64_t>() > 64) {
@@ -221,8 +224,8 @@ std::string gains_header(const std::vector<GainsRecord>& records, const std::str
     std::string type = "::imsmc::production::" + r.gains_type + "<" + scalar;
     if (r.n > 0) type += ", " + std::to_string(r.n);
     type += ">";
-    h << "/// Gains of the " << r.core << " core.\n"
-      << "constexpr " << type << " make_" << r.core << "_gains() noexcept {\n"
+    h << "/// Gains of the " << core_name(r.core) << " core.\n"
+      << "constexpr " << type << " make_" << core_name(r.core) << "_gains() noexcept {\n"
       << "  " << type << " g{};\n";
     for (const GainField& f : r.fields) {
       if (f.shape.empty()) {
@@ -237,8 +240,8 @@ std::string gains_header(const std::vector<GainsRecord>& records, const std::str
               << suffix << ";\n";
       }
     }
-    if (r.core == "pr_sector_discrete") h << "  g.hysteresis = " << (r.hysteresis ? "true" : "false") << ";\n";
-    if (r.core == "block_control") h << "  g.mode = ::imsmc::production::BlockControlMode::" << r.mode << ";\n";
+    if (r.core == Core::kPrSectorDiscrete) h << "  g.hysteresis = " << (r.hysteresis ? "true" : "false") << ";\n";
+    if (r.core == Core::kBlockControl) h << "  g.mode = ::imsmc::production::BlockControlMode::" << r.mode << ";\n";
     h << "  return g;\n}\n\n";
   }
   h << "}  // namespace " << ns << "\n\n#endif  // " << guard << "\n";
@@ -247,8 +250,8 @@ std::string gains_header(const std::vector<GainsRecord>& records, const std::str
 
 template <typename F, std::size_t N>
 production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord& r) {
-  if (r.core != "pr_sector_discrete" || r.n != N) {
-    throw InputError("wrong_type", r.core, "not a pr_sector_discrete record of dimension " + std::to_string(N));
+  if (r.core != Core::kPrSectorDiscrete || r.n != N) {
+    throw InputError("wrong_type", core_name(r.core), "not a pr_sector_discrete record of dimension " + std::to_string(N));
   }
   auto g = gains_from<production::PrSectorDiscreteGains<F, N>>(r);
   g.hysteresis = r.hysteresis;
@@ -257,8 +260,8 @@ production::PrSectorDiscreteGains<F, N> discrete_sector_gains(const GainsRecord&
 
 template <typename F, std::size_t N>
 production::PrSectorContinuousGains<F, N> continuous_sector_gains(const GainsRecord& r) {
-  if (r.core != "pr_sector_continuous" || r.n != N) {
-    throw InputError("wrong_type", r.core, "not a pr_sector_continuous record of dimension " + std::to_string(N));
+  if (r.core != Core::kPrSectorContinuous || r.n != N) {
+    throw InputError("wrong_type", core_name(r.core), "not a pr_sector_continuous record of dimension " + std::to_string(N));
   }
   return gains_from<production::PrSectorContinuousGains<F, N>>(r);
 }

@@ -50,17 +50,18 @@ std::string gains_header_c(const std::vector<GainsRecord>& records, const std::s
     << "#include <imsmc/production_c.h>\n\n"
     << "#define " << upper << "_SPEC_SHA256 \"" << spec_sha256 << "\"\n";
   for (const GainsRecord& r : records) {
+    const std::string core = core_name(r.core);
     if (r.n != 0 && r.n != 2) {
       throw InputError("invalid_value", "--lang",
-                       "the C interface has state dimension 2; this " + r.core + " design has " + std::to_string(r.n));
+                       "the C interface has state dimension 2; this " + core + " design has " + std::to_string(r.n));
     }
-    const std::string type = "imsmc_" + r.core + "_gains_" + suffix;
-    h << "\n/* Gains of the " << r.core << " core. */\n"
-      << "static inline " << type << " " << prefix << "_" << r.core << "_gains(void) {\n"
+    const std::string type = "imsmc_" + core + "_gains_" + suffix;
+    h << "\n/* Gains of the " << core << " core. */\n"
+      << "static inline " << type << " " << prefix << "_" << core << "_gains(void) {\n"
       << "  const " << type << " g = {\n";
     for (const GainField& f : r.fields) h << "      ." << f.name << " = " << initializer(f, scalar) << ",\n";
-    if (r.core == "pr_sector_discrete") h << "      .hysteresis = " << (r.hysteresis ? "true" : "false") << ",\n";
-    if (r.core == "block_control") {
+    if (r.core == Core::kPrSectorDiscrete) h << "      .hysteresis = " << (r.hysteresis ? "true" : "false") << ",\n";
+    if (r.core == Core::kBlockControl) {
       h << "      .mode = " << (r.mode == "kObserver" ? "IMSMC_BLOCK_CONTROL_OBSERVER" : "IMSMC_BLOCK_CONTROL_FULL_STATE")
         << ",\n";
     }

@@ -39,21 +39,18 @@ using rigorous::Interval;
 using rigorous::Proof;
 
 // The deployed coefficients of `core` in the deployment of `spec`, rounded to the scalar.
-const rigorous::DeployedCoefficients& coefficients(const char* spec, const std::string& core, bool single,
-                                                    bool observer) {
+const rigorous::DeployedCoefficients& coefficients(const char* spec, Core core, bool single, bool observer) {
   static std::mutex mutex;
-  static std::map<std::tuple<std::string, std::string, bool, bool>, rigorous::DeployedCoefficients> cache;
+  static std::map<std::tuple<std::string, Core, bool, bool>, rigorous::DeployedCoefficients> cache;
   const std::lock_guard<std::mutex> lock(mutex);
   const auto key = std::make_tuple(std::string(spec), core, single, observer);
   if (const auto it = cache.find(key); it != cache.end()) return it->second;
-  for (const GainsRecord& r : paper_deployment(spec).records) {
-    if (r.core != core) continue;
-    rigorous::DeployedCoefficients g =
-        rigorous::deployed_coefficients(r, single ? rigorous::GainsScalar::kFloat : rigorous::GainsScalar::kDouble);
-    g.observer_mode = observer;
-    return cache.emplace(key, std::move(g)).first->second;
-  }
-  throw NumericalError("diff --rigorous: the deployment has no " + core + " record");
+  const GainsRecord* r = paper_deployment(spec).find(core);
+  if (r == nullptr) throw NumericalError(std::string("diff --rigorous: the deployment has no ") + core_name(core) + " record");
+  rigorous::DeployedCoefficients g =
+      rigorous::deployed_coefficients(*r, single ? rigorous::GainsScalar::kFloat : rigorous::GainsScalar::kDouble);
+  g.observer_mode = observer;
+  return cache.emplace(key, std::move(g)).first->second;
 }
 
 // [lo, hi] of |v| for v in the interval.
@@ -126,8 +123,8 @@ void prove_outputs(const EnclosedStep& step, const SampleClaims& c, std::initial
 
 Decision certain(bool b) { return b ? Decision::kTrue : Decision::kFalse; }
 
-RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool single) {
-  const bool discrete = core == "pr_sector_discrete";
+RigorousSample prove_sector(const SampleClaims& c, Core core, bool single) {
+  const bool discrete = core == Core::kPrSectorDiscrete;
   const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
   rigorous::SectorInput in;
   in.x = {c.inputs.at(0), c.inputs.at(1)};
@@ -155,7 +152,7 @@ RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool
 
 RigorousSample prove_block_control(const SampleClaims& c, bool single) {
   const std::vector<double>& x = c.inputs;
-  const rigorous::DeployedCoefficients& g = coefficients(c.spec, "block_control", single, x.at(13) != 0);
+  const rigorous::DeployedCoefficients& g = coefficients(c.spec, Core::kBlockControl, single, x.at(13) != 0);
   rigorous::BlockInput in;
   in.omega = x[0], in.psi_alpha = x[1], in.psi_beta = x[2], in.i_alpha = x[3], in.i_beta = x[4];
   in.TL = x[5], in.Im_hat = x[6];
@@ -175,11 +172,11 @@ RigorousSample prove_block_control(const SampleClaims& c, bool single) {
   return r;
 }
 
-RigorousSample prove_state_update(const SampleClaims& c, const std::string& core, bool single) {
+RigorousSample prove_state_update(const SampleClaims& c, Core core, bool single) {
   const std::vector<double>& x = c.inputs;
   const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
   RigorousSample r;
-  if (core == "flux_load_observer") {
+  if (core == Core::kFluxLoadObserver) {
     const rigorous::ObserverInput in{x.at(0), x.at(1), x.at(2), x.at(3), x.at(4), x.at(5), x.at(6)};
     prove_outputs(enclose_flux_load_observer(g, in), c, {}, r);
   } else {
@@ -194,9 +191,16 @@ RigorousSample prove_state_update(const SampleClaims& c, const std::string& core
 RigorousSample prove_sample(const std::string& core, const std::string& scalar, const SampleClaims& claims) {
   const bool single = scalar == "float";
   if (claims.spec == nullptr) throw NumericalError("diff --rigorous: " + core + " gave no claims");
-  if (core == "pr_sector_discrete" || core == "pr_sector_continuous") return prove_sector(claims, core, single);
-  if (core == "block_control") return prove_block_control(claims, single);
-  if (core == "flux_load_observer" || core == "motor_discrete") return prove_state_update(claims, core, single);
+  // The campaign registry names its cores (CoreBinding::core()): the name is read once, here.
+  const std::optional<Core> known = core_from_name(core);
+  if (!known) throw NumericalError("diff --rigorous: no enclosure of " + core);
+  switch (*known) {
+    case Core::kPrSectorDiscrete:
+    case Core::kPrSectorContinuous: return prove_sector(claims, *known, single);
+    case Core::kBlockControl: return prove_block_control(claims, single);
+    case Core::kFluxLoadObserver:
+    case Core::kMotorDiscrete: return prove_state_update(claims, *known, single);
+  }
   throw NumericalError("diff --rigorous: no enclosure of " + core);
 }
 

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -33,8 +34,7 @@ Json scalar_pair(const Scalar& re, const Scalar& im) {
   return Json{{"re", write_scalar(re)}, {"im", write_scalar(im)}};
 }
 
-Json continuous_record(const reference::ContinuousSectorSpec<Scalar>& spec, const std::string& path) {
-  const auto d = with_path(path, [&] { return reference::design_continuous_sector(spec); });
+Json design_json(const reference::ContinuousSectorDesign<Scalar>& d) {
   Json out = Json::object();
   out["law"] = "pr_sector_continuous";
   out["P"] = write_matrix(d.P);
@@ -49,8 +49,7 @@ Json continuous_record(const reference::ContinuousSectorSpec<Scalar>& spec, cons
   return out;
 }
 
-Json discrete_record(const reference::DiscreteSectorSpec<Scalar>& spec, const std::string& path) {
-  const auto d = with_path(path, [&] { return reference::design_discrete_sector(spec); });
+Json design_json(const reference::DiscreteSectorDesign<Scalar>& d) {
   Json out = Json::object();
   out["law"] = "pr_sector_discrete";
   out["Phi"] = write_matrix(d.Phi);
@@ -66,10 +65,11 @@ Json discrete_record(const reference::DiscreteSectorSpec<Scalar>& spec, const st
 
 // Paper 2: constants of [P2 (1)], [P2 (5)-(8)] and the observer's error dynamics ([P2 (16)-(19)]):
 // characteristic polynomial (19) z^2 + a1 z + a2 with a1 = l1 - 1, a2 = -l1 - (T/J) l2.
-Json block_control_record(const reference::BlockControlSpec<Scalar>& spec) {
+Json design_json(const BlockControlDesign& d) {
   using std::abs;
   using std::sqrt;
-  const auto c = reference::paper2_constants(spec.motor, spec.T_s);
+  const reference::BlockControlSpec<Scalar>& spec = d.spec;
+  const reference::Paper2Constants<Scalar>& c = d.constants;
   Json out = Json::object();
   out["law"] = "block_control";
   out["constants"] = Json{{"sigma", write_scalar(c.sigma)}, {"alpha", write_scalar(c.alpha)},
@@ -106,21 +106,14 @@ Json block_control_record(const reference::BlockControlSpec<Scalar>& spec) {
 
 }  // namespace
 
+Json design_record(const LawDesign& design) {
+  return std::visit([](const auto& d) { return design_json(d); }, design);
+}
+
 Json design_record(const Json& spec, const std::string& path) {
   // Validates the spec (exact decimals, named fields) before anything is computed.
-  const auto any = read_spec<Scalar>(spec, path);
-  return std::visit(
-      [&](const auto& s) -> Json {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, reference::ContinuousSectorSpec<Scalar>>) {
-          return continuous_record(s, path);
-        } else if constexpr (std::is_same_v<S, reference::DiscreteSectorSpec<Scalar>>) {
-          return discrete_record(s, path);
-        } else {
-          return block_control_record(s);
-        }
-      },
-      any);
+  const LawSpec any = read_spec<Scalar>(spec, path);
+  return design_record(with_path(path, [&] { return design_law(any); }));
 }
 
 void register_design_ops(EvalRegistry& registry) {

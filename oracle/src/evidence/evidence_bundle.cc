@@ -92,10 +92,10 @@ Table write_designs(BundleFiles& b) {
   progress("design records and deployment gains of " + std::to_string(std::size(kDefaults)) + " configurations");
   for (const DefaultConfig& c : kDefaults) {
     const Json spec = parse_json_exact(c.spec);
-    const Json record = design_record(spec, "");
-    b.put(std::string("designs/") + c.name + ".json", record.dump(2) + "\n");
     const std::string spec_hash = sha256_hex(c.spec);
-    const Deployment deployment = deploy(spec, spec_hash);
+    const Deployment deployment = deploy(spec, spec_hash);  // designed once: the record is its design's
+    const Json record = design_record(deployment.design);
+    b.put(std::string("designs/") + c.name + ".json", record.dump(2) + "\n");
     const std::vector<GainsRecord>& records = deployment.records;
     for (const char* scalar : {"float", "double"}) {
       b.put(std::string("gains/") + c.name + "." + scalar + ".json", gains_json(records, scalar, spec_hash).dump(2) + "\n");

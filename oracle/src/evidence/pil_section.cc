@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "evidence_report.hpp"
+#include "imsmc/oracle/deploy/core.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/text.hpp"
 #include "imsmc/reference/errors.hpp"
@@ -15,8 +16,9 @@ namespace imsmc::oracle {
 namespace {
 
 constexpr std::size_t kMaxRuns = 1000;
-const char* const kCores[] = {"pr_sector_discrete", "pr_sector_continuous", "block_control", "flux_load_observer",
-                              "motor_discrete"};
+const char* const kCores[] = {core_name(Core::kPrSectorDiscrete), core_name(Core::kPrSectorContinuous),
+                              core_name(Core::kBlockControl), core_name(Core::kFluxLoadObserver),
+                              core_name(Core::kMotorDiscrete)};
 
 std::uint64_t count(const Json& object, const char* key, const std::string& path) {
   const Json& v = require(object, key, path);

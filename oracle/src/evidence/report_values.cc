@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "imsmc/oracle/deploy/core.hpp"
 #include "imsmc/reference/numeric_io.hpp"
 
 namespace imsmc::oracle::evidence {
@@ -100,9 +101,10 @@ void collect_rules(const Json& j, std::vector<std::pair<std::string, std::string
 // does not: the one-step PR-sector cores draw the cases i with i mod 3 = 2 on a sector edge
 // (oracle/src/diff/diff_pr_sector.cc, generate_state), block_control aims those with
 // (i / 2) mod 4 = 3 at ||u_eq|| = u0 (oracle/src/diff/diff_paper2.cc).
-long long boundary_aimed(const std::string& core, std::uint64_t cases) {
-  if (core == "pr_sector_discrete" || core == "pr_sector_continuous") return static_cast<long long>(cases / 3);
-  if (core == "block_control") return static_cast<long long>(2 * (cases / 8) + (cases % 8 > 6 ? cases % 8 - 6 : 0));
+long long boundary_aimed(const std::string& name, std::uint64_t cases) {
+  const std::optional<Core> core = core_from_name(name);  // nullopt for the closed-loop campaigns
+  if (core == Core::kPrSectorDiscrete || core == Core::kPrSectorContinuous) return static_cast<long long>(cases / 3);
+  if (core == Core::kBlockControl) return static_cast<long long>(2 * (cases / 8) + (cases % 8 > 6 ? cases % 8 - 6 : 0));
   return -1;
 }
 

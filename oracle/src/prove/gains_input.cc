@@ -70,7 +70,7 @@ void check_decimal(const Json& decimal, const GainsRecord& given, const std::str
   for (auto it = decimal.begin(); it != decimal.end(); ++it) {
     const std::string field = at + ".decimal." + sanitize_text(it.key(), 80);
     const auto f = std::find_if(given.fields.begin(), given.fields.end(), [&](const GainField& g) { return g.name == it.key(); });
-    if (f == given.fields.end()) throw InputError("unknown_field", field, "not a coefficient of " + given.core);
+    if (f == given.fields.end()) throw InputError("unknown_field", field, std::string("not a coefficient of ") + core_name(given.core));
     const Json items = it->is_array() ? *it : Json::array({*it});
     if (items.size() != f->exact.size()) throw InputError("wrong_type", field, "expected " + std::to_string(f->exact.size()) + " values");
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -94,10 +94,10 @@ GainsRecord given_record(const Json& g, const GainsRecord& expected, const std::
     throw InputError("wrong_value", at + ".type", "expected " + expected.gains_type);
   if (expected.n > 0 && require(g, "n", at) != Json(expected.n))
     throw InputError("wrong_value", at + ".n", "the spec's design has n = " + std::to_string(expected.n));
-  if (expected.core == "pr_sector_discrete" && require(g, "hysteresis", at) != Json(expected.hysteresis))
+  if (expected.core == Core::kPrSectorDiscrete && require(g, "hysteresis", at) != Json(expected.hysteresis))
     throw InputError("wrong_value", at + ".hysteresis", std::string("the spec's law has ") +
                                                           (expected.hysteresis ? "an alpha (hysteresis on)" : "no alpha (hysteresis off)"));
-  if (expected.core == "block_control" && require(g, "mode", at) != Json(expected.mode))
+  if (expected.core == Core::kBlockControl && require(g, "mode", at) != Json(expected.mode))
     throw InputError("wrong_value", at + ".mode", "the spec's mode is " + expected.mode);
   const Json& fields = require(g, "fields", at);
   require_object(fields, at + ".fields");
@@ -130,20 +130,22 @@ std::vector<GainsRecord> read_given_gains(const Json& gains, const std::vector<G
   }
   const Json& list = require(gains, "gains", "gains");
   if (!list.is_array()) throw InputError("wrong_type", "gains.gains", "expected an array of core records");
-  std::map<std::string, GainsRecord> given;
+  std::map<Core, GainsRecord> given;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string at = "gains.gains[" + std::to_string(k) + "]";
     require_object(list[k], at);
     const std::string& core = require_string(list[k], "core", at);
-    const auto e = std::find_if(expected.begin(), expected.end(), [&](const GainsRecord& r) { return r.core == core; });
+    const std::optional<Core> named = core_from_name(core);
+    const auto e = std::find_if(expected.begin(), expected.end(), [&](const GainsRecord& r) { return named == r.core; });
     if (e == expected.end())
       throw InputError("wrong_value", at + ".core", "\"" + sanitize_text(core, 80) + "\" is not a core of the spec's law");
-    if (given.count(core)) throw InputError("duplicate_key", "gains." + core, "the core appears twice");
-    given.emplace(core, given_record(list[k], *e, "gains." + core, scalar));
+    if (given.count(e->core)) throw InputError("duplicate_key", "gains." + core, "the core appears twice");
+    given.emplace(e->core, given_record(list[k], *e, "gains." + core, scalar));
   }
   std::vector<GainsRecord> out;
   for (const GainsRecord& e : expected) {
-    if (!given.count(e.core)) throw InputError("missing_field", "gains." + e.core, "the gains file lacks this core");
+    if (!given.count(e.core))
+      throw InputError("missing_field", std::string("gains.") + core_name(e.core), "the gains file lacks this core");
     out.push_back(given.at(e.core));
   }
   return out;

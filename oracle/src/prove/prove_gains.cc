@@ -51,10 +51,10 @@ std::optional<std::vector<Rational>> closed_form_sector_values(const Json& spec,
   return out;
 }
 
-const GainField& field_of(const std::vector<GainsRecord>& records, const std::string& core, const std::string& name) {
+const GainField& field_of(const std::vector<GainsRecord>& records, Core core, const std::string& name) {
   for (const GainsRecord& r : records)
     if (r.core == core) return r.field(name);
-  throw InputError("missing_field", "gains." + core, "the gains file lacks this core");
+  throw InputError("missing_field", std::string("gains.") + core_name(core), "the gains file lacks this core");
 }
 
 proofs::DeployedGainsInput deployed_input(const Json& spec, Law law, const std::vector<GainsRecord>& expected,
@@ -64,13 +64,18 @@ proofs::DeployedGainsInput deployed_input(const Json& spec, Law law, const std::
   if (law == Law::kBlockControl) {
     in.block_control_spec = block_control_spec_values(spec);
     in.coefficients = proofs::block_control_exact_coefficients(*in.block_control_spec);
-    for (DeployedCoefficient& c : in.coefficients) c.given = field_of(given, c.core, c.field).exact;
+    // The proofs name the cores of their coefficients (the proofs layer knows no oracle Core).
+    for (DeployedCoefficient& c : in.coefficients) {
+      const std::optional<Core> core = core_from_name(c.core);
+      if (!core) throw NumericalError("prove --gains: the obligations name no core \"" + c.core + "\"");
+      c.given = field_of(given, *core, c.field).exact;
+    }
     return in;
   }
   const Rational guard = Rational(1) / Rational(proofs::BigInt(1) << kReferenceGuardBits);
   for (const GainsRecord& r : expected) {
     for (const GainField& f : r.fields) {
-      DeployedCoefficient c{r.core, f.name, field_of(given, r.core, f.name).exact, {}};
+      DeployedCoefficient c{core_name(r.core), f.name, field_of(given, r.core, f.name).exact, {}};
       if (const auto values = closed_form_sector_values(spec, f.name)) {
         for (const Rational& v : *values) c.exact.push_back(proofs::Interval::point(v));
       } else {

@@ -3,6 +3,7 @@
 // `imsmc design --emit-gains` writes). Every use of the deployment API is in this file.
 #include "imsmc/oracle/rigorous/deployed.hpp"
 
+#include <memory>
 #include <mutex>
 #include <utility>
 
@@ -27,7 +28,7 @@ DeployedCoefficients convert(const GainsRecord& r, GainsScalar scalar) {
   d.observer_mode = r.mode == "kObserver";
   for (const GainField& f : r.fields) {
     std::vector<double>& v = d.values[f.name];
-    for (const reference::Rational& q : f.exact) v.push_back(rounded(q, scalar, r.core + "." + f.name));
+    for (const reference::Rational& q : f.exact) v.push_back(rounded(q, scalar, d.name() + "." + f.name));
   }
   return d;
 }
@@ -37,33 +38,33 @@ DeployedCoefficients convert(const GainsRecord& r, GainsScalar scalar) {
 double DeployedCoefficients::at(const std::string& name, std::size_t k) const {
   const auto it = values.find(name);
   if (it == values.end() || k >= it->second.size()) {
-    throw InputError("missing_field", core + "." + name, "deployed gains lack this coefficient");
+    throw InputError("missing_field", this->name() + "." + name, "deployed gains lack this coefficient");
   }
   return it->second[k];
 }
 
-DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& path, GainsScalar scalar,
-                                           const std::string& core) {
+std::string DeployedCoefficients::name() const { return core_name(core); }
+
+DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& path, GainsScalar scalar, Core core) {
   // A step op is typically called many times with one spec; the design costs far more than the
   // enclosure. Bounded, mutex-guarded (eval ops may run on worker threads).
   static std::mutex mutex;
-  static std::map<std::string, std::vector<GainsRecord>> cache;
+  static std::map<std::string, std::shared_ptr<const Deployment>> cache;
   const std::string key = std::to_string(reference::MpDyn::default_precision()) + ":" + spec.dump();
-  std::vector<GainsRecord> records;
+  std::shared_ptr<const Deployment> deployment;
   {
     const std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = cache.find(key); it != cache.end()) records = it->second;
+    if (const auto it = cache.find(key); it != cache.end()) deployment = it->second;
   }
-  if (records.empty()) {
-    records = deploy(spec, /*spec_sha256=*/"", path).records;
+  if (!deployment) {
+    deployment = std::make_shared<const Deployment>(deploy(spec, /*spec_sha256=*/"", path));
     const std::lock_guard<std::mutex> lock(mutex);
     if (cache.size() >= 16) cache.clear();
-    cache.emplace(key, records);
+    cache.emplace(key, deployment);
   }
-  for (const GainsRecord& r : records) {
-    if (r.core == core) return convert(r, scalar);
-  }
-  throw InputError("wrong_law", path.empty() ? "law" : path + ".law", "this op needs a spec whose deployment has a " + core + " core");
+  if (const GainsRecord* r = deployment->find(core)) return convert(*r, scalar);
+  throw InputError("wrong_law", path.empty() ? "law" : path + ".law",
+                   std::string("this op needs a spec whose deployment has a ") + core_name(core) + " core");
 }
 
 DeployedCoefficients deployed_coefficients(const GainsRecord& record, GainsScalar scalar) {

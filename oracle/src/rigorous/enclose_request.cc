@@ -49,7 +49,7 @@ double member(const Json& obj, const char* name, const std::string& path, GainsS
 Json sector_step(const Json& request, GainsScalar scalar, bool discrete) {
   reject_unknown_fields(request, {"op", "id", "spec", "x", "sigma_prev", "enclose", "gains"}, "");
   const DeployedCoefficients g =
-      deployed_coefficients(require(request, "spec"), "spec", scalar, discrete ? "pr_sector_discrete" : "pr_sector_continuous");
+      deployed_coefficients(require(request, "spec"), "spec", scalar, discrete ? Core::kPrSectorDiscrete : Core::kPrSectorContinuous);
   SectorInput in;
   in.x = exact_inputs(require(request, "x"), "x", scalar, 0);
   const Json* sp = optional(request, "sigma_prev");
@@ -63,7 +63,7 @@ Json sector_step(const Json& request, GainsScalar scalar, bool discrete) {
 
 Json block_step(const Json& request, GainsScalar scalar) {
   reject_unknown_fields(request, {"op", "id", "spec", "x", "TL", "Im_hat", "refs", "enclose", "gains"}, "");
-  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, "block_control");
+  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, Core::kBlockControl);
   const Json& x = require(request, "x");
   reject_unknown_fields(x, {"omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta"}, "x");
   BlockInput in;
@@ -88,7 +88,7 @@ Json block_step(const Json& request, GainsScalar scalar) {
 
 Json observer_step(const Json& request, GainsScalar scalar) {
   reject_unknown_fields(request, {"op", "id", "spec", "omega", "i", "u", "omega_hat", "TL_hat", "psi_hat", "enclose", "gains"}, "");
-  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, "flux_load_observer");
+  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, Core::kFluxLoadObserver);
   ObserverInput in;
   in.omega = exact_input(require(request, "omega"), "omega", scalar);
   const auto i = exact_inputs(require(request, "i"), "i", scalar, 2);
@@ -110,7 +110,7 @@ Json motor_step(const Json& request, GainsScalar scalar) {
   // The deployed motor_discrete gains are those of a block-control deployment: "spec" replaces
   // the reference op's "motor" and "T".
   reject_unknown_fields(request, {"op", "id", "spec", "x", "u", "TL", "enclose", "gains"}, "");
-  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, "motor_discrete");
+  const DeployedCoefficients g = deployed_coefficients(require(request, "spec"), "spec", scalar, Core::kMotorDiscrete);
   const Json& x = require(request, "x");
   reject_unknown_fields(x, {"omega", "psi_alpha", "psi_beta", "i_alpha", "i_beta", "theta"}, "x");
   const Json& u = require(request, "u");

@@ -28,7 +28,7 @@ SectorQuantities sector_quantities(const DeployedCoefficients& g, const SectorIn
     throw InputError("wrong_dimension", "x", "expected " + std::to_string(n) + " entries, got " + std::to_string(in.x.size()));
   }
   const double alpha = g.at("alpha");
-  if (!(alpha >= 0)) throw InputError("invalid_value", g.core + ".alpha", "the deployed alpha must be >= 0");
+  if (!(alpha >= 0)) throw InputError("invalid_value", g.name() + ".alpha", "the deployed alpha must be >= 0");
   const PrecisionScope exact(ARF_PREC_EXACT);
   SectorQuantities q;
   for (std::size_t i = 0; i < n; ++i) {

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "imsmc/oracle/deploy/core.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/production.hpp"
@@ -31,7 +32,7 @@ struct GainField {
 
 /// The gains of one production core.
 struct GainsRecord {
-  std::string core;       ///< pr_sector_discrete, pr_sector_continuous, block_control, flux_load_observer, motor_discrete
+  Core core = Core::kPrSectorContinuous;  ///< the core these gains are of (core_name: its name in files)
   std::string gains_type; ///< production type name, e.g. "PrSectorDiscreteGains"
   std::size_t n = 0;      ///< state dimension (sector laws), 0 otherwise
   std::vector<GainField> fields;
@@ -39,11 +40,6 @@ struct GainsRecord {
   std::string mode = "kFullState";   ///< block_control only
   const GainField& field(const std::string& name) const;
 };
-
-/// The production cores a deployment can carry gains for.
-enum class Core { kPrSectorContinuous, kPrSectorDiscrete, kBlockControl, kFluxLoadObserver, kMotorDiscrete };
-/// The core's name in gains files and headers ("pr_sector_continuous", ..., "motor_discrete").
-const char* core_name(Core core);
 
 /// A spec parsed once, at MpDyn (the `--digits` precision in force when it was read).
 using LawSpec = AnySpec<reference::MpDyn>;
@@ -82,6 +78,8 @@ struct Deployment {
 
   /// The record of `core`. @throws NumericalError if this deployment has none.
   const GainsRecord& record(Core core) const;
+  /// The record of `core`, or nullptr if this deployment has none.
+  const GainsRecord* find(Core core) const;
   /// float_gains or double_gains.
   template <typename F>
   const DeployedGains<F>& gains() const;
@@ -99,6 +97,11 @@ const G& required(const std::optional<G>& g, Core core) {
 /// @throws InputError for a record lacking a coefficient.
 template <typename F>
 DeployedGains<F> deployed_gains(const std::vector<GainsRecord>& records);
+
+/// The reference design of a parsed spec: design_continuous_sector ([P1 (30)], [P1 (39)]),
+/// design_discrete_sector ([P1 (47)]) or paper2_constants ([P2 (1)], [P2 (5)-(8)]), at MpDyn.
+/// @throws InputError naming a bare spec field ("B": uncontrollable, ...), NumericalError.
+LawDesign design_law(const LawSpec& spec);
 
 /// Parses, validates and designs `spec` once at MpDyn (the `--digits` in force), forms every
 /// coefficient with the production builders' formulas at MpDyn and rounds each once to float

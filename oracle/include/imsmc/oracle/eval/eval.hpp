@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
@@ -33,8 +34,13 @@ const EvalRegistry& eval_registry();
 Json evaluate_line(const std::string& line);
 
 /// The design record of a spec (docs/cli.md, `imsmc design`), at MpDyn; `path` names the
-/// spec in error fields ("" for a spec file, "spec" inside an eval request).
+/// spec in error fields ("" for a spec file, "spec" inside an eval request). The spec is parsed
+/// and designed once (design_law): the eval op "design", which is handed a spec.
 Json design_record(const Json& spec, const std::string& path);
+
+/// The design record of a design already made (a Deployment's `design`): the same JSON as
+/// design_record(spec, path) of the spec it was designed from, at the precision it was designed.
+Json design_record(const LawDesign& design);
 
 }  // namespace imsmc::oracle
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "imsmc/oracle/deploy/core.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 
 namespace imsmc::oracle {
@@ -22,7 +23,7 @@ enum class GainsScalar { kFloat, kDouble };
 /// The coefficients of one core, each exactly the float or double the core holds (a float is
 /// stored as the double of the same value).
 struct DeployedCoefficients {
-  std::string core;            ///< pr_sector_discrete, ..., motor_discrete
+  Core core = Core::kPrSectorContinuous;
   GainsScalar scalar = GainsScalar::kDouble;
   std::size_t n = 0;           ///< state dimension (sector laws)
   bool hysteresis = false;     ///< pr_sector_discrete
@@ -30,13 +31,14 @@ struct DeployedCoefficients {
   std::map<std::string, std::vector<double>> values;  ///< member name -> entries (row-major)
   /// Entry k of a member. @throws InputError("missing_field", core.name) when absent.
   double at(const std::string& name, std::size_t k = 0) const;
+  /// The core's name, for messages (core_name).
+  std::string name() const;
 };
 
 /// The deployed coefficients of `core` for a spec (designed at the working precision, rounded
 /// once to the scalar), cached per spec, precision and scalar.
 /// @throws InputError for an invalid spec (fields under `path`) or a core the spec has not.
-DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& path, GainsScalar scalar,
-                                           const std::string& core);
+DeployedCoefficients deployed_coefficients(const Json& spec, const std::string& path, GainsScalar scalar, Core core);
 
 /// The coefficients of one record of a deployment already made (e.g. paper_deployment's, whose
 /// records the diff bindings' production gains are rounded from), each rounded once to the scalar.
