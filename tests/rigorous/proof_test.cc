@@ -2,6 +2,11 @@
 // by construction: exact rationals on either side of, and exactly on, the budget's edges.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include "imsmc/oracle/rigorous/proof.hpp"
 
 namespace imsmc::test::rigorous {
@@ -54,6 +59,60 @@ TEST(ProvedVerdict, TheWorstErrorIsTheFartherEndOfTheEnclosure) {
   EXPECT_EQ(rig::worst_error(interval(1, 2), Rational(5, 4)), Rational(3, 4));
   EXPECT_EQ(rig::worst_error(interval(1, 2), Rational(3)), Rational(2));
   EXPECT_EQ(rig::worst_error(interval(1, 2), Rational(0)), Rational(2));
+}
+
+// The saturation margin ||u_eq|| - sqrt(u0_sq) against the sensitivity, with expected answers
+// from the closed form: u0_sq = 4 (sqrt 2) and u0_sq = 2 (1.5 - sqrt(2) = 0.0857... lies between
+// 1/100 and 1/10).
+TEST(ProvedVerdict, TheSaturationMarginIsMeasuredAgainstTheSquareRootOfTheDeployedSquare) {
+  const rig::Interval zero = interval(0, 0);
+  const Rational quarter(1, 4);
+  EXPECT_TRUE(rig::saturation_margin_beyond(interval(3, 3), zero, 4.0, quarter));  // margin 1
+  EXPECT_TRUE(rig::saturation_margin_beyond(interval(Rational(3, 2), Rational(3, 2)), zero, 4.0, quarter));  // -1/2
+  EXPECT_FALSE(rig::saturation_margin_beyond(interval(Rational(21, 10), Rational(21, 10)), zero, 4.0, quarter));
+  // Exactly on the edge ||u_eq|| = 2 + 1/4 (closed: rounding within the sensitivity may reach it).
+  EXPECT_FALSE(rig::saturation_margin_beyond(interval(Rational(9, 4), Rational(9, 4)), zero, 4.0, quarter));
+  EXPECT_TRUE(rig::saturation_margin_beyond(interval(Rational(9, 4) + Rational(1, 1 << 30), 3), zero, 4.0, quarter));
+  // An enclosure straddling the edge is not beyond; both components count (3-4-5: norm 5/2).
+  EXPECT_FALSE(rig::saturation_margin_beyond(interval(Rational(19, 10), Rational(13, 5)), zero, 4.0, quarter));
+  EXPECT_TRUE(rig::saturation_margin_beyond(interval(Rational(3, 2), Rational(3, 2)), interval(2, 2), 4.0, quarter));
+  EXPECT_TRUE(rig::saturation_margin_beyond(interval(Rational(3, 2), Rational(3, 2)), zero, 2.0, Rational(1, 100)));
+  EXPECT_FALSE(rig::saturation_margin_beyond(interval(Rational(3, 2), Rational(3, 2)), zero, 2.0, Rational(1, 10)));
+}
+
+// The flux guard's margins at Psi = (1, 0), i = (0, 2) with a = 1/2, m_i = 1/4: |Psi|^2 = 1,
+// a Psi + m_i i = (1/2, 1/2) (|.|^2 = 1/2, Qa^2 + Qb^2 = 1/2). The sensitivities are
+// 4 gamma_2 |Psi|^2 and 4 gamma_6 (Qa^2 + Qb^2), gamma_n = n u / (1 - n u) of the coefficients'
+// scalar: compared with the exact rational gamma_n at relative 2^-53 (gamma_n's one rounding, its
+// n u and 1 - n u being exact).
+TEST(ProvedVerdict, TheFluxGuardSensitivityIsTheScalarsGamma) {
+  auto coefficients = [](rig::GainsScalar scalar, double psi2_min) {
+    rig::DeployedCoefficients g;
+    g.core = oracle::Core::kBlockControl;
+    g.scalar = scalar;
+    g.values = {{"a", {0.5}}, {"m_i", {0.25}}, {"psi2_min", {psi2_min}}};
+    return g;
+  };
+  auto gamma = [](int n, int bits) {
+    const Rational nu = Rational(n) / Rational(boost::multiprecision::pow(boost::multiprecision::cpp_int(2), bits));
+    return Rational(nu / (1 - nu));
+  };
+  auto near = [](const Rational& got, const Rational& want) {
+    return abs(got - want) <= want / Rational(boost::multiprecision::pow(boost::multiprecision::cpp_int(2), 53));
+  };
+  const double min20 = 1 - std::ldexp(1.0, -20), min22 = 1 - std::ldexp(1.0, -22);
+  for (const auto& [scalar, bits] : {std::pair{rig::GainsScalar::kDouble, 53}, std::pair{rig::GainsScalar::kFloat, 24}}) {
+    const rig::FluxGuardMargins f = rig::flux_guard_margins(coefficients(scalar, min20), 1, 0, 0, 2);
+    EXPECT_EQ(f.m0, Rational(1) - rig::exact(min20));
+    EXPECT_EQ(f.m1, Rational(1, 2) - rig::exact(min20));
+    EXPECT_TRUE(near(f.s0, 4 * gamma(2, bits))) << bits;
+    EXPECT_TRUE(near(f.s1, 4 * gamma(6, bits) / 2)) << bits;
+    EXPECT_TRUE(f.beyond()) << bits;  // |Psi|^2 - psi2_min = 2^-20 > 4 gamma_2 (2^-21 in float)
+  }
+  // 2^-22 lies below float's 4 gamma_2 and far above double's; on the edge it is never beyond.
+  EXPECT_TRUE(rig::flux_guard_margins(coefficients(rig::GainsScalar::kDouble, min22), 1, 0, 0, 2).beyond());
+  EXPECT_FALSE(rig::flux_guard_margins(coefficients(rig::GainsScalar::kFloat, min22), 1, 0, 0, 2).beyond());
+  EXPECT_FALSE(rig::flux_guard_margins(coefficients(rig::GainsScalar::kDouble, 1.0), 1, 0, 0, 2).beyond());
 }
 
 TEST(ProvedVerdict, TalliesCountAndMerge) {

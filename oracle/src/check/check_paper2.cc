@@ -180,7 +180,6 @@ class BlockControlJudge {
     b.tol = {checks[0].tolerance_abs, checks[1].tolerance_abs};
     b.sensitivity = sens;
     b.external_saturated = ext_sat;
-    b.gamma2 = gamma_n<F>(2), b.gamma6 = gamma_n<F>(6);
     return row_proof::prove_block_control(*gains_, b, entry);
   }
 

@@ -79,43 +79,6 @@ class Parts {
   Proof proof_ = Proof::kProvedMatch;
 };
 
-/// The saturation margin ||u_eq|| - u0 from the enclosure of u_eq lies outside [-sens, sens]
-/// (compared squared: ||u_eq||^2 > (u0 + sens)^2 or < (u0 - sens)^2).
-bool saturation_beyond(const std::vector<Interval>& u_eq, const Rational& u0, const Rational& sens) {
-  const auto [a_lo, a_hi] = rigorous::abs_range(u_eq[0]);
-  const auto [b_lo, b_hi] = rigorous::abs_range(u_eq[1]);
-  const Rational above = u0 + sens, below = u0 - sens;
-  return a_lo * a_lo + b_lo * b_lo > above * above || (below > 0 && a_hi * a_hi + b_hi * b_hi < below * below);
-}
-
-/// The flux guard's margins |Psi|^2 - psi2_min and |Psi_{k+1}|^2 - psi2_min ([P2 step 10]),
-/// exact, and their rounding sensitivities in the trace's scalar: 4 gamma_2 |Psi|^2 and
-/// 4 gamma_6 (Qa^2 + Qb^2), Q the sums of the absolute terms of q = a Psi + m_i i (the factor 4
-/// as in the plain check's saturation sensitivity).
-struct FluxMargins {
-  Rational m0, m1, s0, s1;
-  bool beyond() const { return abs(m0) > s0 && abs(m1) > s1; }
-  Json to_json() const {
-    auto d = [](const Rational& q) { return reference::to_decimal(reference::from_rational<double>(q), 6); };
-    return Json{{"psi_sq_minus_min", d(m0)}, {"psi_next_sq_minus_min", d(m1)}, {"sensitivities", {d(s0), d(s1)}},
-                {"rounded", "to double for display"}};
-  }
-};
-
-FluxMargins flux_margins(const DeployedCoefficients& g, const BlockRow& row) {
-  const Rational pa = exact(row.in.psi_alpha), pb = exact(row.in.psi_beta);
-  const Rational ia = exact(row.in.i_alpha), ib = exact(row.in.i_beta);
-  const Rational a = exact(g.at("a")), m = exact(g.at("m_i")), min = exact(g.at("psi2_min"));
-  const Rational qa = a * pa + m * ia, qb = a * pb + m * ib;
-  const Rational Qa = abs(a * pa) + abs(m * ia), Qb = abs(a * pb) + abs(m * ib);
-  FluxMargins f;
-  f.m0 = pa * pa + pb * pb - min;
-  f.m1 = qa * qa + qb * qb - min;
-  f.s0 = 4 * exact(row.gamma2) * (pa * pa + pb * pb);
-  f.s1 = 4 * exact(row.gamma6) * (Qa * Qa + Qb * Qb);
-  return f;
-}
-
 Json intervals_json(const std::vector<Interval>& v) {
   Json a = Json::array();
   for (const Interval& i : v) a.push_back(interval_json(i));
@@ -178,7 +141,8 @@ Proof prove_block_control(const DeployedCoefficients& g, const BlockRow& row, Js
       outputs();
       return parts.proof();
     }
-    const FluxMargins f = flux_margins(g, row);
+    const rigorous::FluxGuardMargins f =
+        rigorous::flux_guard_margins(g, row.in.psi_alpha, row.in.psi_beta, row.in.i_alpha, row.in.i_beta);
     parts.decision("u", Json::array({parts.hex(row.u_ext[0]), parts.hex(row.u_ext[1])}), "flux_too_small",
                    decided(fault_law), fault_ext, f.beyond(), f.to_json(),
                    "enclosure.sensitivities");
@@ -194,7 +158,8 @@ Proof prove_block_control(const DeployedCoefficients& g, const BlockRow& row, Js
       fits.output("u_beta", row.u_ext[1], u.values[1], row.tol[1]);
       if (fits.proof() == Proof::kProvedMatch) return Proof::kProvedMatch;
     }
-    const bool beyond = saturation_beyond(e.output("u_eq").values, exact(g.at("u0")), exact(row.sensitivity));
+    const std::vector<Interval>& u_eq = e.output("u_eq").values;
+    const bool beyond = rigorous::saturation_margin_beyond(u_eq[0], u_eq[1], g.at("u0_sq"), exact(row.sensitivity));
     parts.decision("u", Json::array({parts.hex(row.u_ext[0]), parts.hex(row.u_ext[1])}), "saturated", sat,
                    row.external_saturated, beyond, Json{{"u_eq", intervals_json(e.output("u_eq").values)}},
                    reference::to_decimal(row.sensitivity, 4));

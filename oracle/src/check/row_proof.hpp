@@ -45,7 +45,6 @@ struct BlockRow {
   std::array<Ref, 2> tol{};
   Ref sensitivity = 0;
   bool external_saturated = false;
-  double gamma2 = 0, gamma6 = 0;  ///< gamma_2, gamma_6 of the trace's scalar (flux-guard sensitivity)
 };
 
 rigorous::Proof prove_block_control(const rigorous::DeployedCoefficients& g, const BlockRow& row, Json* entry);

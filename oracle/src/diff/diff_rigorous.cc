@@ -53,35 +53,6 @@ const rigorous::DeployedCoefficients& coefficients(const char* spec, Core core, 
   return cache.emplace(key, std::move(g)).first->second;
 }
 
-// [lo, hi] of |v| for v in the interval.
-// ||u_eq|| - sqrt(u0_sq) outside [-sens, sens], read on squares: with U >= sqrt(u0_sq) a
-// rational, ||u_eq||^2 > u0_sq + 2 sens U + sens^2 >= (sqrt(u0_sq) + sens)^2, or
-// ||u_eq||^2 < u0_sq - 2 sens U + sens^2 <= (sqrt(u0_sq) - sens)^2 with sqrt(u0_sq) > sens.
-bool saturation_beyond(const Interval& ua, const Interval& ub, double u0_sq, const Rational& sens) {
-  const auto [a_lo, a_hi] = rigorous::abs_range(ua);
-  const auto [b_lo, b_hi] = rigorous::abs_range(ub);
-  const Rational n2_lo = a_lo * a_lo + b_lo * b_lo, n2_hi = a_hi * a_hi + b_hi * b_hi, q = exact(u0_sq);
-  double root = std::sqrt(u0_sq);
-  while (exact(root) * exact(root) < q) root = std::nextafter(root, INFINITY);
-  double below = root;
-  while (exact(below) * exact(below) > q) below = std::nextafter(below, 0.0);
-  const Rational U = exact(root);
-  if (n2_lo > q + 2 * sens * U + sens * sens) return true;
-  return exact(below) > sens && n2_hi < q - 2 * sens * U + sens * sens;
-}
-
-// The flux guard |Psi|^2 >= psi2_min and |a Psi + m_i i|^2 >= psi2_min, both squared norms exact
-// (dyadic inputs and coefficients): the production's relative rounding of either is below
-// gamma_6 < 2^-10 (float), so a margin beyond 2^-10 of the norm cannot be flipped by it.
-bool flux_beyond(const rigorous::DeployedCoefficients& g, const std::vector<double>& in) {
-  const Rational a = exact(g.at("a")), m = exact(g.at("m_i")), min = exact(g.at("psi2_min"));
-  const Rational pa = exact(in[1]), pb = exact(in[2]), qa = a * pa + m * exact(in[3]), qb = a * pb + m * exact(in[4]);
-  for (const Rational& n2 : {Rational(pa * pa + pb * pb), Rational(qa * qa + qb * qb)}) {
-    if (Rational(abs(n2 - min)) <= Rational(n2 / 1024)) return false;
-  }
-  return true;
-}
-
 // The plain judgement's output names -> (enclosure output, component).
 std::pair<std::string, std::size_t> enclosure_name(const std::string& name) {
   static const std::map<std::string, std::pair<std::string, std::size_t>> kNames = {
@@ -159,10 +130,12 @@ RigorousSample prove_block_control(const SampleClaims& c, bool single) {
   for (std::size_t j = 0; j < 3; ++j) in.omega_r[j] = x[7 + j], in.psi_r[j] = x[10 + j];
   const EnclosedStep step = enclose_block_control(g, in);
   RigorousSample r;
-  r.proof = rigorous::prove_decision(step.decision("flux_too_small"), c.decisions.at(1), flux_beyond(g, x));
+  // The flux guard's and the saturation's margins as check --rigorous measures them (proof.hpp).
+  const bool flux_beyond = rigorous::flux_guard_margins(g, x[1], x[2], x[3], x[4]).beyond();
+  r.proof = rigorous::prove_decision(step.decision("flux_too_small"), c.decisions.at(1), flux_beyond);
   if (r.proof != Proof::kProvedMatch) return r;  // the fault output against the law's, or the reverse
   const auto& ueq = step.output("u_eq").values;
-  const bool sat_beyond = saturation_beyond(ueq.at(0), ueq.at(1), g.at("u0_sq"), exact(c.sensitivities.at(0)));
+  const bool sat_beyond = rigorous::saturation_margin_beyond(ueq.at(0), ueq.at(1), g.at("u0_sq"), exact(c.sensitivities.at(0)));
   r.proof = rigorous::prove_decision(step.decision("saturated"), c.decisions.at(0), sat_beyond);
   if (r.proof == Proof::kProvedMatch) {
     prove_outputs(step, c, {}, r);

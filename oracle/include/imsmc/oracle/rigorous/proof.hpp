@@ -64,6 +64,30 @@ std::pair<reference::Rational, reference::Rational> abs_range(const Interval& v)
 bool sector_margin_beyond(const Interval& s, const Interval& delta, const reference::Rational& c,
                           const reference::Rational& sensitivity);
 
+/// The saturation margin ||u_eq|| - sqrt(u0_sq) ([P2 (12)]: the law saturates when ||u_eq||^2 >
+/// u0_sq, the deployed u0_sq) lies wholly outside [-sensitivity, sensitivity] for every u_eq of
+/// the enclosures `ua`, `ub`. Read on squares with U >= sqrt(u0_sq) a rational: ||u_eq||^2 >
+/// u0_sq + 2 sens U + sens^2, or ||u_eq||^2 < u0_sq - 2 sens U + sens^2 with sqrt(u0_sq) > sens.
+bool saturation_margin_beyond(const Interval& ua, const Interval& ub, double u0_sq,
+                              const reference::Rational& sensitivity);
+
+/// The flux guard's margins ([P2 step 10]) at a block-control input, exact: m0 = |Psi|^2 -
+/// psi2_min and m1 = |a Psi + m_i i|^2 - psi2_min, with their rounding sensitivities in the
+/// coefficients' scalar, s0 = 4 gamma_2 |Psi|^2 and s1 = 4 gamma_6 (Qa^2 + Qb^2), Q the sums of the
+/// absolute terms of a Psi + m_i i (gamma_n of compare.hpp; the factor 4 as in the plain check's
+/// saturation sensitivity).
+struct FluxGuardMargins {
+  reference::Rational m0, m1, s0, s1;
+  /// Both margins beyond their sensitivities: rounding cannot have flipped the guard.
+  bool beyond() const;
+  /// {"psi_sq_minus_min", "psi_next_sq_minus_min", "sensitivities", "rounded"}, rounded to double.
+  Json to_json() const;
+};
+/// The flux guard's margins of the deployed coefficients `g` (a, m_i, psi2_min, g.scalar) at
+/// Psi = (psi_alpha, psi_beta), i = (i_alpha, i_beta) taken exactly.
+FluxGuardMargins flux_guard_margins(const DeployedCoefficients& g, double psi_alpha, double psi_beta, double i_alpha,
+                                    double i_beta);
+
 /// Counts of proved verdicts (summed over rows, cases, shards).
 struct ProofTally {
   std::uint64_t proved_match = 0, undecided = 0, proved_mismatch = 0;
