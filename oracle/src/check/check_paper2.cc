@@ -17,6 +17,8 @@
 #include "imsmc/oracle/check/trace_check.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <utility>
 #include <optional>
 
 #include "imsmc/oracle/compare/compare.hpp"
@@ -98,6 +100,35 @@ std::optional<rigorous::DeployedCoefficients> rigorous_gains(bool rigorous, cons
   return row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double", core);
 }
 
+/// What the paper-2 judges of one check share, formed once: the spec and the reference's
+/// constants ([P2 (1)], [P2 (5)-(8)]) at Float128, the judge's own precision, and the
+/// deployment's exact coefficients (paper2_coefficients: the budgets' values).
+struct Paper2Judging {
+  reference::BlockControlSpec<Ref> spec;
+  reference::Paper2Constants<Ref> constants;
+  budget::Paper2Coefficients coefficients;
+};
+
+/// Paper2Judging made by the first judge that asks, after its columns are checked (so a trace
+/// judged by both cores reports the same first error as when each judge formed its own).
+class Paper2JudgingOnce {
+ public:
+  explicit Paper2JudgingOnce(const Json& spec) : spec_(spec) {}
+  std::shared_ptr<const Paper2Judging> get() {
+    if (!made_) {
+      auto spec = read_block_control_spec<Ref>(spec_);
+      auto constants = reference::paper2_constants(spec.motor, spec.T_s);
+      made_ = std::make_shared<const Paper2Judging>(
+          Paper2Judging{std::move(spec), std::move(constants), paper2_coefficients(spec_)});
+    }
+    return made_;
+  }
+
+ private:
+  const Json& spec_;
+  std::shared_ptr<const Paper2Judging> made_;
+};
+
 /// The proved-mismatch entry of a row gets its k and line.
 void locate(const TraceRow& row, RowDetail* detail) {
   if (detail == nullptr || detail->proved_mismatch.is_null()) return;
@@ -108,12 +139,10 @@ void locate(const TraceRow& row, RowDetail* detail) {
 template <typename F>
 class BlockControlJudge {
  public:
-  BlockControlJudge(const Json& spec_json, const TraceReader& reader, bool rigorous)
+  BlockControlJudge(const Json& spec_json, const TraceReader& reader, bool rigorous, Paper2JudgingOnce& judging)
       : cols_(reader, kBlockControlColumns),
-        spec_(read_block_control_spec<Ref>(spec_json)),
-        constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
-        coefficients_(paper2_coefficients(spec_json)),
-        observer_(spec_.mode == reference::BlockControlMode::kObserver),
+        j_(judging.get()),
+        observer_(j_->spec.mode == reference::BlockControlMode::kObserver),
         gains_(rigorous_gains<F>(rigorous, spec_json, Core::kBlockControl)) {}
 
   RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
@@ -131,12 +160,12 @@ class BlockControlJudge {
     // throws InputError("singular_flux"); name the row.
     reference::BlockControlStep<Ref> r;
     try {
-      r = reference_block_control_step(spec_, constants_, p);
+      r = reference_block_control_step(j_->spec, j_->constants, p);
     } catch (const InputError& e) {
       throw InputError("singular_flux", cols_.reader.field(row, cols_.index[2]), e.what());
     }
-    const auto ev = budget::block_control_budget<F>(coefficients_, observer_, p);
-    const Ref u0 = spec_.u0;
+    const auto ev = budget::block_control_budget<F>(j_->coefficients, observer_, p);
+    const Ref u0 = j_->spec.u0;
     const Ref sens = 4 * (ev.ueq_norm.e + Ref(gamma_n<F>(2)) * u0);
     const std::array<Ref, 2> u_sat{u0 * r.u_eq(0) / r.u_eq_norm, u0 * r.u_eq(1) / r.u_eq_norm};
     const std::array<Ref, 2> u_lin{r.u_eq(0), r.u_eq(1)};
@@ -184,9 +213,7 @@ class BlockControlJudge {
   }
 
   Columns cols_;
-  reference::BlockControlSpec<Ref> spec_;
-  reference::Paper2Constants<Ref> constants_;
-  budget::Paper2Coefficients coefficients_;
+  std::shared_ptr<const Paper2Judging> j_;
   bool observer_;
   std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
 };
@@ -194,11 +221,9 @@ class BlockControlJudge {
 template <typename F>
 class ObserverJudge {
  public:
-  ObserverJudge(const Json& spec_json, const TraceReader& reader, bool rigorous)
+  ObserverJudge(const Json& spec_json, const TraceReader& reader, bool rigorous, Paper2JudgingOnce& judging)
       : cols_(reader, kObserverColumns),
-        spec_(read_block_control_spec<Ref>(spec_json)),
-        constants_(reference::paper2_constants(spec_.motor, spec_.T_s)),
-        coefficients_(paper2_coefficients(spec_json)),
+        j_(judging.get()),
         gains_(rigorous_gains<F>(rigorous, spec_json, Core::kFluxLoadObserver)) {}
 
   RowJudgement operator()(const TraceRow& row, RowDetail* detail) const {
@@ -211,9 +236,9 @@ class ObserverJudge {
     i << Ref(ia), Ref(ib);
     reference::FluxLoadEstimate<Ref> est{Ref(wh), Ref(tl), {}};
     est.psi_hat << Ref(pa), Ref(pb);
-    const auto r = reference::flux_load_observer_step(spec_, constants_, Ref(w), i, est);
+    const auto r = reference::flux_load_observer_step(j_->spec, j_->constants, Ref(w), i, est);
     const auto ev =
-        budget::observer_budget<F>(coefficients_, Ref(w), Ref(ia), Ref(ib), Ref(wh), Ref(tl), Ref(pa), Ref(pb));
+        budget::observer_budget<F>(j_->coefficients, Ref(w), Ref(ia), Ref(ib), Ref(wh), Ref(tl), Ref(pa), Ref(pb));
     const std::vector<OutputCheck> checks = {external_check<F>("omega_hat_next", val(10), r.omega_hat, ev[0]),
                                              external_check<F>("TL_hat_next", val(11), r.TL_hat, ev[1]),
                                              external_check<F>("psi_hat_alpha_next", val(12), r.psi_hat(0), ev[2]),
@@ -234,9 +259,7 @@ class ObserverJudge {
 
  private:
   Columns cols_;
-  reference::BlockControlSpec<Ref> spec_;
-  reference::Paper2Constants<Ref> constants_;
-  budget::Paper2Coefficients coefficients_;
+  std::shared_ptr<const Paper2Judging> j_;
   std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
 };
 
@@ -261,11 +284,12 @@ RowJudge both(RowJudge controller, RowJudge observer) {
 
 template <typename F>
 RowJudge paper2_judge(const Json& spec, const TraceReader& reader, bool controller, bool observer, bool rigorous) {
+  Paper2JudgingOnce judging(spec);  // the spec read and designed once for both judges
   if (controller && observer) {
-    return both(BlockControlJudge<F>(spec, reader, rigorous), ObserverJudge<F>(spec, reader, rigorous));
+    return both(BlockControlJudge<F>(spec, reader, rigorous, judging), ObserverJudge<F>(spec, reader, rigorous, judging));
   }
-  if (observer) return ObserverJudge<F>(spec, reader, rigorous);
-  return BlockControlJudge<F>(spec, reader, rigorous);
+  if (observer) return ObserverJudge<F>(spec, reader, rigorous, judging);
+  return BlockControlJudge<F>(spec, reader, rigorous, judging);
 }
 
 }  // namespace
