@@ -20,7 +20,7 @@ namespace imsmc::oracle::row_proof {
 /// The deployed coefficients of `core` at the scalar of the trace ("float" or "double"), at the
 /// default working precision (the values `imsmc design --emit-gains` writes).
 /// @throws InputError for a spec that does not deploy.
-rigorous::DeployedCoefficients gains(const Json& spec, const std::string& scalar, const std::string& core);
+rigorous::DeployedCoefficients gains(const Json& spec, const std::string& scalar, Core core);
 
 /// One row of a PR-sector trace, with the plain check's tolerance of u and sensitivity of the
 /// sector decision (both at Float128, converted exactly).
@@ -45,7 +45,6 @@ struct BlockRow {
   std::array<Ref, 2> tol{};
   Ref sensitivity = 0;
   bool external_saturated = false;
-  double gamma2 = 0, gamma6 = 0;  ///< gamma_2, gamma_6 of the trace's scalar (flux-guard sensitivity)
 };
 
 rigorous::Proof prove_block_control(const rigorous::DeployedCoefficients& g, const BlockRow& row, Json* entry);

@@ -39,50 +39,18 @@ using rigorous::Interval;
 using rigorous::Proof;
 
 // The deployed coefficients of `core` in the deployment of `spec`, rounded to the scalar.
-const rigorous::DeployedCoefficients& coefficients(const char* spec, const std::string& core, bool single,
-                                                    bool observer) {
+const rigorous::DeployedCoefficients& coefficients(const char* spec, Core core, bool single, bool observer) {
   static std::mutex mutex;
-  static std::map<std::tuple<std::string, std::string, bool, bool>, rigorous::DeployedCoefficients> cache;
+  static std::map<std::tuple<std::string, Core, bool, bool>, rigorous::DeployedCoefficients> cache;
   const std::lock_guard<std::mutex> lock(mutex);
   const auto key = std::make_tuple(std::string(spec), core, single, observer);
   if (const auto it = cache.find(key); it != cache.end()) return it->second;
-  for (const GainsRecord& r : paper_deployment(spec).records) {
-    if (r.core != core) continue;
-    rigorous::DeployedCoefficients g =
-        rigorous::deployed_coefficients(r, single ? rigorous::GainsScalar::kFloat : rigorous::GainsScalar::kDouble);
-    g.observer_mode = observer;
-    return cache.emplace(key, std::move(g)).first->second;
-  }
-  throw NumericalError("diff --rigorous: the deployment has no " + core + " record");
-}
-
-// [lo, hi] of |v| for v in the interval.
-// ||u_eq|| - sqrt(u0_sq) outside [-sens, sens], read on squares: with U >= sqrt(u0_sq) a
-// rational, ||u_eq||^2 > u0_sq + 2 sens U + sens^2 >= (sqrt(u0_sq) + sens)^2, or
-// ||u_eq||^2 < u0_sq - 2 sens U + sens^2 <= (sqrt(u0_sq) - sens)^2 with sqrt(u0_sq) > sens.
-bool saturation_beyond(const Interval& ua, const Interval& ub, double u0_sq, const Rational& sens) {
-  const auto [a_lo, a_hi] = rigorous::abs_range(ua);
-  const auto [b_lo, b_hi] = rigorous::abs_range(ub);
-  const Rational n2_lo = a_lo * a_lo + b_lo * b_lo, n2_hi = a_hi * a_hi + b_hi * b_hi, q = exact(u0_sq);
-  double root = std::sqrt(u0_sq);
-  while (exact(root) * exact(root) < q) root = std::nextafter(root, INFINITY);
-  double below = root;
-  while (exact(below) * exact(below) > q) below = std::nextafter(below, 0.0);
-  const Rational U = exact(root);
-  if (n2_lo > q + 2 * sens * U + sens * sens) return true;
-  return exact(below) > sens && n2_hi < q - 2 * sens * U + sens * sens;
-}
-
-// The flux guard |Psi|^2 >= psi2_min and |a Psi + m_i i|^2 >= psi2_min, both squared norms exact
-// (dyadic inputs and coefficients): the production's relative rounding of either is below
-// gamma_6 < 2^-10 (float), so a margin beyond 2^-10 of the norm cannot be flipped by it.
-bool flux_beyond(const rigorous::DeployedCoefficients& g, const std::vector<double>& in) {
-  const Rational a = exact(g.at("a")), m = exact(g.at("m_i")), min = exact(g.at("psi2_min"));
-  const Rational pa = exact(in[1]), pb = exact(in[2]), qa = a * pa + m * exact(in[3]), qb = a * pb + m * exact(in[4]);
-  for (const Rational& n2 : {Rational(pa * pa + pb * pb), Rational(qa * qa + qb * qb)}) {
-    if (Rational(abs(n2 - min)) <= Rational(n2 / 1024)) return false;
-  }
-  return true;
+  const GainsRecord* r = paper_deployment(spec).find(core);
+  if (r == nullptr) throw NumericalError(std::string("diff --rigorous: the deployment has no ") + core_name(core) + " record");
+  rigorous::DeployedCoefficients g =
+      rigorous::deployed_coefficients(*r, single ? rigorous::GainsScalar::kFloat : rigorous::GainsScalar::kDouble);
+  g.observer_mode = observer;
+  return cache.emplace(key, std::move(g)).first->second;
 }
 
 // The plain judgement's output names -> (enclosure output, component).
@@ -126,8 +94,8 @@ void prove_outputs(const EnclosedStep& step, const SampleClaims& c, std::initial
 
 Decision certain(bool b) { return b ? Decision::kTrue : Decision::kFalse; }
 
-RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool single) {
-  const bool discrete = core == "pr_sector_discrete";
+RigorousSample prove_sector(const SampleClaims& c, Core core, bool single) {
+  const bool discrete = core == Core::kPrSectorDiscrete;
   const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
   rigorous::SectorInput in;
   in.x = {c.inputs.at(0), c.inputs.at(1)};
@@ -155,17 +123,19 @@ RigorousSample prove_sector(const SampleClaims& c, const std::string& core, bool
 
 RigorousSample prove_block_control(const SampleClaims& c, bool single) {
   const std::vector<double>& x = c.inputs;
-  const rigorous::DeployedCoefficients& g = coefficients(c.spec, "block_control", single, x.at(13) != 0);
+  const rigorous::DeployedCoefficients& g = coefficients(c.spec, Core::kBlockControl, single, x.at(13) != 0);
   rigorous::BlockInput in;
   in.omega = x[0], in.psi_alpha = x[1], in.psi_beta = x[2], in.i_alpha = x[3], in.i_beta = x[4];
   in.TL = x[5], in.Im_hat = x[6];
   for (std::size_t j = 0; j < 3; ++j) in.omega_r[j] = x[7 + j], in.psi_r[j] = x[10 + j];
   const EnclosedStep step = enclose_block_control(g, in);
   RigorousSample r;
-  r.proof = rigorous::prove_decision(step.decision("flux_too_small"), c.decisions.at(1), flux_beyond(g, x));
+  // The flux guard's and the saturation's margins as check --rigorous measures them (proof.hpp).
+  const bool flux_beyond = rigorous::flux_guard_margins(g, x[1], x[2], x[3], x[4]).beyond();
+  r.proof = rigorous::prove_decision(step.decision("flux_too_small"), c.decisions.at(1), flux_beyond);
   if (r.proof != Proof::kProvedMatch) return r;  // the fault output against the law's, or the reverse
   const auto& ueq = step.output("u_eq").values;
-  const bool sat_beyond = saturation_beyond(ueq.at(0), ueq.at(1), g.at("u0_sq"), exact(c.sensitivities.at(0)));
+  const bool sat_beyond = rigorous::saturation_margin_beyond(ueq.at(0), ueq.at(1), g.at("u0_sq"), exact(c.sensitivities.at(0)));
   r.proof = rigorous::prove_decision(step.decision("saturated"), c.decisions.at(0), sat_beyond);
   if (r.proof == Proof::kProvedMatch) {
     prove_outputs(step, c, {}, r);
@@ -175,11 +145,11 @@ RigorousSample prove_block_control(const SampleClaims& c, bool single) {
   return r;
 }
 
-RigorousSample prove_state_update(const SampleClaims& c, const std::string& core, bool single) {
+RigorousSample prove_state_update(const SampleClaims& c, Core core, bool single) {
   const std::vector<double>& x = c.inputs;
   const rigorous::DeployedCoefficients& g = coefficients(c.spec, core, single, false);
   RigorousSample r;
-  if (core == "flux_load_observer") {
+  if (core == Core::kFluxLoadObserver) {
     const rigorous::ObserverInput in{x.at(0), x.at(1), x.at(2), x.at(3), x.at(4), x.at(5), x.at(6)};
     prove_outputs(enclose_flux_load_observer(g, in), c, {}, r);
   } else {
@@ -194,9 +164,16 @@ RigorousSample prove_state_update(const SampleClaims& c, const std::string& core
 RigorousSample prove_sample(const std::string& core, const std::string& scalar, const SampleClaims& claims) {
   const bool single = scalar == "float";
   if (claims.spec == nullptr) throw NumericalError("diff --rigorous: " + core + " gave no claims");
-  if (core == "pr_sector_discrete" || core == "pr_sector_continuous") return prove_sector(claims, core, single);
-  if (core == "block_control") return prove_block_control(claims, single);
-  if (core == "flux_load_observer" || core == "motor_discrete") return prove_state_update(claims, core, single);
+  // The campaign registry names its cores (CoreBinding::core()): the name is read once, here.
+  const std::optional<Core> known = core_from_name(core);
+  if (!known) throw NumericalError("diff --rigorous: no enclosure of " + core);
+  switch (*known) {
+    case Core::kPrSectorDiscrete:
+    case Core::kPrSectorContinuous: return prove_sector(claims, *known, single);
+    case Core::kBlockControl: return prove_block_control(claims, single);
+    case Core::kFluxLoadObserver:
+    case Core::kMotorDiscrete: return prove_state_update(claims, *known, single);
+  }
   throw NumericalError("diff --rigorous: no enclosure of " + core);
 }
 
