@@ -119,6 +119,8 @@ function(_imsmc_suite_filters)
   set(id "[A-Za-z_][A-Za-z0-9_]*")
   foreach(source IN LISTS ARGN)
     get_filename_component(path "${source}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    # A test added to the file re-runs the configuration, which re-reads it.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${path}")
     file(STRINGS "${path}" lines REGEX "^[ \t]*${macro}[ \t]*\\([ \t]*${id}[ \t]*,[ \t]*${id}")
     foreach(line IN LISTS lines)
       string(REGEX REPLACE "^[ \t]*${macro}[ \t]*\\([ \t]*(${id})[ \t]*,[ \t]*(${id}).*$" "\\1;\\2;\\3" parts "${line}")
