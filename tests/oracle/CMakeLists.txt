@@ -1,5 +1,5 @@
 # Every test of this folder is one executable, `oracle_tests`, compiled as one translation unit
-# (GROUP, docs/building.md); each call below labels its own suites.
+# (GROUP, docs/building.md); each call below labels its own tests.
 imsmc_add_test(NAME oracle_engine_tests GROUP oracle_tests
   SOURCES diff_engine_test.cc trace_csv_test.cc
   LABELS unit)
