@@ -7,8 +7,7 @@
 # reorders or contracts floating-point operations without -ffast-math (and x86-64's baseline has
 # no FMA to contract into), so a driver computes the same values at -O1 as at -O3.
 # Empty: the build type's level for every test. Release only: the sanitizer and fuzzing presets
-# (RelWithDebInfo) keep their own flags, since g++ 12 at -O1 with -fsanitize=address,undefined
-# reports a false -Wmaybe-uninitialized inside libstdc++'s std::function (mutation_campaign.cc).
+# (RelWithDebInfo) keep the flags they were measured and checked with.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(_imsmc_default_test_optimization -O1)
 else()
