@@ -24,6 +24,15 @@ function(imsmc_project_warnings target)
   target_compile_options(${target} PRIVATE ${flags})
 endfunction()
 
+# imsmc_uses_std_regex(target): g++ 12 with -fsanitize=address,undefined (the asan-ubsan preset,
+# at -O1 and -O2 alike) reports a false -Wmaybe-uninitialized inside libstdc++'s std::function
+# where std::regex builds its automaton: not in the target's code. Off for such targets there.
+function(imsmc_uses_std_regex target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endfunction()
+
 # --- Precompiled headers (docs/building.md) ---
 # Parsing Eigen, Boost.Multiprecision, nlohmann::json, GoogleTest and RapidCheck costs several
 # seconds of g++ per translation unit; a precompiled header parses them once per flag set (g++

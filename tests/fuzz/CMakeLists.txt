@@ -79,12 +79,7 @@ if(IMSMC_BUILD_TESTS)
   target_link_libraries(mutation_campaign PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(mutation_campaign PRIVATE IMSMC_EXE="$<TARGET_FILE:imsmc>")
   imsmc_project_warnings(mutation_campaign)
-  # g++ 12 with -fsanitize=address,undefined (the asan-ubsan preset, at -O1 and -O2 alike)
-  # reports a false -Wmaybe-uninitialized inside libstdc++'s std::function, in the std::regex
-  # that CLI11's validators build: not in this file's code.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-    target_compile_options(mutation_campaign PRIVATE -Wno-maybe-uninitialized)
-  endif()
+  imsmc_uses_std_regex(mutation_campaign)  # its own std::regex and CLI11 validators
   imsmc_test_driver_options(mutation_campaign)
   set(campaign_args --imsmc $<TARGET_FILE:imsmc> --driver $<TARGET_FILE:mutation_campaign>
                     --seed 20261217 --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/mutation-campaign)

@@ -8,6 +8,7 @@ imsmc_add_test(NAME traceability_tests GROUP traceability_tests
 target_compile_definitions(traceability_tests PRIVATE
   IMSMC_CTEST_COMMAND="${CMAKE_CTEST_COMMAND}"
   IMSMC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+imsmc_uses_std_regex(traceability_tests)  # requirements_check.cc
 imsmc_add_test(NAME evidence_junit_tests GROUP traceability_tests
   SOURCES evidence_junit_test.cc
   LABELS unit)
