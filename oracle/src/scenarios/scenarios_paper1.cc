@@ -56,7 +56,7 @@ struct Paper1Sample {
   double u, s, delta;
   int sigma;
   int region;  // 0 inner, 1 outer, 2 outside
-  bool in_sector;
+  bool in_sector = false;
 };
 
 /// The reference PR-sector laws at scalar R on a design computed at R from the spec: the double

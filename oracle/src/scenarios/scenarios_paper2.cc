@@ -60,7 +60,7 @@ class StandardNormalSource {
 
 struct Paper2ControlOut {
   double u_alpha, u_beta, S_alpha, S_beta, Im_hat_next;
-  bool saturated;
+  bool saturated = false;
 };
 
 /// The block control and the observer of one impl. `est` (double) mirrors the observer's

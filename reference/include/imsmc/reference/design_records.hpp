@@ -19,7 +19,7 @@ struct ContinuousSectorDesign {
   Mat<T> R;      ///< n x n, R = (1 - r) Q
   T K0;          ///< minimal K0 of inequality (40): max(0, -lambda_min(N, Q)) / (2 alpha^2 r)
   T K_min;       ///< max(SB/2, K0)
-  bool K_ok;     ///< K > K_min (the sufficient condition of the reconstructed theorem)
+  bool K_ok = false;  ///< K > K_min (the sufficient condition of the reconstructed theorem)
   T riccati_residual;  ///< ||A^T P + P A - P B B^T P + Q||_F / (||A^T P||_F + ||P A||_F + ||P B B^T P||_F + ||Q||_F)
 };
 

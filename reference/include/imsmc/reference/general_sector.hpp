@@ -45,7 +45,7 @@ template <typename T>
 struct GeneralSectorPoint {
   T s2;
   T delta2;
-  bool in_sector;
+  bool in_sector = false;
 };
 
 /// Evaluates the quadratic forms of (13)-(15) at x.

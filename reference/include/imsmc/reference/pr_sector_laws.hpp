@@ -68,7 +68,7 @@ struct DiscreteSectorStep {
   T u;             ///< u_k
   T s;             ///< s_k = S_d x_k
   T delta;         ///< delta_k = sqrt(x_k^T Delta_d x_k)
-  bool in_sector;  ///< |s_k| <= delta_k (x_k in S_d), whatever the hysteresis says
+  bool in_sector = false;  ///< |s_k| <= delta_k (x_k in S_d), whatever the hysteresis says
   int sigma = 0;   ///< 1 when the switching law is applied (u_k != 0 branch), else 0
   /// Decision margins: |s_k| - delta_k, and |s_k| - alpha delta_k when spec.alpha is set.
   T margin_sector;
