@@ -58,7 +58,27 @@ std::string decimal_of(const arf_t x, int digits, bool up) {
 
 slong working_precision() noexcept { return g_precision; }
 
-PrecisionScope::PrecisionScope(slong bits) noexcept : previous_(g_precision) { g_precision = bits; }
+namespace {
+
+// FLINT keeps per-thread caches (its fmpz block of mpz_t, about 228 kB, Arb's constants, MPFR's
+// caches) that only flint_cleanup frees: without it every worker thread of diff and check
+// --rigorous leaks them when it ends (LeakSanitizer, asan-ubsan preset). Every rigorous
+// evaluation opens a PrecisionScope, so the scope registers the cleanup of its thread.
+struct FlintThreadCleanup {
+  ~FlintThreadCleanup() { flint_cleanup(); }
+};
+
+void clean_flint_caches_at_thread_exit() noexcept {
+  static thread_local FlintThreadCleanup cleanup;
+  static_cast<void>(cleanup);
+}
+
+}  // namespace
+
+PrecisionScope::PrecisionScope(slong bits) noexcept : previous_(g_precision) {
+  clean_flint_caches_at_thread_exit();
+  g_precision = bits;
+}
 PrecisionScope::~PrecisionScope() { g_precision = previous_; }
 
 Ball operator+(const Ball& a, const Ball& b) {
