@@ -25,7 +25,8 @@ function(imsmc_test_driver_options target)
 endfunction()
 
 # imsmc_add_test(NAME name SOURCES a.cc [b.cc] [LIBS ...] LABELS unit|property|... [TIMEOUT s]
-#                [GROUP executable] [PRIVATE_ORACLE] [PRODUCTION] [UNITY] [PROPERTY_LABELS label...])
+#                [GROUP executable] [PRIVATE_ORACLE] [PRODUCTION] [UNITY] [SHARED_EVIDENCE_BUNDLE]
+#                [PROPERTY_LABELS label...])
 # Every GoogleTest case of SOURCES becomes a CTest test carrying LABELS and TIMEOUT.
 # Without GROUP, one executable `name` per call. With GROUP, the sources join the executable
 # `GROUP`, shared by every call naming it and compiled as one translation unit per folder (the
@@ -38,8 +39,10 @@ endfunction()
 # PRIVATE_ORACLE adds oracle/src to the include path, for the oracle's test-only hooks.
 # PROPERTY_LABELS: the RapidCheck suites named *Prop carry these labels instead of LABELS.
 # UNITY compiles an ungrouped executable's sources as one translation unit.
+# SHARED_EVIDENCE_BUNDLE: the tests run after the fixture test evidence.shared_bundle and find
+# its bundle in IMSMC_SHARED_EVIDENCE_BUNDLE (tests/support/shared_evidence_bundle.hpp).
 function(imsmc_add_test)
-  cmake_parse_arguments(T "PRIVATE_ORACLE;PRODUCTION;UNITY" "NAME;TIMEOUT;GROUP" "SOURCES;LIBS;LABELS;PROPERTY_LABELS" ${ARGN})
+  cmake_parse_arguments(T "PRIVATE_ORACLE;PRODUCTION;UNITY;SHARED_EVIDENCE_BUNDLE" "NAME;TIMEOUT;GROUP" "SOURCES;LIBS;LABELS;PROPERTY_LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
@@ -179,8 +182,13 @@ function(_imsmc_discover_labelled target list filter labels)
     TEST_LIST ${list}
     PROPERTIES TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 120)
+  set(properties "LABELS \"${labels}\"")
+  if(T_SHARED_EVIDENCE_BUNDLE)
+    string(APPEND properties " FIXTURES_REQUIRED shared_evidence_bundle"
+           " ENVIRONMENT \"IMSMC_SHARED_EVIDENCE_BUNDLE=${IMSMC_SHARED_EVIDENCE_BUNDLE}\"")
+  endif()
   set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${list}_labels.cmake)
   file(WRITE ${label_script}
-       "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+       "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES ${properties})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()

@@ -44,30 +44,14 @@ target_compile_definitions(oracle_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")
 imsmc_add_test(NAME diff_campaign_tests GROUP oracle_tests SOURCES diff_pr_sector_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME check_tests GROUP oracle_tests SOURCES check_test.cc LABELS differential)
 # The evidence bundle through `imsmc evidence`: its contents, coverage and PIL sections and the
-# report.
+# report (the EvidenceReport and Evidence.Verify tests read the shared bundle).
 imsmc_add_test(NAME evidence_tests GROUP oracle_tests
   SOURCES evidence_test.cc evidence_coverage_test.cc evidence_pil_test.cc evidence_report_test.cc
   LABELS unit
-  PRIVATE_ORACLE)
-# The EvidenceReport tests read one bundle, made once per CTest run by the fixture test
-# evidence_report.bundle, not once per test process (docs/building.md).
-set(_report_bundle ${CMAKE_CURRENT_BINARY_DIR}/evidence-report/b)
-add_test(NAME evidence_report.bundle
-         COMMAND ${CMAKE_COMMAND} -DIMSMC=$<TARGET_FILE:imsmc> -DBUNDLE=${_report_bundle}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report_bundle.cmake)
-set_tests_properties(evidence_report.bundle PROPERTIES LABELS unit TIMEOUT 300
-                     FIXTURES_SETUP evidence_report_bundle)
-set(_report_fixture ${CMAKE_CURRENT_BINARY_DIR}/evidence_report_fixture.cmake)
-file(WRITE ${_report_fixture} "foreach(t IN LISTS evidence_tests_TESTS)
-  if(t MATCHES \"^EvidenceReport[.]\")
-    set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED evidence_report_bundle
-                         ENVIRONMENT \"IMSMC_EVIDENCE_REPORT_BUNDLE=${_report_bundle}\")
-  endif()
-endforeach()
-")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_report_fixture})
+  PRIVATE_ORACLE SHARED_EVIDENCE_BUNDLE)
 # report.html rendered in headless Chromium (/usr/bin/chromium, scripts/install-deps).
-imsmc_add_test(NAME evidence_render_tests GROUP oracle_tests SOURCES evidence_render_test.cc LABELS unit TIMEOUT 120)
+imsmc_add_test(NAME evidence_render_tests GROUP oracle_tests SOURCES evidence_render_test.cc LABELS unit TIMEOUT 120
+               SHARED_EVIDENCE_BUNDLE)
 imsmc_add_test(NAME diff_paper2_tests GROUP oracle_tests SOURCES diff_paper2_test.cc LABELS differential)
 imsmc_add_test(NAME diff_closed_loop_tests GROUP oracle_tests SOURCES diff_closed_loop_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME prove_tests GROUP oracle_tests SOURCES prove_test.cc LABELS proof)

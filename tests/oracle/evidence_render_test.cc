@@ -12,6 +12,7 @@
 
 #include "imsmc/oracle/io/json_io.hpp"
 #include "support/run_command.hpp"
+#include "support/shared_evidence_bundle.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -58,8 +59,7 @@ TEST(EvidenceRender, EveryImageLoadsInHeadlessChromiumAndTheVerdictAndContentsAr
                                         "chromium, installed by scripts/install-deps)";
   const std::string dir = test::make_temp_dir("evidence-render");
   const std::string bundle = dir + "/bundle";
-  const auto made = test::run_imsmc({"evidence", "--cases", "60", "--out", bundle});
-  ASSERT_EQ(made.exit_code, 0) << made.out << made.err;
+  test::copy_shared_evidence_bundle(bundle);  // a copy: the probe page is written beside the report
   std::string page = test::read_text(bundle + "/report.html");
   const auto body_end = page.rfind("</body>");
   ASSERT_NE(body_end, std::string::npos);

@@ -14,6 +14,7 @@
 #include "evidence/report_template.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "support/run_command.hpp"
+#include "support/shared_evidence_bundle.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -49,26 +50,14 @@ std::vector<std::string> csv_column(const std::string& path, const std::string& 
 
 class EvidenceReport : public ::testing::Test {
  protected:
-  // The bundle of `imsmc evidence --cases 300 --seed 5`: under CTest, the one the fixture test
-  // evidence_report.bundle made for every test of this suite (IMSMC_EVIDENCE_REPORT_BUNDLE, read
-  // only); run alone, this process's own.
+  // The shared bundle of `imsmc evidence --cases 300 --seed 5` (read only).
   static void SetUpTestSuite() {
-    if (const char* shared = std::getenv("IMSMC_EVIDENCE_REPORT_BUNDLE"); shared && *shared) {
-      bundle_ = shared;
-    } else {
-      dir_ = test::make_temp_dir("evidence-report");
-      bundle_ = dir_ + "/b";
-      const auto r = test::run_imsmc({"evidence", "--out", bundle_, "--cases", "300", "--seed", "5"});
-      ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-    }
+    bundle_ = test::shared_evidence_bundle();
     md_ = test::read_text(bundle_ + "/report.md");
     html_ = test::read_text(bundle_ + "/report.html");
   }
-  static void TearDownTestSuite() {
-    if (!dir_.empty()) fs::remove_all(dir_);
-  }
   static Json bundle_json(const std::string& rel) { return read_json_file(bundle_ + "/" + rel); }
-  static inline std::string dir_, bundle_, md_, html_;
+  static inline std::string bundle_, md_, html_;
 };
 
 TEST_F(EvidenceReport, VerdictComesFirstThenContentsAndNothingIsLeftUnfilled) {

@@ -7,18 +7,20 @@
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/io/sha256.hpp"
 #include "support/run_command.hpp"
+#include "support/shared_evidence_bundle.hpp"
 
 namespace imsmc::oracle {
 namespace {
 namespace fs = std::filesystem;
 
 TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
+  // Bundle a: the shared one. Bundle b: the same inputs again, in another process at another time.
+  const std::string& a = test::shared_evidence_bundle();
   const std::string dir = test::make_temp_dir("evidence");
-  for (const char* run : {"a", "b"}) {
-    const auto r = test::run_imsmc({"evidence", "--out", dir + "/" + run, "--cases", "600", "--seed", "5"});
-    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  }
-  const Json manifest = read_json_file(dir + "/a/manifest.json");
+  const std::string b = dir + "/b";
+  const auto r = test::run_imsmc({"evidence", "--out", b, "--cases", "300", "--seed", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const Json manifest = read_json_file(a + "/manifest.json");
   EXPECT_EQ(manifest["seeds"]["campaign"], 5);
   ASSERT_GT(manifest["files"].size(), 10u);
   for (const char* must : {"report.md", "report.html", "campaign/diff.json", "designs/paper1-continuous.json",
@@ -31,19 +33,19 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   }
   for (const Json& f : manifest["files"]) {
     const std::string rel = f["path"];
-    EXPECT_EQ(f["sha256"], sha256_file(dir + "/a/" + rel)) << rel;
-    EXPECT_EQ(test::read_text(dir + "/a/" + rel), test::read_text(dir + "/b/" + rel)) << rel << " differs between runs";
+    EXPECT_EQ(f["sha256"], sha256_file(a + "/" + rel)) << rel;
+    EXPECT_EQ(test::read_text(a + "/" + rel), test::read_text(b + "/" + rel)) << rel << " differs between runs";
   }
-  Json ma = manifest, mb = read_json_file(dir + "/b/manifest.json");
+  Json ma = manifest, mb = read_json_file(b + "/manifest.json");
   ma.erase("created");
   mb.erase("created");
   EXPECT_EQ(ma, mb);
   // Nothing in the bundle escapes the manifest.
   std::size_t on_disk = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(dir + "/a")) {
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
     if (!entry.is_regular_file() || entry.path().filename() == "manifest.json") continue;
     ++on_disk;
-    const std::string rel = fs::relative(entry.path(), dir + "/a").string();
+    const std::string rel = fs::relative(entry.path(), a).string();
     bool listed = false;
     for (const Json& f : manifest["files"]) listed = listed || f["path"] == rel;
     EXPECT_TRUE(listed) << rel << " is in the bundle but not in the manifest";
@@ -51,19 +53,19 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   EXPECT_EQ(on_disk, manifest["files"].size());
   // Certificates: the paper's own continuous configuration is refuted on the gain hypothesis,
   // and each certificate re-checks from its own JSON (the bundle lists "yes" for every one).
-  const Json cert = read_json_file(dir + "/a/certificates/paper1-continuous.double.json");
+  const Json cert = read_json_file(a + "/certificates/paper1-continuous.double.json");
   EXPECT_FALSE(cert["all_proved"].get<bool>());
-  EXPECT_TRUE(read_json_file(dir + "/a/certificates/paper1-discrete.float.json")["all_proved"].get<bool>());
-  const std::string report = test::read_text(dir + "/a/report.md");
+  EXPECT_TRUE(read_json_file(a + "/certificates/paper1-discrete.float.json")["all_proved"].get<bool>());
+  const std::string report = test::read_text(a + "/report.md");
   EXPECT_NE(report.find("pr_continuous.gain_hypothesis"), std::string::npos);
   EXPECT_EQ(report.find("| NO |"), std::string::npos) << "a certificate did not re-check";
   // Every figure the report links exists in the bundle, and every section link has its anchor
   // in report.html.
-  const std::string html = test::read_text(dir + "/a/report.html");
+  const std::string html = test::read_text(a + "/report.html");
   for (std::size_t at = report.find("]("); at != std::string::npos; at = report.find("](", at + 2)) {
     const std::string link = report.substr(at + 2, report.find(')', at) - at - 2);
     if (link.rfind('#', 0) == 0) EXPECT_NE(html.find("id=\"" + link.substr(1) + "\""), std::string::npos) << link;
-    else EXPECT_TRUE(fs::exists(dir + "/a/" + link)) << link;
+    else EXPECT_TRUE(fs::exists(a + "/" + link)) << link;
   }
   EXPECT_NE(report.find("K_ok = false"), std::string::npos) << "paper 1's K = 45 with Q = 100 I is flagged";
   EXPECT_NE(report.find("Traceability"), std::string::npos);
@@ -73,7 +75,7 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
 TEST(Evidence, VerifyDetectsEveryChangedMissingOrExtraFile) {
   const std::string dir = test::make_temp_dir("evidence");
   const std::string bundle = dir + "/bundle";
-  ASSERT_EQ(test::run_imsmc({"evidence", "--out", bundle, "--cases", "200"}).exit_code, 0);
+  test::copy_shared_evidence_bundle(bundle);  // a copy: this test changes its files
   const auto verify = [&] { return test::run_imsmc({"evidence", "--verify", bundle}); };
   const auto intact = verify();
   EXPECT_EQ(intact.exit_code, 0) << intact.out << intact.err;

@@ -13,6 +13,7 @@
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/oracle/scenarios/overlay.hpp"
 #include "support/run_command.hpp"
+#include "support/shared_evidence_bundle.hpp"
 
 namespace imsmc::oracle {
 namespace {
@@ -79,10 +80,7 @@ void check_table(const std::string& dir, const std::string& name, const Json& ta
 }
 
 TEST(OverlayEvidence, EveryControllerScenarioHasOverlaysWithinTheDerivedBounds) {
-  const std::string root = test::make_temp_dir("overlay-evidence");
-  const std::string out = root + "/bundle";
-  const auto run = test::run_imsmc({"evidence", "--out", out, "--cases", "64", "--seed", "3"});
-  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const std::string& out = test::shared_evidence_bundle();  // read only
   const Json manifest = read_json_file(out + "/manifest.json");
   auto listed = [&](const std::string& rel) {
     for (const Json& f : manifest["files"]) {
@@ -134,7 +132,6 @@ TEST(OverlayEvidence, EveryControllerScenarioHasOverlaysWithinTheDerivedBounds) 
     }
   }
   EXPECT_GE(controller_scenarios, 8u);
-  fs::remove_all(root);
 }
 
 }  // namespace
