@@ -97,6 +97,7 @@ TEST(EvidenceCoverage, CliRefusesABadDirectoryBeforeAnyWork) {
 // A whole (small) bundle: coverage.json copied unchanged, in the manifest with its SHA-256, the
 // table in report.md and report.html, and --verify finds the bundle intact.
 TEST(EvidenceCoverage, BundleCarriesTheFileAndTheTable) {
+  const test::NoFigures no_figures;  // the coverage section is what this test reads
   const std::string cov = coverage_dir_with("evidence-coverage", kHandmade);
   const std::string bundle = cov + "/bundle";
   const auto r = test::run_imsmc({"evidence", "--out", bundle, "--cases", "200", "--seed", "3", "--coverage", cov});

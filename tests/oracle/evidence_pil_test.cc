@@ -99,6 +99,7 @@ TEST(EvidencePil, BadReportsAreInputErrorsNamingTheField) {
 // Through the binary: a bad --pil is exit 2 before any work; a good one joins the bundle, and a
 // failed run makes the command exit 1 with the bundle written.
 TEST(EvidencePil, BundleCarriesTheReportAndAFailedRunIsExitOne) {
+  const test::NoFigures no_figures;  // the PIL section is what this test reads
   const std::string dir = test::make_temp_dir("evidence-pil-cli");
   const std::string bundle = dir + "/bundle";
   auto r = test::run_imsmc({"evidence", "--out", bundle, "--cases", "200", "--pil", dir + "/missing"});

@@ -32,6 +32,27 @@ std::string make_temp_dir(const std::string& tag);
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 
+/// Sets the environment variable `name` to `value` for this process and the commands it runs,
+/// until the object goes (then restores the previous value, or unsets it).
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const std::string& value);
+  ~ScopedEnv();
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_;
+  bool had_value_ = false;
+  std::string previous_;
+};
+
+/// Turns the figures of `imsmc simulate` and `imsmc evidence` off (an empty IMSMC_GNUPLOT,
+/// docs/scenarios.md) for a test that reads none of them: gnuplot is most of a bundle's time.
+struct NoFigures : ScopedEnv {
+  NoFigures() : ScopedEnv("IMSMC_GNUPLOT", "") {}
+};
+
 /// A scratch directory (make_temp_dir) removed with everything in it when the object goes.
 struct TempDir {
   explicit TempDir(const std::string& tag) : dir(make_temp_dir(tag)) {}

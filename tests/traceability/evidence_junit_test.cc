@@ -105,6 +105,7 @@ std::string expected_result(const Json& requirement, const Handmade& h) {
 }
 
 TEST(EvidenceJunit, HandmadeJunitDecidesEachRequirement) {
+  const NoFigures no_figures;  // the traceability section is what this test reads
   const std::string dir = make_temp_dir("evidence-junit");
   const Json requirements = shipped_requirement_list();
   const Handmade h = handmade_junit(requirements);
@@ -147,6 +148,9 @@ TEST(EvidenceJunit, HandmadeJunitDecidesEachRequirement) {
 }
 
 TEST(EvidenceJunit, WithoutJunitOnlyTheTraceabilityDiffers) {
+  // Both bundles without figures: that the figures of equal inputs are equal bytes is
+  // Evidence.BundleIsCompleteHashedAndReproducible's to show.
+  const NoFigures no_figures;
   const std::string dir = make_temp_dir("evidence-junit");
   const Handmade h = handmade_junit(shipped_requirement_list());
   write_text(dir + "/junit.xml", h.xml);
