@@ -1,9 +1,9 @@
 # Fuzz harnesses, one per input parser (docs/testing.md, "Fuzzing").
 #  - IMSMC_BUILD_FUZZ (the `fuzz` preset, clang 19): libFuzzer binaries fuzz_<target>, run by
 #    scripts/fuzz.
-#  - the default test build: the same sources with replay_main.cc, one CTest test per target
-#    that feeds every file of corpus/<target>/ to the harness (label unit), so committed
-#    reproducers stay fixed. findings/<target>/ holds reproducers of open findings (not replayed).
+#  - the default test build: the same sources with replay_main.cc in one executable
+#    fuzz_replay, one CTest test per target that feeds every file of corpus/<target>/ to the
+#    harness (label unit), so committed reproducers stay fixed. findings/<target>/ holds reproducers of open findings (not replayed).
 set(IMSMC_FUZZ_TARGETS spec number trace eval_line certificate diff_summary junit)
 
 if(IMSMC_BUILD_FUZZ)
@@ -58,19 +58,20 @@ if(IMSMC_BUILD_FUZZ)
 endif()
 
 if(IMSMC_BUILD_TESTS)
-  # The corpus replayer's main, compiled once for every target.
-  add_library(imsmc_fuzz_replay_main OBJECT replay_main.cc)
-  imsmc_project_warnings(imsmc_fuzz_replay_main)
-  imsmc_test_driver_options(imsmc_fuzz_replay_main)
+  # The corpus replayer: every harness in one executable (IMSMC_FUZZ_REPLAY; one translation
+  # unit, docs/building.md), `fuzz_replay TARGET DIR|FILE...`.
+  add_executable(fuzz_replay replay_main.cc)
+  target_compile_definitions(fuzz_replay PRIVATE IMSMC_FUZZ_REPLAY)
+  target_link_libraries(fuzz_replay PRIVATE imsmc_oracle)
+  imsmc_project_warnings(fuzz_replay)
+  imsmc_test_driver_options(fuzz_replay)
   foreach(target IN LISTS IMSMC_FUZZ_TARGETS)
-    add_executable(fuzz_replay_${target} fuzz_${target}.cc)
-    target_link_libraries(fuzz_replay_${target} PRIVATE imsmc_fuzz_replay_main imsmc_oracle)
-    imsmc_project_warnings(fuzz_replay_${target})
-    imsmc_test_driver_options(fuzz_replay_${target})
+    target_sources(fuzz_replay PRIVATE fuzz_${target}.cc)
     add_test(NAME fuzz_replay.${target}
-             COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+             COMMAND fuzz_replay ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
     set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS unit TIMEOUT 120)
   endforeach()
+  imsmc_unity_by_folder(fuzz_replay)
 
   # The seeded mutation campaign through the real binary (scripts/mutation-campaign runs the
   # driver; a run costs about as much as one imsmc process).

@@ -9,9 +9,11 @@
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/proofs/certificate_json.hpp"
 
+namespace imsmc::fuzz::certificate_target {
+
 constexpr const char* kTarget = "certificate";
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto report = imsmc::proofs::recheck_certificate(imsmc::oracle::parse_json_exact(text));
     const imsmc::oracle::Json answer{{"obligations", report.obligations},
@@ -21,3 +23,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imsmc::fuzz::require_dumpable(kTarget, answer, "the recheck report");
   });
 }
+
+}  // namespace imsmc::fuzz::certificate_target

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -20,6 +21,31 @@
 #include "imsmc/reference/scalar.hpp"
 
 namespace imsmc::fuzz {
+
+/// A harness's entry point: libFuzzer's calling convention.
+using TargetEntry = int (*)(const std::uint8_t* data, std::size_t size);
+
+/// The corpus replayer's targets by name (replay_main.cc: every target in one executable).
+inline std::map<std::string, TargetEntry>& replay_targets() {
+  static std::map<std::string, TargetEntry> targets;
+  return targets;
+}
+inline bool register_replay_target(const char* name, TargetEntry entry) {
+  replay_targets()[name] = entry;
+  return true;
+}
+
+/// The entry point of a fuzz target, written in the harness's own namespace and followed by its
+/// body: libFuzzer's LLVMFuzzerTestOneInput in the fuzzing build; in the default build's corpus
+/// replayer (IMSMC_FUZZ_REPLAY), a function registered under the target's name.
+#ifdef IMSMC_FUZZ_REPLAY
+#define IMSMC_FUZZ_TARGET(name)                                                                \
+  int one_input(const std::uint8_t* data, std::size_t size);                                   \
+  [[maybe_unused]] const bool registered = ::imsmc::fuzz::register_replay_target(name, &one_input); \
+  int one_input(const std::uint8_t* data, std::size_t size)
+#else
+#define IMSMC_FUZZ_TARGET(name) extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+#endif
 
 /// The input under test (set by each harness): messages may quote it, so text found in the
 /// input is not held against a message.

@@ -7,9 +7,11 @@
 #include "fuzz_contract.hpp"
 #include "imsmc/oracle/diff/diff.hpp"
 
+namespace imsmc::fuzz::diff_summary_target {
+
 constexpr const char* kTarget = "diff_summary";
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto summary =
         imsmc::oracle::CampaignSummary::from_json(imsmc::oracle::parse_summary_text(text, "summary.json"), "summary.json");
@@ -18,3 +20,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imsmc::fuzz::require_dumpable(kTarget, merged.to_json(), "the merged summary");
   });
 }
+
+}  // namespace imsmc::fuzz::diff_summary_target

@@ -10,13 +10,15 @@
 #include "imsmc/oracle/eval/eval.hpp"
 #include "imsmc/reference/scalar.hpp"
 
+namespace imsmc::fuzz::eval_line_target {
+
 namespace {
 
 constexpr const char* kTarget = "eval_line";
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   const std::string line = imsmc::fuzz::text_input_at_default_digits(data, size);
   imsmc::oracle::Json answer;
   try {
@@ -34,3 +36,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+}  // namespace imsmc::fuzz::eval_line_target

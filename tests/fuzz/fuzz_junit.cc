@@ -7,9 +7,11 @@
 #include "fuzz_contract.hpp"
 #include "imsmc/oracle/evidence/traceability.hpp"
 
+namespace imsmc::fuzz::junit_target {
+
 constexpr const char* kTarget = "junit";
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   return imsmc::fuzz::run_text_target(kTarget, data, size, [](const std::string& text) {
     const auto results = imsmc::oracle::parse_junit(text, "junit.xml");
     imsmc::oracle::Json names = imsmc::oracle::Json::array();
@@ -17,3 +19,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imsmc::fuzz::require_dumpable(kTarget, names, "the test cases");
   });
 }
+
+}  // namespace imsmc::fuzz::junit_target

@@ -12,6 +12,8 @@
 #include "imsmc/reference/numeric_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 
+namespace imsmc::fuzz::number_target {
+
 namespace {
 
 constexpr const char* kTarget = "number";
@@ -46,7 +48,7 @@ void parse_as(std::string_view text, bool is_literal, const char* scalar) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   const std::string text = imsmc::fuzz::text_input_at_default_digits(data, size);
   bool is_literal = false;
   imsmc::fuzz::expect_success_or_input_error(kTarget, [&] { is_literal = ref::parse_exact(text).has_value(); });
@@ -57,3 +59,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   parse_as<ref::MpDyn>(text, is_literal, "mpdyn");
   return 0;
 }
+
+}  // namespace imsmc::fuzz::number_target

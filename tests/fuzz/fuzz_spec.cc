@@ -14,6 +14,8 @@
 #include "imsmc/oracle/io/spec_io.hpp"
 #include "imsmc/reference/scalar.hpp"
 
+namespace imsmc::fuzz::spec_target {
+
 namespace {
 
 using imsmc::oracle::Json;
@@ -21,7 +23,7 @@ constexpr const char* kTarget = "spec";
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   // The CLI's default precision, set as `imsmc design` does before reading the spec.
   const std::string text = imsmc::fuzz::text_input_at_default_digits(data, size);
   Json spec;
@@ -44,3 +46,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #endif
   return 0;
 }
+
+}  // namespace imsmc::fuzz::spec_target

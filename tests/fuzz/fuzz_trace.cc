@@ -12,6 +12,8 @@
 #include "fuzz_contract.hpp"
 #include "imsmc/oracle/io/trace_csv.hpp"
 
+namespace imsmc::fuzz::trace_target {
+
 namespace {
 
 constexpr const char* kTarget = "trace";
@@ -38,7 +40,7 @@ void write_scratch(const std::uint8_t* data, std::size_t size) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+IMSMC_FUZZ_TARGET(kTarget) {
   imsmc::fuzz::set_current_input(data, size);
   write_scratch(data, size);
   imsmc::fuzz::expect_success_or_input_error(kTarget, [&] {
@@ -56,3 +58,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   return 0;
 }
+
+}  // namespace imsmc::fuzz::trace_target

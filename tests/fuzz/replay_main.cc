@@ -1,6 +1,8 @@
-// Replays fuzz inputs through a harness without libFuzzer (the default g++ build): every regular
-// file of each directory argument (or each file argument) is fed to LLVMFuzzerTestOneInput in
-// name order. A finding aborts the process, so the CTest test fails and names the file.
+// Replays fuzz inputs through a harness without libFuzzer (the default g++ build): one executable
+// holds every target (IMSMC_FUZZ_TARGET in fuzz_contract.hpp); `fuzz_replay TARGET DIR|FILE...`
+// feeds every regular file of each directory argument (or each file argument) to that target's
+// entry point in name order. A finding aborts the process, so the CTest test fails and names the
+// file.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -11,7 +13,7 @@
 #include <string>
 #include <vector>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+#include "fuzz_contract.hpp"
 
 namespace {
 
@@ -31,12 +33,16 @@ std::vector<std::filesystem::path> inputs_of(const std::filesystem::path& arg) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s DIR|FILE...\n", argv[0]);
+  const auto& targets = imsmc::fuzz::replay_targets();
+  const auto target = argc < 3 ? targets.end() : targets.find(argv[1]);
+  if (target == targets.end()) {
+    std::fprintf(stderr, "usage: %s TARGET DIR|FILE...\nTARGET: one of", argv[0]);
+    for (const auto& [name, entry] : targets) std::fprintf(stderr, " %s", name.c_str());
+    std::fprintf(stderr, "\n");
     return 2;
   }
   std::size_t replayed = 0;
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 2; i < argc; ++i) {
     for (const auto& file : inputs_of(argv[i])) {
       std::ifstream in(file, std::ios::binary);
       if (!in) {
@@ -45,7 +51,7 @@ int main(int argc, char** argv) {
       }
       const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       std::fprintf(stderr, "replay %s (%zu bytes)\n", file.c_str(), bytes.size());
-      LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      target->second(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
       ++replayed;
     }
   }
