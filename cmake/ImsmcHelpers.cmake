@@ -111,13 +111,22 @@ function(imsmc_unity_by_folder target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 endfunction()
 
-# imsmc_unity_batches(target size): the target's sources compiled `size` at a time, in file
-# order (for a folder too large for one unit: the reference's 24 modules are 220 s of g++ as one
-# unit, on a single core, and 5 GB of memory).
-function(imsmc_unity_batches target size)
-  if(IMSMC_UNITY_BUILD)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE ${size})
+# imsmc_unity_groups(target regex in out): two units of the target's sources, those whose file
+# name matches `regex` (the group `in`) and the others (the group `out`).
+function(imsmc_unity_groups target regex in out)
+  if(NOT IMSMC_UNITY_BUILD)
+    return()
   endif()
+  get_target_property(sources ${target} SOURCES)
+  foreach(source IN LISTS sources)
+    get_filename_component(name "${source}" NAME)
+    set(group ${out})
+    if(name MATCHES "${regex}")
+      set(group ${in})
+    endif()
+    set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${group})
+  endforeach()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 endfunction()
 
 # Test registration (imsmc_add_test): cmake/ImsmcTests.cmake.

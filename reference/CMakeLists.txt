@@ -41,7 +41,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 imsmc_project_warnings(imsmc_reference)
 imsmc_precompile_headers(imsmc_reference ${IMSMC_LIBRARY_PCH_HEADERS})
-imsmc_unity_batches(imsmc_reference 8)
+# Two unity units (docs/building.md): the modules that instantiate Eigen's decompositions at
+# every scalar (general sector, Riccati, PR-sector designs) in one, so that each decomposition
+# is instantiated once per scalar, and the other modules in the other.
+imsmc_unity_groups(imsmc_reference "^(general_sector|riccati|sector_design)" decompositions modules)
 install(TARGETS imsmc_reference EXPORT imsmc-reference-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT imsmc-reference-targets NAMESPACE imsmc:: DESTINATION ${IMSMC_INSTALL_CMAKEDIR})
