@@ -16,3 +16,7 @@ imsmc_add_test(NAME general_sector_property_tests GROUP laws_tests SOURCES gener
 # Paper 1 sec. 5.1: the discrete sector against the continuous one as Ts -> 0 (containment and
 # rate), on the paper's design, a sequence of Ts and generated designs.
 imsmc_add_test(NAME sector_sampling_tests GROUP laws_tests SOURCES sector_sampling_test.cc LABELS property)
+# The production hysteresis of both PR-sector cores against the reference laws as the model
+# (stateful RapidCheck); it needs the oracle's deployment, so it lives with the laws.
+imsmc_add_test(NAME production_hysteresis_stateful_tests GROUP laws_tests SOURCES hysteresis_stateful_test.cc
+               LABELS property)

@@ -23,7 +23,6 @@ imsmc_add_test(NAME production_no_heap_tests
   SOURCES ${IMSMC_PRODUCTION_NO_HEAP_TEST_SOURCES}
   LABELS unit
   PRODUCTION)
-imsmc_add_test(NAME production_hysteresis_stateful_tests SOURCES hysteresis_stateful_test.cc LABELS property)
 
 # The benchmark's timed production TU is built with IMSMC_TIMED_PRODUCTION_OPTIONS. The twin
 # program is built three times: with the project's flags, with those options, and with

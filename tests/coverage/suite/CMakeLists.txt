@@ -3,7 +3,7 @@
 # production unit tests of tests/production (the same source list as the default build, see
 # tests/production/unit_sources.cmake) against a minimal test main, without the reference,
 # proofs or oracle libraries: the budget evaluators the tests use are header-only templates.
-# Not measured here: production_hysteresis_stateful_tests (it needs the oracle library) and the
+# Not measured here: tests/laws/hysteresis_stateful_test.cc (it needs the oracle library) and the
 # vectoriser twin test (it compares optimised programs' output bits, no production decision).
 set(_repo ${PROJECT_SOURCE_DIR})
 include(${_repo}/tests/production/unit_sources.cmake)

@@ -69,7 +69,7 @@
 #include "imsmc/reference/pr_sector_laws.hpp"
 #include "imsmc/reference/scalar.hpp"
 #include "imsmc/reference/sector_design.hpp"
-#include "production_test_util.hpp"
+#include "production/production_test_util.hpp"
 
 namespace imsmc::production::test {
 namespace {
