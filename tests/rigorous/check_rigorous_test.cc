@@ -115,9 +115,10 @@ struct Simulated {
 Simulated simulate(const TempDir& dir, const std::string& scenario, const std::string& impl) {
   const std::string file = dir.put(scenario + ".json", json{{"scenario", scenario}, {"base", scenario}, {"duration", "0.5"}}.dump());
   const std::string out = dir.dir + "/" + scenario + "-" + impl;
-  ::setenv("IMSMC_GNUPLOT", "", 1);  // no figures needed
-  const auto sim = run_imsmc({"simulate", file, "--out", out, "--impl", impl});
-  ::unsetenv("IMSMC_GNUPLOT");
+  const auto sim = [&] {
+    const NoFigures no_figures;
+    return run_imsmc({"simulate", file, "--out", out, "--impl", impl});
+  }();
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
   return {out + "/spec.json", out + "/trace.csv"};
 }

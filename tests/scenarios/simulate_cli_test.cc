@@ -76,10 +76,9 @@ TEST(SimulateCli, DiscreteScenarioWritesTraceSummaryAndPlots) {
 
 TEST(SimulateCli, WithoutGnuplotTheRunSucceedsAndSaysPlotsWereSkipped) {
   // run_imsmc inherits the environment; an empty IMSMC_GNUPLOT disables plotting.
+  const NoFigures no_figures;
   const std::string dir = make_temp_dir("sim-noplot");
-  ::setenv("IMSMC_GNUPLOT", "", 1);
   const auto r = run_imsmc({"simulate", "paper1-continuous", "--out", dir + "/out"});
-  ::unsetenv("IMSMC_GNUPLOT");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
   EXPECT_FALSE(summary.at("plots").at("written").get<bool>());
@@ -144,10 +143,9 @@ TEST(SimulateCli, DqScenarioWritesTheDqColumnsAndTheFluxFigures) {
 TEST(SimulateCli, NoisyLoadIsReproducibleFromTheSeedInTheScenarioFile) {
   const std::string dir = make_temp_dir("sim-noise");
   write_text(dir + "/a.json", R"({"base": "paper2-full-state", "duration": "0.1", "load_noise_std": "0.05", "seed": 99})");
-  ::setenv("IMSMC_GNUPLOT", "", 1);
+  const NoFigures no_figures;
   const auto r1 = run_imsmc({"simulate", dir + "/a.json", "--out", dir + "/out1"});
   const auto r2 = run_imsmc({"simulate", dir + "/a.json", "--out", dir + "/out2"});
-  ::unsetenv("IMSMC_GNUPLOT");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(read_text(dir + "/out1/trace.csv"), read_text(dir + "/out2/trace.csv"));
