@@ -60,9 +60,9 @@ slong working_precision() noexcept { return g_precision; }
 
 namespace {
 
-// FLINT keeps per-thread caches (its fmpz block of mpz_t, about 228 kB, Arb's constants, MPFR's
-// caches) that only flint_cleanup frees: without it every worker thread of diff and check
-// --rigorous leaks them when it ends (LeakSanitizer, asan-ubsan preset). Every rigorous
+// FLINT keeps per-thread caches (its fmpz block of mpz_t, Arb's constants, MPFR's caches) that
+// only flint_cleanup frees: without it every worker thread of diff and check --rigorous leaks
+// them when it ends (LeakSanitizer, asan-ubsan preset: 670 kB for four threads). Every rigorous
 // evaluation opens a PrecisionScope, so the scope registers the cleanup of its thread.
 struct FlintThreadCleanup {
   ~FlintThreadCleanup() { flint_cleanup(); }
