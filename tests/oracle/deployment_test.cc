@@ -56,6 +56,24 @@ TEST(Deployment, DiscreteGainsAreTheReferenceRoundedOnce) {
   EXPECT_FALSE(g.hysteresis);
 }
 
+// A gains file naming a core the production does not have is refused at that record's "core",
+// not read as some default core.
+TEST(Deployment, AnUnknownCoreInAGainsFileIsAnInputErrorNamingItsField) {
+  Json gains = load("paper1_discrete_double_gains.json");
+  for (const char* bad : {"warp_drive", "PR_SECTOR_DISCRETE", "pr_sector_discrete\xff"}) {
+    gains["gains"][0]["core"] = std::string(bad);
+    try {
+      (void)records_from_gains_json(gains, "g");
+      ADD_FAILURE() << "accepted core " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.code(), "wrong_value") << e.what();
+      EXPECT_EQ(e.field(), "g.gains[0].core") << e.what();
+    }
+  }
+  gains["gains"][0]["core"] = "pr_sector_discrete";
+  EXPECT_EQ(records_from_gains_json(gains, "g").at(0).core, Core::kPrSectorDiscrete);
+}
+
 TEST(Deployment, FloatGainsRoundFromTheReferenceNotFromDouble) {
   const auto f = discrete_sector_gains<float, 2>(records_from_gains_json(load("paper1_discrete_float_gains.json"), "g")[0]);
   // Single rounding: the float nearest to the 45-digit value (parse_scalar rounds once).
