@@ -16,9 +16,16 @@ imsmc_precompile_headers(test_support ${IMSMC_TEST_PCH_HEADERS})
 # The evidence bundle that the tests of every imsmc_add_test(... SHARED_EVIDENCE_BUNDLE) call
 # read: written once per CTest run by this fixture test instead of once per test process
 # (docs/testing.md, "Shared evidence bundle").
+# Its run, `imsmc evidence --cases 300 --seed 5`, is named here only: the fixture's script and
+# tests/support/shared_evidence_bundle.cc take the numbers from these two.
 set(IMSMC_SHARED_EVIDENCE_BUNDLE ${CMAKE_CURRENT_BINARY_DIR}/shared-evidence/b)
+set(_shared_evidence_cases 300)
+set(_shared_evidence_seed 5)
+target_compile_definitions(test_support PRIVATE IMSMC_SHARED_EVIDENCE_CASES="${_shared_evidence_cases}"
+                           IMSMC_SHARED_EVIDENCE_SEED="${_shared_evidence_seed}")
 add_test(NAME evidence.shared_bundle
          COMMAND ${CMAKE_COMMAND} -DIMSMC=$<TARGET_FILE:imsmc> -DBUNDLE=${IMSMC_SHARED_EVIDENCE_BUNDLE}
+                 -DCASES=${_shared_evidence_cases} -DSEED=${_shared_evidence_seed}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/make_shared_evidence_bundle.cmake)
 set_tests_properties(evidence.shared_bundle PROPERTIES LABELS unit TIMEOUT 300
                      FIXTURES_SETUP shared_evidence_bundle)

@@ -18,7 +18,7 @@ TEST(Evidence, BundleIsCompleteHashedAndReproducible) {
   const std::string& a = test::shared_evidence_bundle();
   const std::string dir = test::make_temp_dir("evidence");
   const std::string b = dir + "/b";
-  const auto r = test::run_imsmc({"evidence", "--out", b, "--cases", "300", "--seed", "5"});
+  const auto r = test::run_imsmc(test::shared_evidence_bundle_arguments(b));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const Json manifest = read_json_file(a + "/manifest.json");
   EXPECT_EQ(manifest["seeds"]["campaign"], 5);

@@ -16,15 +16,19 @@ struct OwnBundle {
   std::string bundle = dir.dir + "/b";
   OwnBundle() {
     // The same run as tests/make_shared_evidence_bundle.cmake, the fixture's script.
-    const CommandResult r = run_imsmc({"evidence", "--out", bundle, "--cases", "300", "--seed", "5"});
+    const CommandResult r = run_imsmc(shared_evidence_bundle_arguments(bundle));
     if (r.exit_code != 0) {
-      throw std::runtime_error("imsmc evidence --cases 300 --seed 5 exited " + std::to_string(r.exit_code) +
-                               ":\n" + r.out + r.err);
+      throw std::runtime_error("imsmc evidence for the shared bundle exited " + std::to_string(r.exit_code) + ":\n" +
+                               r.out + r.err);
     }
   }
 };
 
 }  // namespace
+
+std::vector<std::string> shared_evidence_bundle_arguments(const std::string& out) {
+  return {"evidence", "--out", out, "--cases", IMSMC_SHARED_EVIDENCE_CASES, "--seed", IMSMC_SHARED_EVIDENCE_SEED};
+}
 
 const std::string& shared_evidence_bundle() {
   static const std::string from_fixture = [] {
