@@ -4,8 +4,10 @@
 // and the Gains field lists (production::for_each_field) against the records' layout.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/deploy/paper_specs.hpp"
@@ -102,6 +104,18 @@ TEST(Deploy, EachGainsTypeListsEveryCoefficientOnce) {
   std::vector<std::string> record_names;
   for (const GainField& f : p.record(Core::kPrSectorContinuous).fields) record_names.push_back(f.name);
   EXPECT_EQ(record_names, (std::vector<std::string>{"S", "G", "SB", "Delta", "alpha"}));
+}
+
+// The cores' names are those a gains file carries (docs/cli.md, "Deployment gains"), each read back as its core.
+TEST(Deploy, EveryCoreHasItsDocumentedNameAndIsFoundByIt) {
+  const std::vector<std::string> documented{"pr_sector_continuous", "pr_sector_discrete", "block_control",
+                                            "flux_load_observer", "motor_discrete"};
+  ASSERT_EQ(kAllCores.size(), documented.size());
+  for (std::size_t i = 0; i < kAllCores.size(); ++i) {
+    EXPECT_EQ(core_name(kAllCores[i]), documented[i]);
+    EXPECT_EQ(core_from_name(documented[i]), kAllCores[i]);
+  }
+  EXPECT_FALSE(core_from_name("unknown").has_value());
 }
 
 }  // namespace

@@ -151,8 +151,7 @@ const char* core_name(Core core) {
 }
 
 std::optional<Core> core_from_name(const std::string& name) {
-  for (Core c : {Core::kPrSectorContinuous, Core::kPrSectorDiscrete, Core::kBlockControl, Core::kFluxLoadObserver,
-                 Core::kMotorDiscrete}) {
+  for (Core c : kAllCores) {
     if (name == core_name(c)) return c;
   }
   return std::nullopt;

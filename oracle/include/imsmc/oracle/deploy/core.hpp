@@ -3,6 +3,8 @@
 #ifndef IMSMC_ORACLE_DEPLOY_CORE_HPP
 #define IMSMC_ORACLE_DEPLOY_CORE_HPP
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -10,6 +12,14 @@ namespace imsmc::oracle {
 
 /// The production cores a deployment can carry gains for.
 enum class Core { kPrSectorContinuous, kPrSectorDiscrete, kBlockControl, kFluxLoadObserver, kMotorDiscrete };
+
+/// Every Core, in the enum's order: the one list that name lookups and loops over the cores use.
+/// A new core goes at the enum's end and here (core_name's switch, compiled with -Wswitch, names
+/// the third place).
+inline constexpr std::array<Core, 5> kAllCores{Core::kPrSectorContinuous, Core::kPrSectorDiscrete, Core::kBlockControl,
+                                               Core::kFluxLoadObserver, Core::kMotorDiscrete};
+static_assert(static_cast<std::size_t>(kAllCores.back()) + 1 == kAllCores.size(),
+              "kAllCores lists the enum's values in order, the last one last");
 
 /// The core's name in gains files and headers ("pr_sector_continuous", ..., "motor_discrete").
 const char* core_name(Core core);
