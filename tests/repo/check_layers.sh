@@ -30,22 +30,27 @@ declare -A room_allows=(
 violations=0
 report() { echo "layers: $1"; violations=$((violations + 1)); }
 
-# includes FILE: the "imsmc/..." paths it includes, one per line.
-includes() { grep -Eo '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]imsmc/[^">]+' "$1" | sed -E 's/.*[<"]//' || true; }
+# includes_of FILE...: "FILE<tab>imsmc/..." for every "imsmc/..." path the files include, one
+# per line: one grep for all of them (a process per file made this test take seconds).
+includes_of() {
+  [[ $# -gt 0 ]] || return 0
+  grep -EoH '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]imsmc/[^">]+' "$@" | sed -E 's/^([^:]*):.*[<"]/\1\t/' || true
+}
 
 for layer in production reference proofs; do
-  while IFS= read -r f; do
-    while IFS= read -r inc; do
-      [[ -z "$inc" ]] && continue
-      top=${inc#imsmc/}; top=${top%%/*}
-      [[ "$top" == production.hpp || "$top" == production_c.h ]] && top=production
-      [[ " ${layer_allows[$layer]} " == *" $top "* ]] || report "$f includes $inc ($layer may include only: ${layer_allows[$layer]})"
-    done < <(includes "$f")
-  done < <(find "$layer" -name '*.hpp' -o -name '*.cc' -o -name '*.h' | sort)
+  mapfile -t files < <(find "$layer" -name '*.hpp' -o -name '*.cc' -o -name '*.h' | sort)
+  while IFS=$'\t' read -r f inc; do
+    top=${inc#imsmc/}; top=${top%%/*}
+    [[ "$top" == production.hpp || "$top" == production_c.h ]] && top=production
+    [[ " ${layer_allows[$layer]} " == *" $top "* ]] || report "$f includes $inc ($layer may include only: ${layer_allows[$layer]})"
+  done < <(includes_of "${files[@]}")
 done
 
 # Every oracle source and header sits in a room, and includes only the rooms it may.
-while IFS= read -r f; do
+declare -A room_of=()
+mapfile -t files < <(find oracle/include oracle/src oracle/app -name '*.hpp' -o -name '*.cc' | sort)
+in_rooms=()
+for f in "${files[@]}"; do
   case "$f" in
     oracle/include/imsmc/oracle/*/*) room=${f#oracle/include/imsmc/oracle/}; room=${room%%/*} ;;
     oracle/src/*/*) room=${f#oracle/src/}; room=${room%%/*} ;;
@@ -53,15 +58,17 @@ while IFS= read -r f; do
     *) report "$f is not in a room (oracle/src/<room>/ or oracle/include/imsmc/oracle/<room>/)"; continue ;;
   esac
   [[ -n "${room_allows[$room]:-}" ]] || { report "$f is in an unknown room '$room'"; continue; }
-  while IFS= read -r inc; do
-    [[ -z "$inc" ]] && continue
-    case "$inc" in
-      imsmc/oracle/*/*) to=${inc#imsmc/oracle/}; to=${to%%/*}
-        [[ " ${room_allows[$room]} " == *" $to "* ]] || report "$f ($room) includes $inc (the $to room is not below $room)" ;;
-      imsmc/oracle/*) report "$f includes $inc, which is in no room" ;;
-    esac
-  done < <(includes "$f")
-done < <(find oracle/include oracle/src oracle/app -name '*.hpp' -o -name '*.cc' | sort)
+  room_of[$f]=$room
+  in_rooms+=("$f")
+done
+while IFS=$'\t' read -r f inc; do
+  room=${room_of[$f]}
+  case "$inc" in
+    imsmc/oracle/*/*) to=${inc#imsmc/oracle/}; to=${to%%/*}
+      [[ " ${room_allows[$room]} " == *" $to "* ]] || report "$f ($room) includes $inc (the $to room is not below $room)" ;;
+    imsmc/oracle/*) report "$f includes $inc, which is in no room" ;;
+  esac
+done < <(includes_of "${in_rooms[@]}")
 
 if [[ $violations -gt 0 ]]; then
   echo "layers: $violations include(s) break the one-way order (docs/architecture.md)"

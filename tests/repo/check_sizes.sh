@@ -16,14 +16,21 @@ fi
 max_file=${IMSMC_MAX_FILE_LINES:-600}
 max_function=${IMSMC_MAX_FUNCTION_LINES:-100}
 status=0
+checked=()
 for f in "${files[@]}"; do
   case "$f" in build/*|*/build/*) continue ;; esac
-  lines=$(wc -l < "$f")
-  if [ "$lines" -gt "$max_file" ]; then
-    echo "FAIL  $f: $lines lines (at most $max_file)"
-    status=1
-  fi
-  awk -v file="$f" -v max="$max_function" '
+  checked+=("$f")
+done
+# One wc and one awk for all the files (a process per file made this test take seconds).
+if [ "${#checked[@]}" -gt 0 ]; then
+  while read -r lines f; do
+    [ "$f" = total ] && [ "${#checked[@]}" -gt 1 ] && continue
+    if [ "$lines" -gt "$max_file" ]; then
+      echo "FAIL  $f: $lines lines (at most $max_file)"
+      status=1
+    fi
+  done < <(wc -l -- "${checked[@]}")
+  awk -v max="$max_function" '
     function starts_function(line,   head) {
       if (line !~ /^(  )?[^ \t\/#}].*\{[ \t]*$/) return 0
       if (line !~ /\(/) return 0
@@ -32,19 +39,20 @@ for f in "${files[@]}"; do
       if (head ~ /=/) return 0
       return 1
     }
+    FNR == 1 { open = 0 }
     open == 0 && starts_function($0) {
-      match($0, /^ */); indent = RLENGTH; start = NR; name = $0; open = 1; next
+      match($0, /^ */); indent = RLENGTH; start = FNR; name = $0; open = 1; next
     }
     open == 1 {
       closing = sprintf("^%" indent "s}", "")
       if (indent == 0) closing = "^}"
       if ($0 ~ closing) {
-        n = NR - start + 1
-        if (n > max) { gsub(/^ +/, "", name); printf "FAIL  %s:%d: function of %d lines (at most %d): %s\n", file, start, n, max, substr(name, 1, 80); bad = 1 }
+        n = FNR - start + 1
+        if (n > max) { gsub(/^ +/, "", name); printf "FAIL  %s:%d: function of %d lines (at most %d): %s\n", FILENAME, start, n, max, substr(name, 1, 80); bad = 1 }
         open = 0
       }
     }
-    END { exit bad }' "$f" || status=1
-done
+    END { exit bad }' "${checked[@]}" || status=1
+fi
 echo "check_sizes: ${#files[@]} files, limits $max_file lines a file, $max_function a function"
 exit $status
