@@ -40,6 +40,23 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   endif()
 endif()
 imsmc_project_warnings(imsmc_reference)
+# The reference's optimisation (docs/building.md, "The reference at -O1"): its arithmetic at
+# Float128, Mp50 and MpDyn is calls into libquadmath and MPFR, which no optimisation level
+# speeds up, and -O1 costs g++ about 40 CPU-seconds less than -O3 for the two units. Measured
+# with imsmc_bench: the same time per step, design and check within 3%; the same values (no
+# level reorders or contracts floating-point operations without -ffast-math, and x86-64's
+# baseline has no FMA), so the evidence bundle is byte-identical. Empty: the build type's
+# level. Release only: the sanitizer and fuzzing presets keep the flags they were checked with.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_imsmc_default_reference_optimization -O1)
+else()
+  set(_imsmc_default_reference_optimization "")
+endif()
+set(IMSMC_REFERENCE_OPTIMIZATION "${_imsmc_default_reference_optimization}" CACHE STRING
+    "Optimisation flag of the reference library ('' = the build type's)")
+if(IMSMC_REFERENCE_OPTIMIZATION)
+  target_compile_options(imsmc_reference PRIVATE ${IMSMC_REFERENCE_OPTIMIZATION})
+endif()
 imsmc_precompile_headers(imsmc_reference ${IMSMC_LIBRARY_PCH_HEADERS})
 # Two unity units (docs/building.md): the modules that instantiate Eigen's decompositions at
 # every scalar (general sector, Riccati, PR-sector designs) in one, so that each decomposition
