@@ -9,14 +9,9 @@ imsmc_add_test(NAME production_unit_tests
   SOURCES ${IMSMC_PRODUCTION_UNIT_TEST_SOURCES}
   LIBS imsmc_production_c imsmc_test_budget_headers
   LABELS unit PROPERTY_LABELS property
-  PRODUCTION)
-# Its four small sources as one unity unit (docs/building.md: 20.6 -> 11.4 CPU-seconds); the four
-# large ones stay alone, where one unit of all is superlinear in g++ at -O3.
-if(IMSMC_UNITY_BUILD)
-  set_source_files_properties(transforms_test.cc instantiate_all_test.cc production_c_test.cc decision_coverage_test.cc
-                              TARGET_DIRECTORY production_unit_tests PROPERTIES UNITY_GROUP small_sources)
-  set_target_properties(production_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-endif()
+  PRODUCTION UNITY)
+# One unity unit of all eight sources (docs/building.md: 22.1 CPU-seconds against 55.3 one by
+# one; the cores' templates at float and double are instantiated once for all of them).
 
 # Own binary: it replaces the global operator new to count allocations.
 imsmc_add_test(NAME production_no_heap_tests

@@ -45,7 +45,7 @@ TEST(BlockControl, BuilderMatchesItem5And6Constants) {
 }
 
 template <typename T>
-void check_reference_vectors() {
+void block_control_reference_vectors() {
   for_each_reference_vector("block_control.step", 4, [&](const nlohmann::json& v) {
     const auto& rq = v["request"];
     const bool observer = rq["spec"]["mode"] == "observer";
@@ -81,8 +81,8 @@ void check_reference_vectors() {
     EXPECT_EQ(core.im_hat(), out.Im_hat_next);
   });
 }
-TEST(BlockControl, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
-TEST(BlockControl, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
+TEST(BlockControl, ReferenceVectorsDouble) { block_control_reference_vectors<double>(); }
+TEST(BlockControl, ReferenceVectorsFloat) { block_control_reference_vectors<float>(); }
 
 /// Closed form ([P2 steps]) on the matching plant: the plant is the [P2 (4)] model evaluated in long
 /// double with exact constants. One controller step from x_k gives
@@ -299,7 +299,7 @@ TEST(BlockControl, ClosedLoopObserverDouble) { closed_loop<double>(BlockControlM
 TEST(BlockControl, ClosedLoopObserverFloat) { closed_loop<float>(BlockControlMode::kObserver, 1.55, 0.013); }
 
 template <typename T>
-void bad_inputs() {
+void block_control_bad_inputs() {
   BlockControl<T> core(paper_gains<T>(BlockControlMode::kFullState));
   core.set_im_hat(T(2));
   const BlockControlInput<T> good{T(10), T(1), T(-1), T(0.4), T(0.2), T(0.3), {T(10), T(10), T(10)}, {T(0.2), T(0.2), T(0.2)}};
@@ -360,8 +360,8 @@ void bad_inputs() {
   in.omega = std::numeric_limits<T>::max() / 2;
   expect_fault(in, Status::kOverflow);
 }
-TEST(BlockControl, BadInputsDouble) { bad_inputs<double>(); }
-TEST(BlockControl, BadInputsFloat) { bad_inputs<float>(); }
+TEST(BlockControl, BadInputsDouble) { block_control_bad_inputs<double>(); }
+TEST(BlockControl, BadInputsFloat) { block_control_bad_inputs<float>(); }
 
 TEST(BlockControl, HugeDemandStillSaturatesCorrectly) {
   // |u_eq| beyond sqrt(FLT_MAX) in float: n2 = +Inf, the hypot fallback keeps ||u|| = u0.

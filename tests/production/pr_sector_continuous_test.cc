@@ -17,7 +17,7 @@ namespace imsmc::production::test {
 namespace {
 
 template <typename T>
-using Core = PrSectorContinuous<T, 2>;
+using ContinuousCore = PrSectorContinuous<T, 2>;
 
 /// Paper-1 continuous design with the certified Q = diag(1, 0.1) ([P1 (40)], [P1 defaults]),
 /// S, SB, P from the 45-digit reference "design" record.
@@ -43,19 +43,19 @@ ContinuousDesign design() {
 }
 
 template <typename T>
-typename Core<T>::Gains paper_gains() {
+typename ContinuousCore<T>::Gains continuous_paper_gains() {
   const ContinuousDesign d = design();
-  auto r = Core<T>::Gains::from_design(d.A, d.B, d.S, d.Delta, d.K, d.alpha);
+  auto r = ContinuousCore<T>::Gains::from_design(d.A, d.B, d.S, d.Delta, d.K, d.alpha);
   EXPECT_EQ(r.status, Status::kOk);
   return r.gains;
 }
 
 /// Budget of pr_sector_continuous.hpp with `extra` additional roundings per operand.
-struct Bounds {
+struct ContinuousBounds {
   LD s, delta, u, gx_exact, s_exact, delta_exact;
 };
 template <typename T>
-Bounds budget(const ContinuousDesign& d, const Vector<LD, 2>& x, int extra) {
+ContinuousBounds budget(const ContinuousDesign& d, const Vector<LD, 2>& x, int extra) {
   const LD uT = unit_roundoff<T>();
   LD sum_s = 0, sum_g = 0, s = 0, gx = 0;
   for (int j = 0; j < 2; ++j) {
@@ -73,7 +73,7 @@ Bounds budget(const ContinuousDesign& d, const Vector<LD, 2>& x, int extra) {
       quad_abs += std::fabs(x[i] * d.Delta[i][k] * x[k]);
       quad += x[i] * d.Delta[i][k] * x[k];
     }
-  Bounds b{};
+  ContinuousBounds b{};
   b.delta_exact = std::sqrt(quad);
   b.s = gamma_n<T>(2 + extra) * sum_s;
   b.delta = gamma_n<T>(3 + extra) * quad_abs / (2 * b.delta_exact) + (1 + extra) * uT * b.delta_exact;
@@ -84,16 +84,16 @@ Bounds budget(const ContinuousDesign& d, const Vector<LD, 2>& x, int extra) {
 }
 
 template <typename T>
-void check_reference_vectors() {
+void continuous_reference_vectors() {
   const ContinuousDesign d = design();
-  Core<T> core(paper_gains<T>());
+  ContinuousCore<T> core(continuous_paper_gains<T>());
   for_each_reference_vector("pr_sector_continuous.step", 5, [&](const nlohmann::json& v) {
     const Vector<LD, 2> xe{ld(v["request"]["x"][0]), ld(v["request"]["x"][1])};
     core.set_sigma(v["request"]["sigma_prev"].get<int>() != 0);
     const auto out = core.step({static_cast<T>(xe[0]), static_cast<T>(xe[1])});
     const auto& e = v["expected"];
     // Tolerance: budget with two extra roundings (gains -> T, decimal x -> T).
-    const Bounds b = budget<T>(d, xe, 2);
+    const ContinuousBounds b = budget<T>(d, xe, 2);
     EXPECT_EQ(out.status, Status::kOk);
     EXPECT_EQ(out.sigma, e["sigma"].get<int>() != 0);
     const std::string region = e["region"];
@@ -106,14 +106,14 @@ void check_reference_vectors() {
     EXPECT_LE(std::fabs(out.delta - ld(e["delta"])), b.delta) << "delta=" << out.delta;
   });
 }
-TEST(PrSectorContinuous, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
-TEST(PrSectorContinuous, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
+TEST(PrSectorContinuous, ReferenceVectorsDouble) { continuous_reference_vectors<double>(); }
+TEST(PrSectorContinuous, ReferenceVectorsFloat) { continuous_reference_vectors<float>(); }
 
 /// Closed form ([P1 (39)]): with sigma = 1, ds/dt = S(A x + B u) = -K s.
 template <typename T>
 void sliding_rate_property() {
   const ContinuousDesign d = design();
-  Core<T> core(paper_gains<T>());
+  ContinuousCore<T> core(continuous_paper_gains<T>());
   core.set_sigma(true);
   const T x0 = static_cast<T>(*imsmc::test::gen_real(-5.0, 5.0));
   const T x1 = static_cast<T>(*imsmc::test::gen_real(-20.0, 20.0));
@@ -128,7 +128,7 @@ void sliding_rate_property() {
   const Vector<LD, 2> x{x0, x1};
   LD sdot = 0;
   for (int i = 0; i < 2; ++i) sdot += d.S[i] * (d.A[i][0] * x[0] + d.A[i][1] * x[1] + d.B[i] * LD(out.u));
-  const Bounds b = budget<T>(d, x, 1);
+  const ContinuousBounds b = budget<T>(d, x, 1);
   // Tolerance: S(Ax + Bu^) + K s = SB (u^ - u), so SB times the u bound, plus the long-double
   // evaluation (~1e-17 relative of the terms, bounded by 1e-15 (|S A x| + K|s|)).
   const LD tol = d.SB * b.u + 1e-15L * (std::fabs(d.SB * b.gx_exact) + d.K * std::fabs(b.s_exact));
@@ -150,7 +150,7 @@ PrSectorContinuousGains<T, 2> region_gains() {
 }
 
 TEST(PrSectorContinuous, HysteresisAndInitialValueConvention) {
-  Core<double> core(region_gains<double>());
+  ContinuousCore<double> core(region_gains<double>());
   auto o = core.step({0.5, 1.0});  // outer band at start: sigma(0-) = 0 -> off
   EXPECT_EQ(o.region, SectorRegion::kOuter);
   EXPECT_FALSE(o.sigma);
@@ -181,7 +181,7 @@ TEST(PrSectorContinuous, HysteresisAndInitialValueConvention) {
 /// returns |x1| without under/overflow) and alpha delta exactly, so the model can decide the
 /// regions on exact values: the core must agree bit for bit, including at the boundaries.
 RC_GTEST_PROP(PrSectorContinuousProp, HysteresisMatchesItem3Model, ()) {
-  Core<double> core(region_gains<double>());
+  ContinuousCore<double> core(region_gains<double>());
   const auto n = *rc::gen::inRange(1, 60);
   bool model_sigma = false;  // sigma(0-) = 0
   for (int k = 0; k < n; ++k) {
@@ -209,7 +209,7 @@ RC_GTEST_PROP(PrSectorContinuousProp, HysteresisMatchesItem3Model, ()) {
 template <typename T>
 void sampled_closed_loop() {
   const DiscreteDesign zoh = paper1_discrete_design();
-  Core<T> core(paper_gains<T>());
+  ContinuousCore<T> core(continuous_paper_gains<T>());
   Vector<LD, 2> x{-3.14L, 0.0L};
   int switches = 0;
   bool prev = false;
@@ -233,12 +233,12 @@ TEST(PrSectorContinuous, SampledClosedLoopSettlesDouble) { sampled_closed_loop<d
 TEST(PrSectorContinuous, SampledClosedLoopSettlesFloat) { sampled_closed_loop<float>(); }
 
 template <typename T>
-void bad_inputs() {
-  Core<T> core(region_gains<T>());
+void continuous_bad_inputs() {
+  ContinuousCore<T> core(region_gains<T>());
   core.set_sigma(true);
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
-  for (const typename Core<T>::State& x :
-       {typename Core<T>::State{nan, T(0)}, {T(0), -inf}, {inf, inf}}) {
+  for (const typename ContinuousCore<T>::State& x :
+       {typename ContinuousCore<T>::State{nan, T(0)}, {T(0), -inf}, {inf, inf}}) {
     const auto o = core.step(x);
     EXPECT_EQ(o.status, Status::kNonFiniteInput);
     EXPECT_EQ(o.u, T(0));
@@ -251,13 +251,13 @@ void bad_inputs() {
   EXPECT_EQ(o.u, T(0));
   EXPECT_TRUE(core.sigma());
 }
-TEST(PrSectorContinuous, BadInputsDouble) { bad_inputs<double>(); }
-TEST(PrSectorContinuous, BadInputsFloat) { bad_inputs<float>(); }
+TEST(PrSectorContinuous, BadInputsDouble) { continuous_bad_inputs<double>(); }
+TEST(PrSectorContinuous, BadInputsFloat) { continuous_bad_inputs<float>(); }
 
 TEST(PrSectorContinuous, InvalidGains) {
   auto check = [](PrSectorContinuousGains<float, 2> g, Status st) {
     EXPECT_EQ(g.validate(), st);
-    Core<float> core(g);
+    ContinuousCore<float> core(g);
     const auto o = core.step({5.0f, 1.0f});
     EXPECT_EQ(o.status, st);
     EXPECT_EQ(o.u, 0.0f);

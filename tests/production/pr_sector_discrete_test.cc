@@ -17,12 +17,12 @@ namespace imsmc::production::test {
 namespace {
 
 template <typename T>
-using Core = PrSectorDiscrete<T, 2>;
+using DiscreteCore = PrSectorDiscrete<T, 2>;
 
 template <typename T>
-typename Core<T>::Gains paper_gains(bool hysteresis = false) {
+typename DiscreteCore<T>::Gains discrete_paper_gains(bool hysteresis = false) {
   const DiscreteDesign d = paper1_discrete_design();
-  auto r = Core<T>::Gains::from_design(d.Phi, d.Gamma, d.S, d.Delta, d.Kd, 0.28L, hysteresis);
+  auto r = DiscreteCore<T>::Gains::from_design(d.Phi, d.Gamma, d.S, d.Delta, d.Kd, 0.28L, hysteresis);
   EXPECT_EQ(r.status, Status::kOk);
   return r.gains;
 }
@@ -31,11 +31,11 @@ typename Core<T>::Gains paper_gains(bool hysteresis = false) {
 /// the exact coefficients, with `extra` additional roundings per operand (1 for the gains
 /// rounded to T, 1 more when x itself was rounded to T from a decimal).
 template <typename T>
-struct Bounds {
+struct DiscreteBounds {
   LD s, delta, u;
 };
 template <typename T>
-Bounds<T> budget(const DiscreteDesign& d, const Vector<LD, 2>& x, int extra) {
+DiscreteBounds<T> budget(const DiscreteDesign& d, const Vector<LD, 2>& x, int extra) {
   const LD uT = unit_roundoff<T>();
   const int n = 2;
   LD sum_s = 0, sum_f = 0;
@@ -53,7 +53,7 @@ Bounds<T> budget(const DiscreteDesign& d, const Vector<LD, 2>& x, int extra) {
     }
   const LD delta = std::sqrt(quad);
   const LD kappa = d.Kd / std::fabs(d.SGamma);
-  Bounds<T> b{};
+  DiscreteBounds<T> b{};
   b.s = gamma_n<T>(n + extra) * sum_s;
   b.delta = gamma_n<T>(n + 1 + extra) * quad_abs / (2 * delta) + (1 + extra) * uT * delta;
   b.u = gamma_n<T>(n + 1 + extra) * (sum_f + kappa * delta) + kappa * (b.delta + 2 * uT * delta);
@@ -61,16 +61,16 @@ Bounds<T> budget(const DiscreteDesign& d, const Vector<LD, 2>& x, int extra) {
 }
 
 template <typename T>
-void check_reference_vectors() {
+void discrete_reference_vectors() {
   const DiscreteDesign d = paper1_discrete_design();
-  Core<T> core(paper_gains<T>());
+  DiscreteCore<T> core(discrete_paper_gains<T>());
   for_each_reference_vector("pr_sector_discrete.step", 5, [&](const nlohmann::json& v) {
     const Vector<LD, 2> x_exact{ld(v["request"]["x"][0]), ld(v["request"]["x"][1])};
-    const typename Core<T>::State x{static_cast<T>(x_exact[0]), static_cast<T>(x_exact[1])};
+    const typename DiscreteCore<T>::State x{static_cast<T>(x_exact[0]), static_cast<T>(x_exact[1])};
     const auto out = core.step(x);
     const auto& e = v["expected"];
     // Tolerance: the budget with two extra roundings (gains -> T, decimal x -> T).
-    const Bounds<T> b = budget<T>(d, x_exact, 2);
+    const DiscreteBounds<T> b = budget<T>(d, x_exact, 2);
     EXPECT_EQ(out.status, Status::kOk);
     EXPECT_EQ(out.in_sector, e["in_sector"].get<bool>());
     EXPECT_LE(std::fabs(out.u - ld(e["u"])), b.u) << "u=" << out.u;
@@ -79,8 +79,8 @@ void check_reference_vectors() {
   });
 }
 
-TEST(PrSectorDiscrete, ReferenceVectorsDouble) { check_reference_vectors<double>(); }
-TEST(PrSectorDiscrete, ReferenceVectorsFloat) { check_reference_vectors<float>(); }
+TEST(PrSectorDiscrete, ReferenceVectorsDouble) { discrete_reference_vectors<double>(); }
+TEST(PrSectorDiscrete, ReferenceVectorsFloat) { discrete_reference_vectors<float>(); }
 
 TEST(PrSectorDiscrete, BuilderFromRiccatiReproducesSd) {
   // S_d = Gamma^T P_d Phi / sqrt(1 + Gamma^T P_d Gamma) from the 45-digit P_d must agree with
@@ -102,10 +102,10 @@ TEST(PrSectorDiscrete, BuilderFromRiccatiReproducesSd) {
 template <typename T>
 void one_step_property() {
   const DiscreteDesign d = paper1_discrete_design();
-  Core<T> core(paper_gains<T>());
+  DiscreteCore<T> core(discrete_paper_gains<T>());
   const auto x0 = *imsmc::test::gen_real(-20.0, 20.0);
   const auto x1 = *imsmc::test::gen_real(-200.0, 200.0);
-  const typename Core<T>::State x{static_cast<T>(x0), static_cast<T>(x1)};
+  const typename DiscreteCore<T>::State x{static_cast<T>(x0), static_cast<T>(x1)};
   const auto out = core.step(x);
   RC_ASSERT(out.status == Status::kOk);
   RC_CLASSIFY(out.active, "active");
@@ -121,7 +121,7 @@ void one_step_property() {
     for (int k = 0; k < 2; ++k) xi_next += d.Phi[i][k] * xl[k];
     s_next += d.S[i] * xi_next;
   }
-  const Bounds<T> b = budget<T>(d, xl, 1);
+  const DiscreteBounds<T> b = budget<T>(d, xl, 1);
   const LD delta = std::sqrt(xl[0] * xl[0] * 91 + xl[1] * xl[1] * 91);
   const LD expected = -d.Kd * (out.s > 0 ? 1 : -1) * delta;
   // Tolerance: s_{k+1} = S_d Gamma (u - u_exact) + expected, so |S_d Gamma| times the u bound;
@@ -139,7 +139,7 @@ RC_GTEST_PROP(PrSectorDiscreteProp, ActiveStepLandsAtKdDeltaFloat, ()) { one_ste
 template <typename T>
 void closed_loop_converges() {
   const DiscreteDesign d = paper1_discrete_design();
-  Core<T> core(paper_gains<T>());
+  DiscreteCore<T> core(discrete_paper_gains<T>());
   Vector<LD, 2> x{-3.14159265358979323846L, 0.0L};
   auto lyap = [&](const Vector<LD, 2>& z) {
     return z[0] * (d.P[0][0] * z[0] + 2 * d.P[0][1] * z[1]) + d.P[1][1] * z[1] * z[1];
@@ -182,8 +182,8 @@ PrSectorDiscreteGains<T, 2> region_gains(bool hysteresis) {
 }
 
 TEST(PrSectorDiscrete, HysteresisFollowsItem3Rule) {
-  Core<double> core(region_gains<double>(true));
-  const Core<double>::State outer{0.5, 1.0}, inner{0.2, 1.0}, outside{2.0, 1.0};
+  DiscreteCore<double> core(region_gains<double>(true));
+  const DiscreteCore<double>::State outer{0.5, 1.0}, inner{0.2, 1.0}, outside{2.0, 1.0};
   EXPECT_FALSE(core.step(outer).active);  // lazy start: sigma(0-) = 0
   auto o = core.step(outside);
   EXPECT_TRUE(o.active);
@@ -207,7 +207,7 @@ TEST(PrSectorDiscrete, HysteresisFollowsItem3Rule) {
 /// ([P1 (38)] rule; regions decided exactly as explained in the continuous test: s = x0,
 /// delta = |x1|, alpha delta = |x1|/4 are exact), over random sequences with resets.
 RC_GTEST_PROP(PrSectorDiscreteProp, HysteresisMatchesItem3Model, ()) {
-  Core<double> core(region_gains<double>(true));
+  DiscreteCore<double> core(region_gains<double>(true));
   const auto n = *rc::gen::inRange(1, 60);
   bool model = false;
   for (int k = 0; k < n; ++k) {
@@ -230,7 +230,7 @@ RC_GTEST_PROP(PrSectorDiscreteProp, HysteresisMatchesItem3Model, ()) {
 }
 
 TEST(PrSectorDiscrete, WithoutHysteresisSectorDecidesAlone) {
-  Core<float> core(region_gains<float>(false));
+  DiscreteCore<float> core(region_gains<float>(false));
   EXPECT_TRUE(core.step({2.0f, 1.0f}).active);
   EXPECT_FALSE(core.step({0.5f, 1.0f}).active);  // outer band: inside S, law off
   EXPECT_EQ(core.step({0.5f, 1.0f}).u, 0.0f);
@@ -241,13 +241,13 @@ TEST(PrSectorDiscrete, WithoutHysteresisSectorDecidesAlone) {
 }
 
 template <typename T>
-void bad_inputs() {
-  Core<T> core(region_gains<T>(true));
+void discrete_bad_inputs() {
+  DiscreteCore<T> core(region_gains<T>(true));
   core.set_active(true);
   const T nan = std::numeric_limits<T>::quiet_NaN();
   const T inf = std::numeric_limits<T>::infinity();
-  for (const typename Core<T>::State& x :
-       {typename Core<T>::State{nan, T(1)}, {T(1), inf}, {-inf, T(0)}, {nan, nan}}) {
+  for (const typename DiscreteCore<T>::State& x :
+       {typename DiscreteCore<T>::State{nan, T(1)}, {T(1), inf}, {-inf, T(0)}, {nan, nan}}) {
     const auto o = core.step(x);
     EXPECT_EQ(o.status, Status::kNonFiniteInput);
     EXPECT_EQ(o.u, T(0));
@@ -263,13 +263,13 @@ void bad_inputs() {
   EXPECT_EQ(o.u, T(0));
   EXPECT_TRUE(core.active());
 }
-TEST(PrSectorDiscrete, BadInputsDouble) { bad_inputs<double>(); }
-TEST(PrSectorDiscrete, BadInputsFloat) { bad_inputs<float>(); }
+TEST(PrSectorDiscrete, BadInputsDouble) { discrete_bad_inputs<double>(); }
+TEST(PrSectorDiscrete, BadInputsFloat) { discrete_bad_inputs<float>(); }
 
 TEST(PrSectorDiscrete, InvalidGainsGiveSafeOutput) {
   auto expect_status = [](PrSectorDiscreteGains<double, 2> g, Status st) {
     EXPECT_EQ(g.validate(), st);
-    Core<double> core(g);
+    DiscreteCore<double> core(g);
     EXPECT_EQ(core.gains_status(), st);
     const auto o = core.step({5.0, 1.0});
     EXPECT_EQ(o.status, st);
