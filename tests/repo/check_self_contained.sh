@@ -7,7 +7,7 @@
 # Fails (exit 1), listing file:line, on
 #   1. references to the outside specification: "formulas.md", "../shared", "shared/spec",
 #      "shared/data", and the outside spec files architecture.md / toolchain.md / style.md;
-#   2. item numbers of that specification ("item 4", "items 2-3"), which mean nothing here;
+#   2. item numbers of that specification ("item 4", "items 2-3", "item-3"), which mean nothing here;
 #   3. tracker issue citations: "issue 7", "Issue #6", "issues 3", and "#12"-style numbers
 #      (1-4 digits, not part of a word, a hex colour or an HTML entity);
 #   4. a tag "[P1 ...]" / "[P2 ...]" cited anywhere that is not the tag of a heading of
@@ -74,7 +74,7 @@ scan() {  # scan KIND ERE
 }
 
 scan "outside spec" 'formulas\.md|\.\./shared|shared/spec|shared/data|(^|[^[:alnum:]_/-])(architecture|toolchain|style)\.md'
-scan "spec item number" '(^|[^[:alnum:]_])[Ii]tems? [0-9]+'
+scan "spec item number" '(^|[^[:alnum:]_])[Ii]tems?[ -][0-9]+'
 scan "tracker issue" '(^|[^[:alnum:]_])[Ii]ssues? #?[0-9]+|(^|[^[:alnum:]_&])#[0-9]{1,4}($|[^[:alnum:]_])'
 
 # Tags: every cited [P1 ...] / [P2 ...] must be the tag of a heading of docs/equations.md.

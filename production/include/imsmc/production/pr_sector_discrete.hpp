@@ -16,7 +16,7 @@ namespace imsmc::production {
 ///   u_k = 0 if |s_k| <= delta_k, else u_k = -(S_d Gamma)^{-1}(S_d Phi x_k + K_d sign(S_d Gamma s_k) delta_k)
 /// evaluated as u_k = -(F x_k + kd_over_abs_sg sign(s_k) delta_k) (see PrSectorDiscreteGains).
 /// For the linear plant x+ = Phi x + Gamma u this gives |s_{k+1}| = K_d delta_k after every
-/// active step. With Gains::hysteresis the active flag follows the item-3 rule
+/// active step. With Gains::hysteresis the active flag follows the hysteresis sigma of [P1 (38)]
 /// (off inside |s| <= alpha delta, kept in alpha delta < |s| <= delta, on outside |s| > delta),
 /// starting from "off" (sigma(0-) = 0) after construction and reset().
 /// @tparam T float or double.  @tparam N state dimension.
