@@ -43,6 +43,7 @@ target_compile_definitions(oracle_tests PRIVATE IMSMC_GENERATED_DIR="${_gen}")
 
 imsmc_add_test(NAME diff_campaign_tests GROUP oracle_tests SOURCES diff_pr_sector_test.cc LABELS differential PRIVATE_ORACLE)
 imsmc_add_test(NAME check_tests GROUP oracle_tests SOURCES check_test.cc LABELS differential)
+imsmc_add_test(NAME check_hysteresis_tests GROUP oracle_tests SOURCES check_hysteresis_test.cc LABELS differential)
 # The evidence bundle through `imsmc evidence`: its contents, coverage and PIL sections and the
 # report (the EvidenceReport and Evidence.Verify tests read the shared bundle).
 imsmc_add_test(NAME evidence_tests GROUP oracle_tests

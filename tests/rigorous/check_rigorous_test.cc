@@ -286,14 +286,15 @@ TEST(CheckRigorous, HostileInputsExit2NamingTheField) {
   EXPECT_NE(r.out.find("\"field\":\"G\""), std::string::npos) << r.out;
   EXPECT_FALSE(std::ifstream(report).good()) << "nothing half-written";
   EXPECT_NE(run_imsmc({"check", "--spec", big, "--trace", cont.trace, "--scalar", "float"}).exit_code, 2);
-  // The discrete trace has no sigma_prev: the hysteresis law (alpha) is refused under --rigorous.
+  // The hysteresis law (alpha) needs the trace's sigma_prev, which the printed law's trace lacks.
   const Simulated disc = simulate(dir, "paper1-discrete", "double");
   json alpha = json::parse(read_text(disc.spec));
   alpha["alpha"] = "0.28";
   const std::string with_alpha = dir.put("alpha.json", alpha.dump());
   r = run_imsmc({"check", "--spec", with_alpha, "--trace", disc.trace, "--rigorous"});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_NE(r.out.find("\"field\":\"alpha\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"code\":\"missing_column\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sigma_prev"), std::string::npos) << r.out;
   // A scalar that has no deployed gains.
   r = run_imsmc({"check", "--spec", disc.spec, "--trace", disc.trace, "--scalar", "half", "--rigorous"});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;

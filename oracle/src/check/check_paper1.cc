@@ -28,10 +28,17 @@ namespace {
 
 constexpr const char* kSectorBasis = "gamma_{2N+4} printed-formula term sizes";
 
-std::vector<std::string> sector_columns(Law law, std::size_t n) {
+/// The discrete law with `alpha` (inner-sector hysteresis, [P1 (38)]): its active flag in the
+/// outer band is the previous sample's, which the trace must then record as sigma_prev.
+bool discrete_hysteresis(const Json& spec, Law law) {
+  return law == Law::kPrSectorDiscrete && optional(spec, "alpha") != nullptr;
+}
+
+std::vector<std::string> sector_columns(Law law, std::size_t n, bool hysteresis) {
   std::vector<std::string> c{"k"};
   for (std::size_t i = 1; i <= n; ++i) c.push_back("x" + std::to_string(i));
   if (law == Law::kPrSectorContinuous) c.insert(c.end(), {"sigma_prev", "sigma"});
+  if (hysteresis) c.push_back("sigma_prev");
   c.push_back("u");
   return c;
 }
@@ -41,7 +48,7 @@ template <typename F>
 class SectorJudge {
  public:
   SectorJudge(const Json& spec, Law law, const TraceReader& reader, bool rigorous)
-      : reader_(reader), continuous_(law == Law::kPrSectorContinuous) {
+      : reader_(reader), continuous_(law == Law::kPrSectorContinuous), hysteresis_(discrete_hysteresis(spec, law)) {
     if (continuous_) {
       cd_ = reference::design_continuous_sector(read_continuous_sector_spec<Ref>(spec));
       S_ = cd_.S, Delta_ = cd_.Delta, M_ = cd_.spec.A, divisor_ = cd_.SB, gain_ = cd_.spec.K;
@@ -50,16 +57,10 @@ class SectorJudge {
       S_ = dd_.S, Delta_ = dd_.Delta, M_ = dd_.Phi, divisor_ = abs(dd_.SGamma), gain_ = dd_.spec.Kd;
     }
     n_ = static_cast<std::size_t>(S_.size());
-    const std::vector<std::string> names = sector_columns(law, n_);
+    const std::vector<std::string> names = sector_columns(law, n_, hysteresis_);
     reader.require(names);
     for (const std::string& c : names) col_.push_back(reader.column(c));
     if (rigorous) {
-      // The discrete trace has no sigma_prev column: the hysteresis law's band is not decidable.
-      if (!continuous_ && optional(spec, "alpha") != nullptr) {
-        throw InputError("not_supported", "alpha",
-                         "check --rigorous of a pr_sector_discrete trace needs the printed law (no alpha): the "
-                         "trace has no sigma_prev column");
-      }
       gains_ = row_proof::gains(spec, std::is_same_v<F, float> ? "float" : "double",
                                 continuous_ ? Core::kPrSectorContinuous : Core::kPrSectorDiscrete);
     }
@@ -70,6 +71,7 @@ class SectorJudge {
  private:
   const TraceReader& reader_;
   bool continuous_;
+  bool hysteresis_;  // discrete law with alpha: the trace has sigma_prev
   reference::ContinuousSectorDesign<Ref> cd_;
   reference::DiscreteSectorDesign<Ref> dd_;
   reference::RowVec<Ref> S_;
@@ -77,7 +79,7 @@ class SectorJudge {
   Ref divisor_;                    // |S_d Gamma| or SB
   Ref gain_;                       // Kd or K
   std::size_t n_ = 0;
-  std::vector<std::size_t> col_;   // k, x1..xn, [sigma_prev, sigma], u
+  std::vector<std::size_t> col_;   // k, x1..xn, [sigma_prev, [sigma]], u
   std::optional<rigorous::DeployedCoefficients> gains_;  // --rigorous
 
   rigorous::Proof prove(const std::vector<F>& xf, int sigma_prev, int sigma_ext, F u_ext, const Ref& tol_u,
@@ -98,14 +100,14 @@ RowJudgement SectorJudge<F>::operator()(const TraceRow& row, RowDetail* detail) 
   }
   const F u_ext = cell_value<F>(reader_, row, col_.back());
   int sigma_prev = 0, sigma_ext = 0;
-  if (continuous_) {
-    const std::size_t sp_col = col_[1 + n], sg_col = col_[2 + n];
+  if (continuous_ || hysteresis_) {
+    const std::size_t sp_col = col_[1 + n], sg_col = continuous_ ? col_[2 + n] : sp_col;
     const double sp = cell_value<double>(reader_, row, sp_col), se = cell_value<double>(reader_, row, sg_col);
     if ((sp != 0 && sp != 1) || (se != 0 && se != 1)) {
       throw InputError("out_of_range", reader_.field(row, sp != 0 && sp != 1 ? sp_col : sg_col), "sigma must be 0 or 1");
     }
     sigma_prev = static_cast<int>(sp);
-    sigma_ext = static_cast<int>(se);
+    sigma_ext = continuous_ ? static_cast<int>(se) : 0;
   }
   Ref s_terms = 0, quad = 0, m_terms = 0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -124,14 +126,15 @@ RowJudgement SectorJudge<F>::operator()(const TraceRow& row, RowDetail* detail) 
     ref_active = r.sigma == 1, ref_sigma = r.sigma;
     u_active = -((S_ * M_ * x).value() + gain_ * s) / divisor_;
   } else {
-    const auto r = reference::pr_sector_discrete_step(dd_, x);
+    const auto r = reference::pr_sector_discrete_step(dd_, x, sigma_prev);
     margin = r.margin_sector, s = r.s, delta = r.delta, ref_active = r.sigma == 1;
+    if (hysteresis_) margin_inner = *r.margin_inner;
     const Ref sgn = dd_.SGamma * s > 0 ? Ref(1) : Ref(-1);
     u_active = -((S_ * M_ * x).value() + gain_ * sgn * delta) / dd_.SGamma;
   }
   const int N = static_cast<int>(n);
   const Ref sens = Ref(gamma_n<F>(N + 2)) * (s_terms + sqrt(quad));
-  const bool near = abs(margin) <= sens || (continuous_ && abs(margin_inner) <= sens);
+  const bool near = abs(margin) <= sens || ((continuous_ || hysteresis_) && abs(margin_inner) <= sens);
   const Ref tol_u = Ref(gamma_n<F>(2 * N + 4)) *
                     (m_terms + gain_ * (continuous_ ? abs(s) : delta) + divisor_ * abs(Ref(u_ext))) / divisor_;
   const bool ext_active = continuous_ ? sigma_ext == 1 : u_ext != F(0);
@@ -167,6 +170,8 @@ RowJudgement SectorJudge<F>::operator()(const TraceRow& row, RowDetail* detail) 
       j["sigma_prev"] = sigma_prev;
       j["external_sigma"] = sigma_ext;
       j["reference_sigma"] = ref_sigma;
+    } else if (hysteresis_) {
+      j["sigma_prev"] = sigma_prev;
     }
     detail->mismatch = std::move(j);
   }
@@ -187,7 +192,7 @@ TraceCheck check_trace(const Json& spec, TraceReader& reader, const std::string&
     out.rigorous = rigorous;
     out.trace_kind = law_name(law);
     const Json A = require(spec, "A");
-    out.used_columns = sector_columns(law, A.is_array() ? A.size() : 0);
+    out.used_columns = sector_columns(law, A.is_array() ? A.size() : 0, discrete_hysteresis(spec, law));
     reader.require(out.used_columns);
     const RowJudge judge = scalar == "float" ? RowJudge(SectorJudge<float>(spec, law, reader, rigorous))
                                              : RowJudge(SectorJudge<double>(spec, law, reader, rigorous));

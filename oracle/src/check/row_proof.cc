@@ -98,7 +98,9 @@ Proof prove_sector(const DeployedCoefficients& g, bool continuous, const SectorR
                                               : rigorous::enclose_pr_sector_discrete(g, in);
   const Interval& u = e.output("u").values.front();
   const Decision in_sector = continuous ? Decision::kUndecided : e.decision("in_sector");
-  const Decision law = continuous ? e.decision("sigma") : decided(in_sector == Decision::kFalse);  // the active branch
+  // The active branch: sigma under hysteresis ([P1 (38)], both laws), else outside the sector.
+  const bool hysteresis = continuous || g.hysteresis;
+  const Decision law = hysteresis ? e.decision("sigma") : decided(in_sector == Decision::kFalse);
   const bool produced = continuous ? row.sigma_ext == 1 : row.u_ext != 0;  // discrete: told by u
   Parts parts(g, entry);
   if (law == decided(produced)) {
@@ -115,7 +117,7 @@ Proof prove_sector(const DeployedCoefficients& g, bool continuous, const SectorR
   const Interval& delta = e.output("delta").values.front();
   const Rational sens = exact(row.sensitivity);
   const bool beyond = rigorous::sector_margin_beyond(s, delta, Rational(1), sens) &&
-                      (!continuous || rigorous::sector_margin_beyond(s, delta, exact(g.at("alpha")), sens));
+                      (!hysteresis || rigorous::sector_margin_beyond(s, delta, exact(g.at("alpha")), sens));
   parts.decision(continuous ? "sigma" : "u", continuous ? Json(row.sigma_ext) : Json(parts.hex(row.u_ext)),
                  continuous ? "sigma" : "active (u != 0)", law, produced, beyond,
                  Json{{"s", interval_json(s)}, {"delta", interval_json(delta)}},

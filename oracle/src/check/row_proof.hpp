@@ -26,12 +26,12 @@ rigorous::DeployedCoefficients gains(const Json& spec, const std::string& scalar
 /// sector decision (both at Float128, converted exactly).
 struct SectorRow {
   std::vector<double> x;
-  int sigma_prev = 0, sigma_ext = 0;  ///< continuous: the recorded sigma_prev and sigma
+  int sigma_prev = 0, sigma_ext = 0;  ///< the recorded sigma_prev (continuous, discrete with alpha), sigma (continuous)
   double u_ext = 0;
   Ref tol_u = 0, sensitivity = 0;
 };
 
-/// pr_sector_discrete (the printed law, no hysteresis) or pr_sector_continuous. When `entry` is
+/// pr_sector_discrete (the printed law, or with alpha's hysteresis) or pr_sector_continuous. When `entry` is
 /// not null and the row is a proved mismatch, writes its report entry (without k and line).
 rigorous::Proof prove_sector(const rigorous::DeployedCoefficients& g, bool continuous, const SectorRow& row,
                              Json* entry);
