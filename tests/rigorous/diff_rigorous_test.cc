@@ -58,7 +58,8 @@ void expect_same_gains(GainsScalar scalar) {
     EXPECT_EQ(of(record, "pr_sector_continuous").at("G", i), double(c.G[i]));
   }
   EXPECT_EQ(of(record, "pr_sector_discrete").at("kd_over_abs_sg"), double(d.kd_over_abs_sg));
-  const auto &b = *p2.block_control, &o = *p2.flux_load_observer;
+  const auto& b = *p2.block_control;
+  const auto& o = *p2.flux_load_observer;
   const auto& m = *p2.motor_discrete;
   const auto& rb = of(record, "block_control");
   EXPECT_EQ(rb.at("c1"), double(b.c1));

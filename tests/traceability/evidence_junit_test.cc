@@ -66,7 +66,8 @@ Handmade handmade_junit(const Json& requirements) {
   h.xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- handmade -->\n<testsuite name=\"imsmc\">\n";
   std::set<std::string> written;
   for (std::size_t i = 0; i < requirements.size(); ++i) {
-    const bool listed = i < 10 || std::count(h.special.begin(), h.special.end(), requirements[i]["id"]) > 0;
+    const std::string id = requirements[i]["id"];
+    const bool listed = i < 10 || std::count(h.special.begin(), h.special.end(), id) > 0;
     if (!listed) continue;
     for (const Json& test : requirements[i]["tests"]) {
       const std::string name = test;
