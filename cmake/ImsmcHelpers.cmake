@@ -129,5 +129,17 @@ function(imsmc_unity_groups target regex in out)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 endfunction()
 
+# imsmc_optimization_option(VAR DOC): the cache variable VAR, an optimisation flag a target
+# applies after the build type's flags (docs/building.md: the test drivers and the reference).
+# Default -O1 in a Release build with g++ or clang; empty (the build type's level) otherwise, so
+# the sanitizer and fuzzing presets (RelWithDebInfo) keep the flags they were checked with.
+function(imsmc_optimization_option var doc)
+  set(default "")
+  if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set(default -O1)
+  endif()
+  set(${var} "${default}" CACHE STRING "${doc}")
+endfunction()
+
 # Test registration (imsmc_add_test): cmake/ImsmcTests.cmake.
 include(${CMAKE_CURRENT_LIST_DIR}/ImsmcTests.cmake)

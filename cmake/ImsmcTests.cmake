@@ -1,20 +1,14 @@
 # Test registration: imsmc_add_test (docs/building.md, docs/testing.md).
 
 # The optimisation of the tests' own code (docs/building.md). The libraries a test drives are
-# built at the build type's level (-O3 in Release); the test drivers of the reference, proofs and
+# built at the build type's level (-O3 in Release; the reference at IMSMC_REFERENCE_OPTIMIZATION,
+# reference/CMakeLists.txt); the test drivers of the reference, proofs and
 # oracle (everything but PRODUCTION tests, which compile the header-only cores they test and stay
 # at the build type's level) at -O1, which costs g++ about a third less. No optimisation level
 # reorders or contracts floating-point operations without -ffast-math (and x86-64's baseline has
 # no FMA to contract into), so a driver computes the same values at -O1 as at -O3.
-# Empty: the build type's level for every test. Release only: the sanitizer and fuzzing presets
-# (RelWithDebInfo) keep the flags they were measured and checked with.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(_imsmc_default_test_optimization -O1)
-else()
-  set(_imsmc_default_test_optimization "")
-endif()
-set(IMSMC_TEST_OPTIMIZATION "${_imsmc_default_test_optimization}" CACHE STRING
-    "Optimisation flag of the non-production test drivers ('' = the build type's)")
+# Empty: the build type's level for every test (the default outside Release).
+imsmc_optimization_option(IMSMC_TEST_OPTIMIZATION "Optimisation flag of the non-production test drivers ('' = the build type's)")
 
 # imsmc_test_driver_options(target): IMSMC_TEST_OPTIMIZATION on target (after the build type's
 # flags, so it is the one in force).

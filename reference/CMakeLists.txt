@@ -46,14 +46,8 @@ imsmc_project_warnings(imsmc_reference)
 # with imsmc_bench: the same time per step, design and check within 3%; the same values (no
 # level reorders or contracts floating-point operations without -ffast-math, and x86-64's
 # baseline has no FMA), so the evidence bundle is byte-identical. Empty: the build type's
-# level. Release only: the sanitizer and fuzzing presets keep the flags they were checked with.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(_imsmc_default_reference_optimization -O1)
-else()
-  set(_imsmc_default_reference_optimization "")
-endif()
-set(IMSMC_REFERENCE_OPTIMIZATION "${_imsmc_default_reference_optimization}" CACHE STRING
-    "Optimisation flag of the reference library ('' = the build type's)")
+# level (the default outside Release).
+imsmc_optimization_option(IMSMC_REFERENCE_OPTIMIZATION "Optimisation flag of the reference library ('' = the build type's)")
 if(IMSMC_REFERENCE_OPTIMIZATION)
   target_compile_options(imsmc_reference PRIVATE ${IMSMC_REFERENCE_OPTIMIZATION})
 endif()
