@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "imsmc/oracle/deploy/deployment.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
+#include "discrete_law_trace.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {
@@ -33,16 +33,14 @@ struct HysteresisTrace {
   int first_kept_active_k = -1;
 };
 
-// Closed loop x+ = Phi x + Gamma u (Phi, Gamma of [P1 (41)] in closed form: a_f = 0.1,
-// b = 182.655, T = 0.01) from x0 = (-3.14, 0), the production core at F on the deployed gains.
+// Closed loop on Paper1DiscretePlant from x0 = (-3.14, 0), the production core at F on the
+// deployed gains.
 template <typename F>
 HysteresisTrace hysteresis_trace(int steps) {
   reference::ScopedDigits digits(50);
   const Deployment d = deploy(parse_json_exact(kHysteresisSpec), "");
   production::PrSectorDiscrete<F, 2> law(discrete_sector_gains<F, 2>(d.record(Core::kPrSectorDiscrete)));
-  const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);
-  const double phi01 = (1 - e) / a, phi11 = e;
-  const double g0 = b * (T - (1 - e) / a) / a, g1 = b * (1 - e) / a;
+  const test::Paper1DiscretePlant plant;
   std::ostringstream with, without;
   with << "k,x1,x2,sigma_prev,u\n";
   without << "k,x1,x2,u\n";
@@ -58,8 +56,8 @@ HysteresisTrace hysteresis_trace(int steps) {
     const std::string xs = reference::to_hex(x[0]) + "," + reference::to_hex(x[1]);
     with << k << "," << xs << "," << sigma_prev << "," << reference::to_hex(out.u) << "\n";
     without << k << "," << xs << "," << reference::to_hex(out.u) << "\n";
-    const double nx1 = x[0] + phi01 * x[1] + g0 * out.u, nx2 = phi11 * x[1] + g1 * out.u;
-    x1 = nx1, x2 = nx2;
+    const auto next = plant.next(x[0], x[1], out.u);
+    x1 = next[0], x2 = next[1];
   }
   t.csv = with.str();
   t.csv_without_sigma_prev = without.str();

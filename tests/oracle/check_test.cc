@@ -15,6 +15,7 @@
 #include "imsmc/oracle/deploy/paper_specs.hpp"
 #include "imsmc/oracle/io/json_io.hpp"
 #include "imsmc/reference/numeric_io.hpp"
+#include "discrete_law_trace.hpp"
 #include "support/run_command.hpp"
 
 namespace imsmc::oracle {
@@ -24,16 +25,13 @@ struct CheckFiles : test::TempDir {
   CheckFiles() : TempDir("check") {}
 };
 
-// Closed loop x+ = Phi x + Gamma u with the production discrete law, Phi/Gamma of
-// [P1 (41)] (closed form, a_f = 0.1, b = 182.655, T = 0.01), from x0 = (-3.14, 0).
+// Closed loop on Paper1DiscretePlant with the production discrete law, from x0 = (-3.14, 0).
 template <typename F>
 std::string discrete_trace(int steps, int corrupt_k = -1) {
   reference::ScopedDigits d(50);
   const auto records = deploy(parse_json_exact(kPaper1DiscreteSpec), "").records;
   production::PrSectorDiscrete<F, 2> law(discrete_sector_gains<F, 2>(records[0]));
-  const double a = 0.1, b = 182.655, T = 0.01, e = std::exp(-a * T);
-  const double phi01 = (1 - e) / a, phi11 = e;
-  const double g0 = b * (T - (1 - e) / a) / a, g1 = b * (1 - e) / a;
+  const test::Paper1DiscretePlant plant;
   std::ostringstream csv;
   csv << "k,x1,x2,u\n";
   double x1 = -3.14, x2 = 0;
@@ -42,8 +40,8 @@ std::string discrete_trace(int steps, int corrupt_k = -1) {
     F u = law.step(x).u;
     if (k == corrupt_k) u = std::nextafter(u, F(1e9)) * F(1.001);
     csv << k << "," << reference::to_hex(x[0]) << "," << reference::to_hex(x[1]) << "," << reference::to_hex(u) << "\n";
-    const double nx1 = x[0] + phi01 * x[1] + g0 * u, nx2 = phi11 * x[1] + g1 * u;
-    x1 = nx1, x2 = nx2;
+    const auto next = plant.next(x[0], x[1], u);
+    x1 = next[0], x2 = next[1];
   }
   return csv.str();
 }

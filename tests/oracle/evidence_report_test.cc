@@ -50,7 +50,7 @@ std::vector<std::string> csv_column(const std::string& path, const std::string& 
 
 class EvidenceReport : public ::testing::Test {
  protected:
-  // The shared bundle of `imsmc evidence --cases 300 --seed 5` (read only).
+  // The shared bundle (support/shared_evidence_bundle.hpp; read only).
   static void SetUpTestSuite() {
     bundle_ = test::shared_evidence_bundle();
     md_ = test::read_text(bundle_ + "/report.md");

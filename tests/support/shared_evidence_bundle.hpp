@@ -16,7 +16,7 @@ namespace imsmc::test {
 const std::string& shared_evidence_bundle();
 
 /// The `imsmc` arguments of the shared bundle's run, writing to `out`:
-/// evidence --out OUT --cases 300 --seed 5 (the numbers set in tests/CMakeLists.txt).
+/// evidence --out OUT --cases N --seed S, N and S set once in tests/CMakeLists.txt.
 std::vector<std::string> shared_evidence_bundle_arguments(const std::string& out);
 
 /// A private copy of the shared bundle at `dir` (which must not exist).
